@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(lineseg VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LINESEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LINESEG_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(LINESEG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(LINESEG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- Dependencies: Debian packages only, found the standard way (ci/install-deps). ---
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OSMesa alone: libGL must never be linked into the renderer (with libGL first, OSMesa
+# context creation yields no GL version and shader compilation fails).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_path(POLYCLIPPING_INCLUDE_DIR polyclipping/clipper.hpp REQUIRED)
+find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
+add_library(polyclipping::polyclipping UNKNOWN IMPORTED)
+set_target_properties(polyclipping::polyclipping PROPERTIES
+  IMPORTED_LOCATION "${POLYCLIPPING_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${POLYCLIPPING_INCLUDE_DIR}")
+find_package(Threads REQUIRED)
+
+if(LINESEG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(LINESEG_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+include(cmake/LinesegHelpers.cmake)
+
+# Data paths handed to tests and tools (never relative to the working directory).
+set(LINESEG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+get_filename_component(LINESEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(LINESEG_YORK_DIR "${LINESEG_SHARED_DIR}/data/yorkurban-train" CACHE PATH
+    "York Urban training split (NAME.jpg + NAME.lines); tests that need it skip when absent")
+
+# Bottom to top; see ARCHITECTURE.md. Nothing includes upward.
+add_subdirectory(core)
+add_subdirectory(scenegen)
+add_subdirectory(segmenter)
+add_subdirectory(eval)
+add_subdirectory(cli)
+if(LINESEG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,56 @@
+// lineseg: the command-line front end. A dispatch table over the libraries.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "core/error.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  std::function<int(int, char**)> run;
+};
+
+const std::vector<Command>& Commands() {
+  using namespace lineseg::cli;
+  static const std::vector<Command> commands = {
+      {"version", "print the version and the libraries' versions", RunVersion},
+  };
+  return commands;
+}
+
+void PrintUsage(FILE* out) {
+  std::fprintf(out, "usage: lineseg <command> [options]   (lineseg <command> --help)\n\n");
+  for (const Command& c : Commands()) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    PrintUsage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string verb = argv[1];
+  for (const Command& c : Commands()) {
+    if (verb != c.name) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const lineseg::Error& e) {
+      std::fprintf(stderr, "lineseg %s: error: %s\n", c.name, e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "lineseg %s: internal error: %s\n", c.name, e.what());
+      return 3;
+    }
+  }
+  std::fprintf(stderr, "lineseg: unknown command '%s'\n\n", verb.c_str());
+  PrintUsage(stderr);
+  return 2;
+}

@@ -1,0 +1,38 @@
+# lineseg_add_library(<name> SOURCES ... [DEPS ...])
+#   A static library target `lineseg_<name>`; include paths start at the repo root.
+function(lineseg_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(lineseg_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(lineseg_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(lineseg_${name} PUBLIC ${ARG_DEPS})
+  target_compile_definitions(lineseg_${name} PUBLIC
+    LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# lineseg_add_test(<folder> <name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s])
+#   A GoogleTest executable whose tests register as `<folder>/<name>.<Suite>.<Test>`,
+#   so `ctest -R <folder>/` runs one folder's tests and `ctest -L unit` one label.
+function(lineseg_add_test folder name)
+  if(NOT LINESEG_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  set(target test_${folder}_${name})
+  string(REPLACE "/" "_" target ${target})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LINESEG_YORK_DIR="${LINESEG_YORK_DIR}"
+    LINESEG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${target}
+    TEST_PREFIX "${folder}/${name}."
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()

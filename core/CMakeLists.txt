@@ -1,0 +1,7 @@
+lineseg_add_library(core
+  SOURCES geometry.cc polygon_ops.cc file_io.cc json_io.cc image_io.cc
+  DEPS Eigen3::Eigen ${OpenCV_LIBS} OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+       polyclipping::polyclipping)
+
+lineseg_add_test(core geometry SOURCES geometry_test.cc polygon_ops_test.cc DEPS lineseg_core)
+lineseg_add_test(core io SOURCES io_test.cc DEPS lineseg_core)

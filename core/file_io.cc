@@ -1,0 +1,71 @@
+#include "core/file_io.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace lineseg {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error("file not found: " + path.string());
+  if (fs::is_directory(path, ec)) throw Error("expected a file, found a folder: " + path.string());
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open " + path.string() + ": " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path TemporarySibling(const fs::path& path) {
+  static std::atomic<int> counter{0};
+  // The extension is kept last so that writers which choose a format by extension
+  // (OpenImageIO) still see it.
+  return path.parent_path() / (path.stem().string() + ".tmp-" + std::to_string(::getpid()) +
+                               "-" + std::to_string(counter++) + path.extension().string());
+}
+
+void EnsureWritableDirectory(const fs::path& dir) {
+  std::error_code ec;
+  if (dir.empty()) return;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw Error("output folder " + dir.string() + " exists and is not a folder");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("cannot create output folder " + dir.string() + ": " + ec.message());
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw Error("output folder " + dir.string() + " is not writable: " + std::strerror(errno));
+  }
+}
+
+void WriteFileAtomic(const fs::path& path, const std::string& contents) {
+  EnsureWritableDirectory(path.parent_path());
+  const fs::path tmp = TemporarySibling(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error("cannot move " + tmp.string() + " to " + path.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace lineseg

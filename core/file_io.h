@@ -1,0 +1,24 @@
+#pragma once
+// Whole-file IO with the project's atomicity rule: an output file either appears complete
+// or not at all. Writers write to "<stem>.tmp-<pid>-<n><ext>" in the same folder, then rename(2),
+// which is atomic on POSIX file systems.
+
+#include <filesystem>
+#include <string>
+
+namespace lineseg {
+
+// Reads the whole file; throws Error naming the path when it is missing or unreadable.
+std::string ReadFile(const std::filesystem::path& path);
+
+// Writes `contents` atomically, creating parent folders. Throws Error naming the path when
+// the folder cannot be created or written.
+void WriteFileAtomic(const std::filesystem::path& path, const std::string& contents);
+
+// A temporary sibling name for `path`, unique within this process.
+std::filesystem::path TemporarySibling(const std::filesystem::path& path);
+
+// Creates `dir` (and parents) and checks that it is writable; throws Error otherwise.
+void EnsureWritableDirectory(const std::filesystem::path& dir);
+
+}  // namespace lineseg

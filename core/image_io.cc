@@ -1,0 +1,103 @@
+#include "core/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/file_io.h"
+
+namespace lineseg {
+
+namespace fs = std::filesystem;
+
+cv::Mat ReadImage(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error("image not found: " + path.string());
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    throw Error("cannot read image " + path.string() + ": " + OIIO::geterror());
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  const int w = spec.width, h = spec.height, c = spec.nchannels;
+  if (w <= 0 || h <= 0 || c <= 0) throw Error("image " + path.string() + " is empty");
+  const bool wide = spec.format.size() > 1;
+  OIIO::TypeDesc type = wide ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  cv::Mat raw(h, w, CV_MAKETYPE(wide ? CV_16U : CV_8U, c));
+  if (!in->read_image(0, 0, 0, c, type, raw.data)) {
+    throw Error("cannot decode image " + path.string() + ": " + in->geterror());
+  }
+  in->close();
+  cv::Mat out;
+  switch (c) {
+    case 1: out = raw; break;
+    case 2: cv::extractChannel(raw, out, 0); break;
+    case 3: cv::cvtColor(raw, out, cv::COLOR_RGB2BGR); break;
+    case 4: cv::cvtColor(raw, out, cv::COLOR_RGBA2BGRA); break;
+    default: {
+      // More than 4 channels: keep the first three as colour.
+      std::vector<cv::Mat> planes;
+      cv::split(raw, planes);
+      planes.resize(3);
+      cv::merge(planes, out);
+      cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
+    }
+  }
+  return out;
+}
+
+cv::Mat ToBgr8(const cv::Mat& image) {
+  cv::Mat eight;
+  if (image.depth() == CV_8U) {
+    eight = image;
+  } else if (image.depth() == CV_16U) {
+    image.convertTo(eight, CV_8U, 255.0 / 65535.0);
+  } else {
+    image.convertTo(eight, CV_8U, 255.0);
+  }
+  cv::Mat out;
+  switch (eight.channels()) {
+    case 1: cv::cvtColor(eight, out, cv::COLOR_GRAY2BGR); break;
+    case 3: out = eight; break;
+    case 4: cv::cvtColor(eight, out, cv::COLOR_BGRA2BGR); break;
+    default: throw Error("unsupported channel count " + std::to_string(eight.channels()));
+  }
+  return out;
+}
+
+void WriteImage(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
+  if (image.empty()) throw Error("refusing to write an empty image to " + path.string());
+  if (image.depth() != CV_8U && image.depth() != CV_16U) {
+    throw Error("WriteImage: only 8 and 16 bit images are written (" + path.string() + ")");
+  }
+  EnsureWritableDirectory(path.parent_path());
+  cv::Mat rgb;
+  switch (image.channels()) {
+    case 1: rgb = image; break;
+    case 3: cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB); break;
+    case 4: cv::cvtColor(image, rgb, cv::COLOR_BGRA2RGBA); break;
+    default: throw Error("WriteImage: unsupported channel count for " + path.string());
+  }
+  if (!rgb.isContinuous()) rgb = rgb.clone();
+  const fs::path tmp = TemporarySibling(path);
+  const OIIO::TypeDesc type =
+      image.depth() == CV_16U ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(rgb.cols, rgb.rows, rgb.channels(), type);
+  spec.attribute("CompressionQuality", jpeg_quality);
+  spec.attribute("Software", "lineseg");
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(type, rgb.data) ||
+      !out->close()) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw Error("cannot write image " + path.string() + ": " + OIIO::geterror());
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error("cannot move image into place at " + path.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace lineseg

@@ -1,0 +1,197 @@
+#include "core/polygon_ops.h"
+
+#include <polyclipping/clipper.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace lineseg {
+namespace {
+
+namespace cl = ClipperLib;
+
+cl::IntPoint ToInt(const Vec2& p) {
+  return cl::IntPoint(static_cast<cl::cInt>(std::llround(p.x() * kClipperScale)),
+                      static_cast<cl::cInt>(std::llround(p.y() * kClipperScale)));
+}
+
+Vec2 ToVec(const cl::IntPoint& p) { return Vec2(p.X / kClipperScale, p.Y / kClipperScale); }
+
+cl::Path ToPath(const Ring& ring) {
+  cl::Path path;
+  path.reserve(ring.size());
+  for (const Vec2& p : ring) path.push_back(ToInt(p));
+  return path;
+}
+
+Ring ToRing(const cl::Path& path) {
+  Ring ring;
+  ring.reserve(path.size());
+  for (const cl::IntPoint& p : path) ring.push_back(ToVec(p));
+  return ring;
+}
+
+cl::Paths ToPaths(const MultiPolygon& mp) {
+  cl::Paths paths;
+  for (const Polygon& poly : mp) {
+    // Force outer rings positive and holes negative in Clipper's orientation, so the
+    // nonzero fill rule reproduces the MultiPolygon whatever the caller's orientation.
+    cl::Path outer = ToPath(poly.outer);
+    if (!cl::Orientation(outer)) cl::ReversePath(outer);
+    paths.push_back(std::move(outer));
+    for (const Ring& hole : poly.holes) {
+      cl::Path h = ToPath(hole);
+      if (cl::Orientation(h)) cl::ReversePath(h);
+      paths.push_back(std::move(h));
+    }
+  }
+  return paths;
+}
+
+// Clipper's Orientation() is true when the shoelace area of the integer path is positive,
+// which matches our convention for outer rings (core/geometry.h).
+void AddOuter(const cl::PolyNode* node, MultiPolygon* out);
+
+void AddHoleChildren(const cl::PolyNode* hole_node, MultiPolygon* out) {
+  for (const cl::PolyNode* child : hole_node->Childs) AddOuter(child, out);
+}
+
+void AddOuter(const cl::PolyNode* node, MultiPolygon* out) {
+  Polygon poly;
+  poly.outer = ToRing(node->Contour);
+  if (SignedArea(poly.outer) < 0) std::reverse(poly.outer.begin(), poly.outer.end());
+  for (const cl::PolyNode* hole : node->Childs) {
+    Ring h = ToRing(hole->Contour);
+    if (SignedArea(h) > 0) std::reverse(h.begin(), h.end());
+    poly.holes.push_back(std::move(h));
+  }
+  out->push_back(std::move(poly));
+  for (const cl::PolyNode* hole : node->Childs) AddHoleChildren(hole, out);
+}
+
+MultiPolygon FromTree(const cl::PolyTree& tree) {
+  MultiPolygon out;
+  for (const cl::PolyNode* node : tree.Childs) AddOuter(node, &out);
+  return out;
+}
+
+MultiPolygon Execute(cl::ClipType type, const cl::Paths& subject, const cl::Paths& clip) {
+  cl::Clipper clipper;
+  clipper.AddPaths(subject, cl::ptSubject, true);
+  if (!clip.empty()) clipper.AddPaths(clip, cl::ptClip, true);
+  cl::PolyTree tree;
+  clipper.Execute(type, tree, cl::pftNonZero, cl::pftNonZero);
+  return FromTree(tree);
+}
+
+}  // namespace
+
+MultiPolygon Union(const MultiPolygon& a, const MultiPolygon& b) {
+  return Execute(cl::ctUnion, ToPaths(a), ToPaths(b));
+}
+
+MultiPolygon Union(const std::vector<MultiPolygon>& parts) {
+  cl::Paths all;
+  for (const MultiPolygon& p : parts) {
+    cl::Paths paths = ToPaths(p);
+    all.insert(all.end(), paths.begin(), paths.end());
+  }
+  return Execute(cl::ctUnion, all, {});
+}
+
+MultiPolygon Intersection(const MultiPolygon& a, const MultiPolygon& b) {
+  return Execute(cl::ctIntersection, ToPaths(a), ToPaths(b));
+}
+
+MultiPolygon Difference(const MultiPolygon& a, const MultiPolygon& b) {
+  return Execute(cl::ctDifference, ToPaths(a), ToPaths(b));
+}
+
+MultiPolygon FromRings(const std::vector<Ring>& rings) {
+  cl::Paths paths;
+  for (const Ring& r : rings) paths.push_back(ToPath(r));
+  return Execute(cl::ctUnion, paths, {});
+}
+
+std::vector<LineSegment> ClipSegments(const std::vector<LineSegment>& segments,
+                                      const MultiPolygon& region, bool keep_inside) {
+  cl::Clipper clipper;
+  for (const LineSegment& s : segments) {
+    cl::Path path{ToInt(s.p0), ToInt(s.p1)};
+    if (path[0] == path[1]) continue;
+    clipper.AddPath(path, cl::ptSubject, false);
+  }
+  const cl::Paths clip = ToPaths(region);
+  if (!clip.empty()) clipper.AddPaths(clip, cl::ptClip, true);
+  cl::PolyTree tree;
+  clipper.Execute(keep_inside ? cl::ctIntersection : cl::ctDifference, tree, cl::pftNonZero,
+                  cl::pftNonZero);
+  cl::Paths open;
+  cl::OpenPathsFromPolyTree(tree, open);
+  std::vector<LineSegment> out;
+  for (const cl::Path& path : open) {
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      out.push_back({ToVec(path[i]), ToVec(path[i + 1])});
+    }
+  }
+  return out;
+}
+
+double IoU(const MultiPolygon& a, const MultiPolygon& b) {
+  const double inter = Area(Intersection(a, b));
+  const double uni = Area(a) + Area(b) - inter;
+  return uni > 0.0 ? inter / uni : 0.0;
+}
+
+void RasterizeMultiPolygon(const MultiPolygon& mp, int label, cv::Mat* image) {
+  // Scanline fill at pixel centres: row j samples the line y = j. An edge (a, b) crosses it
+  // when min(ya, yb) <= j < max(ya, yb) (half-open, so a vertex exactly on the line is
+  // counted once), and pixel i is inside when its centre x = i lies in [x_in, x_out) of a
+  // crossing pair under the even-odd rule (holes never overlap their outer ring). This is
+  // the sampling rule of OpenGL rasterization, so masks rendered by GL agree with it.
+  const int type = image->type();
+  if (type != CV_16U && type != CV_32S) {
+    throw std::invalid_argument("RasterizeMultiPolygon: image must be CV_16U or CV_32S");
+  }
+  std::vector<double> xs;
+  for (const Polygon& poly : mp) {
+    double y_min = std::numeric_limits<double>::infinity(), y_max = -y_min;
+    for (const Vec2& p : poly.outer) {
+      y_min = std::min(y_min, p.y());
+      y_max = std::max(y_max, p.y());
+    }
+    const int j0 = std::max(0, static_cast<int>(std::ceil(y_min)));
+    const int j1 = std::min(image->rows - 1, static_cast<int>(std::ceil(y_max)) - 1);
+    for (int j = j0; j <= j1; ++j) {
+      xs.clear();
+      auto crossings = [&](const Ring& ring) {
+        const size_t n = ring.size();
+        for (size_t k = 0; k < n; ++k) {
+          const Vec2& a = ring[k];
+          const Vec2& b = ring[(k + 1) % n];
+          if ((a.y() <= j && j < b.y()) || (b.y() <= j && j < a.y())) {
+            xs.push_back(a.x() + (j - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+          }
+        }
+      };
+      crossings(poly.outer);
+      for (const Ring& h : poly.holes) crossings(h);
+      std::sort(xs.begin(), xs.end());
+      for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const int i0 = std::max(0, static_cast<int>(std::ceil(xs[k])));
+        const int i1 = std::min(image->cols - 1, static_cast<int>(std::ceil(xs[k + 1])) - 1);
+        if (type == CV_16U) {
+          uint16_t* row = image->ptr<uint16_t>(j);
+          for (int i = i0; i <= i1; ++i) row[i] = static_cast<uint16_t>(label);
+        } else {
+          int32_t* row = image->ptr<int32_t>(j);
+          for (int i = i0; i <= i1; ++i) row[i] = label;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace lineseg

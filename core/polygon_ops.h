@@ -1,0 +1,38 @@
+#pragma once
+// Exact boolean operations on MultiPolygons (Clipper 1, Angus Johnson, from Debian's
+// libpolyclipping-dev) and rasterization of MultiPolygons into label images.
+//
+// Clipper works on integers: coordinates are scaled by kClipperScale and rounded, so
+// results are exact up to 1/kClipperScale px (1/1024 px: far below any tolerance we use,
+// and 2^10 * 1e6 px stays far inside Clipper's 2^62 range).
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace lineseg {
+
+constexpr double kClipperScale = 1024.0;
+
+MultiPolygon Union(const MultiPolygon& a, const MultiPolygon& b);
+MultiPolygon Union(const std::vector<MultiPolygon>& parts);
+MultiPolygon Intersection(const MultiPolygon& a, const MultiPolygon& b);
+MultiPolygon Difference(const MultiPolygon& a, const MultiPolygon& b);
+// Normalizes an arbitrary set of rings (any orientation, nonzero fill rule) into a
+// MultiPolygon with the orientation convention of core/geometry.h.
+MultiPolygon FromRings(const std::vector<Ring>& rings);
+
+// Parts of the open polyline segments inside (keep_inside=true) or outside the region.
+std::vector<LineSegment> ClipSegments(const std::vector<LineSegment>& segments,
+                                      const MultiPolygon& region, bool keep_inside);
+
+// Intersection-over-union of two MultiPolygons; 0 when both are empty.
+double IoU(const MultiPolygon& a, const MultiPolygon& b);
+
+// Fills `label` into `image` (CV_16U or CV_32S) at every pixel whose centre lies inside
+// the MultiPolygon (holes excluded). A centre exactly on an edge follows the half-open
+// rule of GL rasterization: it belongs to the polygon on its right / below.
+void RasterizeMultiPolygon(const MultiPolygon& mp, int label, cv::Mat* image);
+
+}  // namespace lineseg

@@ -1,0 +1,1 @@
+# scenegen: see ARCHITECTURE.md
