@@ -1,1 +1,2 @@
-# scenegen: see ARCHITECTURE.md
+# scenegen: see ARCHITECTURE.md. world -> scene -> groundtruth (render/ sits beside groundtruth).
+lineseg_add_library(scenegen_world SOURCES world/world.cc DEPS lineseg_core glm::glm)

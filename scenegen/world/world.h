@@ -8,7 +8,12 @@
 //    looking down +x).
 //  * Every surface is a planar convex polygon (`WorldFace`), listed counter-clockwise as
 //    seen from its front side, so its normal (right-hand rule) points towards the viewer
-//    who sees the front. Objects with holes (a wall with a door opening) are several faces
+//    who sees the front. Faces are ONE-SIDED: seen from behind they are invisible (the
+//    renderer culls back faces in the colour and id passes; the ground truth ignores them).
+//    scene/ builds closed surfaces (every back face is hidden behind a front face from
+//    anywhere inside the corridor) and gives double-sided things (an open door leaf) two
+//    faces with opposite windings. For shadows every face with casts_shadow blocks light
+//    from both sides (the sun reaches the walls' back sides). Objects with holes (a wall with a door opening) are several faces
 //    sharing one object id; non-convex outlines are split into convex faces by scene/.
 //  * Camera frame (OpenCV): x right, y down, z forward. A world point X maps to
 //        X_cam = R * X + t          (cam_from_world = [R | t])
@@ -42,6 +47,9 @@ struct Material {
   glm::vec3 grout_albedo{0.3f};    // kTiles: grout colour, linear RGB
   float gloss = 0.0f;              // specular reflectance in [0, 1] (0 = matte)
   float shininess = 32.0f;         // Blinn-Phong exponent; larger = tighter highlights
+  // Linear RGB radiance the surface emits whatever the lighting (ceiling lamp panels), added
+  // to the shaded colour before the camera effects. 0 for everything but lamps.
+  glm::vec3 emission{0.0f};
 };
 
 struct WorldFace {
@@ -57,8 +65,11 @@ struct WorldFace {
 struct WorldObject {
   int id = 0;
   ObjectClass object_class = ObjectClass::kOther;
-  std::string name;  // e.g. "wall_left_0", "door_2"; stable across runs
+  std::string name;  // e.g. "wall_left", "door_2"; stable across runs
 };
+
+// Parses "floor", "ceiling", "wall", "door", "other"; throws Error naming `where` otherwise.
+ObjectClass ObjectClassFromName(const std::string& name, const std::string& where);
 
 // A structural edge whose visible parts become ground-truth lines.
 struct StructuralEdge {
