@@ -1,1 +1,3 @@
-# eval: see ARCHITECTURE.md
+# eval: see ARCHITECTURE.md. Bottom to top: metrics (pure), datasets (readers), runs.
+add_subdirectory(metrics)
+add_subdirectory(datasets)

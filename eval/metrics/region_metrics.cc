@@ -1,0 +1,219 @@
+#include "eval/metrics/region_metrics.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/polygon_ops.h"
+#include "eval/metrics/assignment.h"
+
+namespace lineseg {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Box {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+  double x1 = -x0, y1 = -x0;
+  bool Overlaps(const Box& b) const { return x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1; }
+};
+
+Box BoundingBox(const MultiPolygon& mp) {
+  Box b;
+  for (const Polygon& p : mp) {
+    for (const Vec2& v : p.outer) {
+      b.x0 = std::min(b.x0, v.x());
+      b.y0 = std::min(b.y0, v.y());
+      b.x1 = std::max(b.x1, v.x());
+      b.y1 = std::max(b.y1, v.y());
+    }
+  }
+  return b;
+}
+
+// A shape prepared once: normalised by Clipper (overlapping parts merged, orientation
+// fixed), so that its area is the area of the point set.
+struct Shape {
+  MultiPolygon polygons;
+  double area = 0.0;
+  Box box;
+};
+
+Shape Prepare(const MultiPolygon& mp) {
+  Shape s;
+  s.polygons = Union(mp, MultiPolygon{});
+  s.area = Area(s.polygons);
+  s.box = BoundingBox(s.polygons);
+  return s;
+}
+
+bool CheckFraction(const char* name, double value, std::ostringstream* why) {
+  if (value > 0.0 && value <= 1.0) return true;
+  *why << name << " must be in (0, 1], got " << value;
+  return false;
+}
+
+template <typename T>
+void RequireUniqueIds(const std::vector<T>& items, const char* what) {
+  std::set<int> seen;
+  for (const T& item : items) {
+    if (!seen.insert(item.id).second) {
+      throw Error(std::string("region metrics: ") + what + " id " + std::to_string(item.id) +
+                  " appears more than once");
+    }
+  }
+}
+
+double MeanOr(double sum, int count) { return count > 0 ? sum / count : kNaN; }
+
+}  // namespace
+
+bool RegionMetricOptions::Check(std::string* error) const {
+  std::ostringstream why;
+  if (!(min_object_area_px2 >= 0.0) || !std::isfinite(min_object_area_px2)) {
+    why << "min_object_area_px2 must be a finite number >= 0, got " << min_object_area_px2;
+  } else if (CheckFraction("recall_min_iou", recall_min_iou, &why) &&
+             CheckFraction("over_segmentation_region_fraction",
+                           over_segmentation_region_fraction, &why) &&
+             CheckFraction("under_segmentation_object_fraction",
+                           under_segmentation_object_fraction, &why)) {
+    return true;
+  }
+  if (error) *error = why.str();
+  return false;
+}
+
+RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
+                          const std::vector<PredictedRegion>& regions,
+                          const RegionMetricOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error("region metric options: " + error);
+  RequireUniqueIds(objects, "ground-truth object");
+  RequireUniqueIds(regions, "predicted region");
+
+  RegionScores out;
+  for (const char* c : {"floor", "ceiling", "wall", "door"}) out.classes[c];
+
+  // Objects that are scored, by index into `objects`.
+  std::vector<Shape> object_shapes(objects.size());
+  std::vector<int> scored;
+  out.objects.resize(objects.size());
+  for (size_t k = 0; k < objects.size(); ++k) {
+    ObjectScore& o = out.objects[k];
+    o.id = objects[k].id;
+    o.class_name = objects[k].class_name;
+    object_shapes[k] = Prepare(objects[k].polygons);
+    o.area = object_shapes[k].area;
+    if (o.class_name == "other" && !options.include_other) {
+      o.excluded = "other";
+      ++out.excluded_other_objects;
+    } else if (o.area < options.min_object_area_px2) {
+      o.excluded = "small";
+      ++out.excluded_small_objects;
+      ++out.classes[o.class_name].excluded_small;
+    } else {
+      scored.push_back(static_cast<int>(k));
+      out.classes[o.class_name];
+    }
+  }
+  out.scored_objects = static_cast<int>(scored.size());
+
+  std::vector<Shape> region_shapes(regions.size());
+  out.regions.resize(regions.size());
+  for (size_t k = 0; k < regions.size(); ++k) {
+    region_shapes[k] = Prepare(regions[k].polygons);
+    out.regions[k].id = regions[k].id;
+    out.regions[k].area = region_shapes[k].area;
+  }
+
+  // Pairwise intersection areas (scored objects x regions) and IoUs.
+  const int n = static_cast<int>(scored.size());
+  const int m = static_cast<int>(regions.size());
+  Eigen::MatrixXd inter = Eigen::MatrixXd::Zero(n, m);
+  Eigen::MatrixXd iou = Eigen::MatrixXd::Zero(n, m);
+  for (int i = 0; i < n; ++i) {
+    const Shape& o = object_shapes[scored[i]];
+    for (int j = 0; j < m; ++j) {
+      const Shape& r = region_shapes[j];
+      if (!o.box.Overlaps(r.box)) continue;
+      const double a = Area(Intersection(o.polygons, r.polygons));
+      inter(i, j) = a;
+      const double uni = o.area + r.area - a;
+      iou(i, j) = uni > 0.0 ? a / uni : 0.0;
+    }
+  }
+
+  const std::vector<int> match = MaxWeightAssignment(iou);
+  for (int i = 0; i < n; ++i) {
+    ObjectScore& o = out.objects[scored[i]];
+    const int j = match[i];
+    if (j >= 0 && iou(i, j) > 0.0) {
+      o.matched_region_id = regions[j].id;
+      o.matched_iou = iou(i, j);
+      out.regions[j].matched_object_id = o.id;
+      out.regions[j].matched_iou = o.matched_iou;
+      ++out.matched_regions;
+    }
+    for (int jj = 0; jj < m; ++jj) {
+      if (iou(i, jj) > o.best_iou) {
+        o.best_iou = iou(i, jj);
+        o.best_region_id = regions[jj].id;
+      }
+      const double piece = inter(i, jj);
+      if (piece > 0.0 && piece >= options.over_segmentation_region_fraction * region_shapes[jj].area) {
+        ++o.over_segmentation;
+      }
+      if (piece > 0.0 &&
+          piece >= options.under_segmentation_object_fraction * object_shapes[scored[i]].area) {
+        ++out.regions[jj].under_segmentation;
+      }
+    }
+  }
+
+  // Sums per class and overall.
+  struct Sums {
+    int count = 0, recalled = 0;
+    double iou = 0.0, over = 0.0, area = 0.0, area_best_iou = 0.0;
+  };
+  std::map<std::string, Sums> class_sums;
+  Sums all;
+  for (int k : scored) {
+    const ObjectScore& o = out.objects[k];
+    for (Sums* s : {&all, &class_sums[o.class_name]}) {
+      ++s->count;
+      s->recalled += o.matched_iou >= options.recall_min_iou ? 1 : 0;
+      s->iou += o.matched_iou;
+      s->over += o.over_segmentation;
+      s->area += o.area;
+      s->area_best_iou += o.area * o.best_iou;
+    }
+  }
+  auto fill = [](const Sums& s, double* mean_iou, double* recall, double* covering,
+                 double* over) {
+    *mean_iou = MeanOr(s.iou, s.count);
+    *recall = MeanOr(s.recalled, s.count);
+    *covering = s.area > 0.0 ? s.area_best_iou / s.area : kNaN;
+    *over = MeanOr(s.over, s.count);
+  };
+  for (auto& [name, c] : out.classes) {
+    const Sums& s = class_sums[name];
+    c.objects = s.count;
+    fill(s, &c.mean_iou, &c.recall, &c.covering, &c.mean_over_segmentation);
+  }
+  fill(all, &out.mean_iou, &out.recall, &out.covering, &out.mean_over_segmentation);
+  double under_sum = 0.0;
+  int spanning = 0;
+  for (const RegionScore& r : out.regions) {
+    if (r.under_segmentation == 0) continue;
+    under_sum += r.under_segmentation;
+    ++spanning;
+  }
+  out.mean_under_segmentation = MeanOr(under_sum, spanning);
+  return out;
+}
+
+}  // namespace lineseg
