@@ -1,1 +1,10 @@
-# segmenter: see ARCHITECTURE.md
+# segmenter: see ARCHITECTURE.md and segmenter/README.md.
+
+# Stages 6-10 (arrangement, polygons, homogeneity, merge, objects).
+lineseg_add_library(segmenter_arrangement
+  SOURCES arrangement/arrangement.cc polygons/polygons.cc
+  DEPS lineseg_core)
+lineseg_add_test(segmenter arrangement
+  SOURCES arrangement/arrangement_test.cc DEPS lineseg_segmenter_arrangement)
+lineseg_add_test(segmenter polygons
+  SOURCES polygons/polygons_test.cc DEPS lineseg_segmenter_arrangement)

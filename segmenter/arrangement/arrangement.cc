@@ -1,0 +1,508 @@
+#include "segmenter/arrangement/arrangement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace lineseg {
+
+bool ArrangementOptions::Check(std::string* error) const {
+  std::ostringstream e;
+  if (!(merge_distance_px > 0.0 && merge_distance_px <= 10.0)) {
+    e << "arrangement.merge_distance_px must be in (0, 10], got " << merge_distance_px;
+  } else if (!(snap_distance_px > 0.0 && snap_distance_px < merge_distance_px)) {
+    e << "arrangement.snap_distance_px must be in (0, merge_distance_px = " << merge_distance_px
+      << "), got " << snap_distance_px;
+  } else if (!(min_support_fraction > 0.0 && min_support_fraction <= 1.0)) {
+    e << "arrangement.min_support_fraction must be in (0, 1], got " << min_support_fraction;
+  } else if (!(min_segment_length_px >= 0.0)) {
+    e << "arrangement.min_segment_length_px must be >= 0, got " << min_segment_length_px;
+  }
+  if (e.str().empty()) return true;
+  if (error) *error = e.str();
+  return false;
+}
+
+VertexId Arrangement::AddVertex(const Vec2& position) {
+  vertices_.push_back({position, kInvalidHalfEdge});
+  return VertexId(static_cast<int32_t>(vertices_.size() - 1));
+}
+
+HalfEdgeId Arrangement::AddEdgePair(VertexId a, VertexId b, LineId line) {
+  const HalfEdgeId ab(static_cast<int32_t>(half_edges_.size()));
+  const HalfEdgeId ba(ab.value + 1);
+  half_edges_.push_back({a, ba, kInvalidHalfEdge, kInvalidHalfEdge, kInvalidFace});
+  half_edges_.push_back({b, ab, kInvalidHalfEdge, kInvalidHalfEdge, kInvalidFace});
+  edges_.push_back({line, 0.0, false});
+  if (!vertices_[a.value].incident.IsValid()) vertices_[a.value].incident = ab;
+  if (!vertices_[b.value].incident.IsValid()) vertices_[b.value].incident = ba;
+  return ab;
+}
+
+void Arrangement::SetNext(HalfEdgeId a, HalfEdgeId b) {
+  half_edges_[a.value].next = b;
+  half_edges_[b.value].prev = a;
+}
+
+FaceId Arrangement::AddFace(HalfEdgeId outer, bool bounded, double area) {
+  faces_.push_back({outer, bounded, area});
+  const FaceId f(static_cast<int32_t>(faces_.size() - 1));
+  if (!bounded) outer_face_ = f;
+  return f;
+}
+
+void Arrangement::SetSupport(HalfEdgeId h, double fraction, bool supported) {
+  edges_[h.value / 2].support_fraction = fraction;
+  edges_[h.value / 2].supported = supported;
+}
+
+LineId Arrangement::AddLine(const ArrangementLine& line) {
+  lines_.push_back(line);
+  return LineId(static_cast<int32_t>(lines_.size() - 1));
+}
+
+void Arrangement::ClearFaces() {
+  faces_.clear();
+  outer_face_ = kInvalidFace;
+  for (HalfEdge& h : half_edges_) h.face = kInvalidFace;
+}
+
+namespace {
+
+// Below this |sin| of the angle between two unit directions, lines are parallel for the
+// intersection: their crossing would lie more than ~1e9 px away (image sizes are < 1e5 px).
+constexpr double kParallelSin = 1e-9;
+
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double DistanceToLine(const Vec2& p, const ArrangementLine& l) {
+  return std::abs(Cross(l.direction, p - l.point));
+}
+
+struct Candidate {
+  ArrangementLine line;
+  double t_min = 0.0, t_max = 0.0;  // chord across the image rectangle
+  double support_length = 0.0;
+  Vec2 Chord0() const { return line.point + t_min * line.direction; }
+  Vec2 Chord1() const { return line.point + t_max * line.direction; }
+};
+
+// Clips the line to the rectangle [x0,x1]x[y0,y1] (Liang-Barsky); false when it misses.
+bool ClipToRectangle(const ArrangementLine& l, double x0, double y0, double x1, double y1,
+                     double* t_min, double* t_max) {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  const double p[2] = {l.point.x(), l.point.y()};
+  const double d[2] = {l.direction.x(), l.direction.y()};
+  const double mn[2] = {x0, y0}, mx[2] = {x1, y1};
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(d[k]) < 1e-15) {
+      if (p[k] < mn[k] || p[k] > mx[k]) return false;
+      continue;
+    }
+    double a = (mn[k] - p[k]) / d[k], b = (mx[k] - p[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+  }
+  if (lo > hi) return false;
+  *t_min = lo;
+  *t_max = hi;
+  return true;
+}
+
+void NormalizeIntervals(std::vector<std::pair<double, double>>* intervals) {
+  std::sort(intervals->begin(), intervals->end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& iv : *intervals) {
+    if (!merged.empty() && iv.first <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, iv.second);
+    } else {
+      merged.push_back(iv);
+    }
+  }
+  *intervals = std::move(merged);
+}
+
+// Length of [a, b] covered by the sorted disjoint intervals.
+double CoveredLength(const std::vector<std::pair<double, double>>& intervals, double a,
+                     double b) {
+  if (a > b) std::swap(a, b);
+  double covered = 0.0;
+  for (const auto& [lo, hi] : intervals) {
+    covered += std::max(0.0, std::min(b, hi) - std::max(a, lo));
+  }
+  return covered;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Unite(int a, int b) {
+    a = Find(a);
+    b = Find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+struct Crossing {
+  Vec2 position;
+  int line_a, line_b;
+};
+
+}  // namespace
+
+Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width, int height,
+                             const ArrangementOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (width <= 0 || height <= 0) {
+    throw Error("BuildArrangement: image size must be positive, got " + std::to_string(width) +
+                "x" + std::to_string(height));
+  }
+  const double x0 = -0.5, y0 = -0.5, x1 = width - 0.5, y1 = height - 0.5;
+  const double snap = options.snap_distance_px;
+
+  // --- Lines: the four borders first (top, right, bottom, left), then detected lines. ---
+  std::vector<Candidate> kept;
+  auto add_border = [&](Vec2 p, Vec2 d, double len) {
+    Candidate c;
+    c.line.point = p;
+    c.line.direction = d;
+    c.line.is_border = true;
+    c.t_min = 0.0;
+    c.t_max = len;
+    kept.push_back(c);
+  };
+  add_border(Vec2(x0, y0), Vec2(1, 0), width);
+  add_border(Vec2(x1, y0), Vec2(0, 1), height);
+  add_border(Vec2(x0, y1), Vec2(1, 0), width);
+  add_border(Vec2(x0, y0), Vec2(0, 1), height);
+
+  std::vector<Candidate> candidates;
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+    const LineSegment& s = segments[i];
+    const double len = s.Length();
+    if (!std::isfinite(len) || len < 1e-9 || len < options.min_segment_length_px) continue;
+    Candidate c;
+    c.line.point = s.p0;
+    c.line.direction = (s.p1 - s.p0) / len;
+    c.line.segments = {i};
+    c.line.support = {{0.0, len}};
+    c.support_length = len;
+    if (!ClipToRectangle(c.line, x0, y0, x1, y1, &c.t_min, &c.t_max)) continue;
+    // A line that only touches the rectangle (a corner) has no chord worth an edge.
+    if (c.t_max - c.t_min < options.merge_distance_px) continue;
+    candidates.push_back(std::move(c));
+  }
+  // Longest support first, so a merged group keeps the geometry of its best segment.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) {
+                     return a.support_length > b.support_length;
+                   });
+  const double merge = options.merge_distance_px;
+  for (Candidate& c : candidates) {
+    Candidate* same = nullptr;
+    for (Candidate& k : kept) {
+      if (DistanceToLine(c.Chord0(), k.line) <= merge &&
+          DistanceToLine(c.Chord1(), k.line) <= merge &&
+          DistanceToLine(k.Chord0(), c.line) <= merge &&
+          DistanceToLine(k.Chord1(), c.line) <= merge) {
+        same = &k;
+        break;
+      }
+    }
+    if (same == nullptr) {
+      kept.push_back(std::move(c));
+      continue;
+    }
+    // Transfer the support: project the segment's ends onto the kept line.
+    for (const auto& [a, b] : c.line.support) {
+      const double ta = (c.line.point + a * c.line.direction - same->line.point)
+                            .dot(same->line.direction);
+      const double tb = (c.line.point + b * c.line.direction - same->line.point)
+                            .dot(same->line.direction);
+      same->line.support.emplace_back(std::min(ta, tb), std::max(ta, tb));
+    }
+    same->line.segments.insert(same->line.segments.end(), c.line.segments.begin(),
+                               c.line.segments.end());
+  }
+  const int num_lines = static_cast<int>(kept.size());
+  for (Candidate& k : kept) {
+    NormalizeIntervals(&k.line.support);
+    std::sort(k.line.segments.begin(), k.line.segments.end());
+  }
+
+  // --- All pairwise intersections inside the (snap-expanded) rectangle. ---
+  std::vector<Crossing> crossings;
+  for (int i = 0; i < num_lines; ++i) {
+    for (int j = i + 1; j < num_lines; ++j) {
+      const ArrangementLine& a = kept[i].line;
+      const ArrangementLine& b = kept[j].line;
+      const double den = Cross(a.direction, b.direction);
+      if (std::abs(den) < kParallelSin) continue;
+      // a.point + s a.dir = b.point + u b.dir  =>  s = cross(b.point - a.point, b.dir) / den.
+      const double s = Cross(b.point - a.point, b.direction) / den;
+      const Vec2 p = a.point + s * a.direction;
+      if (p.x() < x0 - snap || p.x() > x1 + snap || p.y() < y0 - snap || p.y() > y1 + snap) {
+        continue;
+      }
+      crossings.push_back({p, i, j});
+    }
+  }
+
+  // --- Snap crossings closer than `snap` (single linkage over a hash grid). ---
+  const int n_cross = static_cast<int>(crossings.size());
+  UnionFind uf(n_cross);
+  {
+    std::unordered_map<int64_t, std::vector<int>> grid;
+    grid.reserve(n_cross * 2 + 1);
+    auto cell_key = [](int64_t cx, int64_t cy) { return (cx << 32) ^ (cy & 0xffffffffLL); };
+    const double snap2 = snap * snap;
+    for (int k = 0; k < n_cross; ++k) {
+      const int64_t cx = static_cast<int64_t>(std::floor(crossings[k].position.x() / snap));
+      const int64_t cy = static_cast<int64_t>(std::floor(crossings[k].position.y() / snap));
+      for (int64_t dx = -1; dx <= 1; ++dx) {
+        for (int64_t dy = -1; dy <= 1; ++dy) {
+          auto it = grid.find(cell_key(cx + dx, cy + dy));
+          if (it == grid.end()) continue;
+          for (int other : it->second) {
+            if ((crossings[other].position - crossings[k].position).squaredNorm() <= snap2) {
+              uf.Unite(k, other);
+            }
+          }
+        }
+      }
+      grid[cell_key(cx, cy)].push_back(k);
+    }
+  }
+
+  // --- One vertex per cluster. ---
+  std::vector<int> cluster_of_root(n_cross, -1);
+  std::vector<std::vector<int>> cluster_members;
+  for (int k = 0; k < n_cross; ++k) {
+    const int r = uf.Find(k);
+    if (cluster_of_root[r] < 0) {
+      cluster_of_root[r] = static_cast<int>(cluster_members.size());
+      cluster_members.emplace_back();
+    }
+    cluster_members[cluster_of_root[r]].push_back(k);
+  }
+  // Borders near a vertex join it and the vertex is projected onto its borders, so every
+  // vertex lies in the closed rectangle and border vertices lie exactly on the border.
+  struct VertexBuild {
+    Vec2 position;
+    std::vector<int> lines;
+    int weight;
+  };
+  auto finalize = [&](const Vec2& mean, std::vector<int> lines, int weight) {
+    bool on_x0 = mean.x() <= x0 + snap, on_x1 = mean.x() >= x1 - snap;
+    bool on_y0 = mean.y() <= y0 + snap, on_y1 = mean.y() >= y1 - snap;
+    for (int l : lines) {
+      if (l == 0) on_y0 = true;
+      if (l == 1) on_x1 = true;
+      if (l == 2) on_y1 = true;
+      if (l == 3) on_x0 = true;
+    }
+    Vec2 p(std::clamp(mean.x(), x0, x1), std::clamp(mean.y(), y0, y1));
+    if (on_y0) p.y() = y0, lines.push_back(0);
+    if (on_x1) p.x() = x1, lines.push_back(1);
+    if (on_y1) p.y() = y1, lines.push_back(2);
+    if (on_x0) p.x() = x0, lines.push_back(3);
+    std::sort(lines.begin(), lines.end());
+    lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+    return VertexBuild{p, std::move(lines), weight};
+  };
+  std::vector<VertexBuild> clusters;
+  for (const std::vector<int>& members : cluster_members) {
+    std::vector<int> lines;
+    Vec2 mean = Vec2::Zero();
+    for (int k : members) {
+      lines.push_back(crossings[k].line_a);
+      lines.push_back(crossings[k].line_b);
+      mean += crossings[k].position;
+    }
+    mean /= static_cast<double>(members.size());
+    clusters.push_back(finalize(mean, std::move(lines), static_cast<int>(members.size())));
+  }
+  // Projection onto the borders can bring two clusters within `snap` (two clusters near a
+  // corner both land on it): merge those too, so no two vertices are closer than `snap`.
+  {
+    const int nc = static_cast<int>(clusters.size());
+    UnionFind near(nc);
+    std::vector<int> order(nc);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return clusters[a].position.x() < clusters[b].position.x();
+    });
+    for (int i = 0; i < nc; ++i) {
+      for (int j = i + 1; j < nc; ++j) {
+        const Vec2& pa = clusters[order[i]].position;
+        const Vec2& pb = clusters[order[j]].position;
+        if (pb.x() - pa.x() > snap) break;
+        if ((pa - pb).squaredNorm() <= snap * snap) near.Unite(order[i], order[j]);
+      }
+    }
+    std::vector<VertexBuild> merged;
+    std::vector<int> merged_of_root(nc, -1);
+    std::vector<Vec2> sums;
+    for (int c = 0; c < nc; ++c) {
+      const int r = near.Find(c);
+      if (merged_of_root[r] < 0) {
+        merged_of_root[r] = static_cast<int>(merged.size());
+        merged.push_back({Vec2::Zero(), {}, 0});
+        sums.push_back(Vec2::Zero());
+      }
+      VertexBuild& m = merged[merged_of_root[r]];
+      m.lines.insert(m.lines.end(), clusters[c].lines.begin(), clusters[c].lines.end());
+      m.weight += clusters[c].weight;
+      sums[merged_of_root[r]] += clusters[c].weight * clusters[c].position;
+    }
+    clusters.clear();
+    for (size_t m = 0; m < merged.size(); ++m) {
+      clusters.push_back(finalize(sums[m] / merged[m].weight, std::move(merged[m].lines),
+                                  merged[m].weight));
+    }
+  }
+
+  Arrangement arrangement(width, height);
+  for (const Candidate& k : kept) arrangement.AddLine(k.line);
+  // vertices_on_line[l] = (t, vertex) pairs.
+  std::vector<std::vector<std::pair<double, int>>> vertices_on_line(num_lines);
+  for (const VertexBuild& c : clusters) {
+    const VertexId v = arrangement.AddVertex(c.position);
+    for (int l : c.lines) {
+      const ArrangementLine& line = kept[l].line;
+      vertices_on_line[l].emplace_back((c.position - line.point).dot(line.direction), v.value);
+    }
+  }
+
+  // --- Vertices within `snap` of a line lie on it. Two lines crossing at a shallow angle
+  // stay within `snap` of each other over a stretch of length ~2 snap / sin(angle) around
+  // their crossing; a vertex of one of them in that stretch must also split the other,
+  // or the two would overlap there without sharing vertices (a non-planar graph). The
+  // distance of a line M's vertices from L grows linearly away from their crossing P, so
+  // walking along M from P in both directions until a vertex is further than `snap` finds
+  // them all. Repeat until no line gains a vertex (each pass can add vertices that start
+  // new walks; in practice one or two passes). ---
+  std::vector<std::vector<int>> lines_of_vertex(arrangement.NumVertices());
+  for (int l = 0; l < num_lines; ++l) {
+    for (const auto& [t, v] : vertices_on_line[l]) lines_of_vertex[v].push_back(l);
+  }
+  auto sort_line = [&](int l) {
+    auto& on_line = vertices_on_line[l];
+    std::sort(on_line.begin(), on_line.end());
+    on_line.erase(std::unique(on_line.begin(), on_line.end(),
+                              [](const auto& a, const auto& b) { return a.second == b.second; }),
+                  on_line.end());
+  };
+  for (int l = 0; l < num_lines; ++l) sort_line(l);
+  constexpr int kMaxSnapPasses = 8;
+  for (int pass = 0; pass < kMaxSnapPasses; ++pass) {
+    std::vector<std::pair<int, int>> added;  // (line, vertex)
+    for (int l = 0; l < num_lines; ++l) {
+      const ArrangementLine& line_l = kept[l].line;
+      for (const auto& [t, p] : vertices_on_line[l]) {
+        for (int m : lines_of_vertex[p]) {
+          if (m == l) continue;
+          const auto& on_m = vertices_on_line[m];
+          const int k = static_cast<int>(
+              std::find_if(on_m.begin(), on_m.end(), [&](const auto& e) { return e.second == p; }) -
+              on_m.begin());
+          for (int dir : {-1, 1}) {
+            for (int q = k + dir; q >= 0 && q < static_cast<int>(on_m.size()); q += dir) {
+              const int w = on_m[q].second;
+              if (DistanceToLine(arrangement.vertex(VertexId(w)).position, line_l) > snap) break;
+              added.emplace_back(l, w);
+            }
+          }
+        }
+      }
+    }
+    std::sort(added.begin(), added.end());
+    added.erase(std::unique(added.begin(), added.end()), added.end());
+    std::vector<int> changed;
+    for (const auto& [l, w] : added) {
+      auto& lw = lines_of_vertex[w];
+      if (std::find(lw.begin(), lw.end(), l) != lw.end()) continue;
+      lw.push_back(l);
+      const ArrangementLine& line = kept[l].line;
+      vertices_on_line[l].emplace_back(
+          (arrangement.vertex(VertexId(w)).position - line.point).dot(line.direction), w);
+      changed.push_back(l);
+    }
+    if (changed.empty()) break;
+    for (int l : changed) sort_line(l);
+  }
+
+  // --- Edges between consecutive vertices along each line; one edge per vertex pair. ---
+  struct EdgeBuild {
+    int a, b;
+    int line;
+    double support_fraction;
+  };
+  std::vector<EdgeBuild> edges;
+  std::unordered_map<int64_t, int> edge_of_pair;
+  for (int l = 0; l < num_lines; ++l) {
+    const auto& on_line = vertices_on_line[l];
+    const ArrangementLine& line = kept[l].line;
+    int prev = -1;
+    double prev_t = 0.0;
+    for (const auto& [t, v] : on_line) {
+      if (v == prev) continue;
+      if (prev >= 0) {
+        const double len = t - prev_t;
+        const double fraction = len > 0 ? CoveredLength(line.support, prev_t, t) / len : 0.0;
+        const int a = std::min(prev, v), b = std::max(prev, v);
+        const int64_t key = (static_cast<int64_t>(a) << 32) | static_cast<int64_t>(b);
+        auto [it, inserted] = edge_of_pair.try_emplace(key, static_cast<int>(edges.size()));
+        if (inserted) {
+          edges.push_back({prev, v, l, fraction});
+        } else {
+          edges[it->second].support_fraction =
+              std::max(edges[it->second].support_fraction, fraction);
+        }
+      }
+      prev = v;
+      prev_t = t;
+    }
+  }
+  for (const EdgeBuild& e : edges) {
+    const HalfEdgeId h = arrangement.AddEdgePair(VertexId(e.a), VertexId(e.b), LineId(e.line));
+    arrangement.SetSupport(h, e.support_fraction,
+                           e.support_fraction >= options.min_support_fraction);
+  }
+
+  // --- next/prev: at each vertex sort the outgoing half-edges by angle (mathematical
+  // sense, atan2 on pixel coordinates); next(h) is the outgoing half-edge immediately
+  // clockwise of twin(h), i.e. the previous one in counter-clockwise order. ---
+  std::vector<std::vector<std::pair<double, int>>> outgoing(arrangement.NumVertices());
+  for (int h = 0; h < arrangement.NumHalfEdges(); ++h) {
+    const HalfEdgeId id(h);
+    const Vec2 d = arrangement.DestPosition(id) - arrangement.OriginPosition(id);
+    outgoing[arrangement.Origin(id).value].emplace_back(std::atan2(d.y(), d.x()), h);
+  }
+  std::vector<int> index_at_origin(arrangement.NumHalfEdges());
+  for (auto& out : outgoing) {
+    std::sort(out.begin(), out.end());
+    for (int k = 0; k < static_cast<int>(out.size()); ++k) index_at_origin[out[k].second] = k;
+  }
+  for (int h = 0; h < arrangement.NumHalfEdges(); ++h) {
+    const HalfEdgeId twin = Arrangement::Twin(HalfEdgeId(h));
+    const auto& out = outgoing[arrangement.Origin(twin).value];
+    const int n = static_cast<int>(out.size());
+    const int k = index_at_origin[twin.value];
+    arrangement.SetNext(HalfEdgeId(h), HalfEdgeId(out[(k - 1 + n) % n].second));
+  }
+  return arrangement;
+}
+
+}  // namespace lineseg
