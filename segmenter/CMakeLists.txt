@@ -8,3 +8,6 @@ lineseg_add_test(segmenter arrangement
   SOURCES arrangement/arrangement_test.cc DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter polygons
   SOURCES polygons/polygons_test.cc DEPS lineseg_segmenter_arrangement)
+
+# Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.
+add_subdirectory(issa)

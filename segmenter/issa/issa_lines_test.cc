@@ -1,0 +1,229 @@
+#include "segmenter/issa/issa_lines.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+
+namespace lineseg {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// The Hough cell is 1 deg x 1 px; a drawn edge is found within one cell of the truth, and
+// Canny puts the edge pixel on either side of the drawn boundary (another 0.5-1 px).
+constexpr double kMaxAngleDeg = 1.5;
+constexpr double kMaxOffsetPx = 2.0;
+// The supported segment must cover most of the drawn edge: Canny loses ~1-2 px at each
+// corner of a filled polygon and the run ends at the last supporting pixel.
+constexpr double kMinCoverage = 0.85;
+
+// Distance from p to the infinite line through s.
+double DistanceToLine(const Vec2& p, const LineSegment& s) {
+  const Vec2 d = (s.p1 - s.p0).normalized();
+  const Vec2 r = p - s.p0;
+  return std::abs(d.x() * r.y() - d.y() * r.x());
+}
+
+// Fails the test (with the reason) unless some found line matches `truth`: direction within
+// kMaxAngleDeg, both truth endpoints within kMaxOffsetPx of the found line, and the found
+// segment covering at least kMinCoverage of the truth's length.
+void ExpectLineFound(const std::vector<IssaLine>& found, const LineSegment& truth,
+                     const char* name) {
+  for (const IssaLine& l : found) {
+    const double dangle =
+        AngleBetweenRad(l.segment.AngleRad(), truth.AngleRad()) * kDegPerRad;
+    if (dangle > kMaxAngleDeg) continue;
+    if (DistanceToLine(truth.p0, l.segment) > kMaxOffsetPx ||
+        DistanceToLine(truth.p1, l.segment) > kMaxOffsetPx)
+      continue;
+    const Vec2 dir = (truth.p1 - truth.p0).normalized();
+    double a = (l.segment.p0 - truth.p0).dot(dir), b = (l.segment.p1 - truth.p0).dot(dir);
+    if (a > b) std::swap(a, b);
+    const double overlap = std::min(b, truth.Length()) - std::max(a, 0.0);
+    EXPECT_GE(overlap / truth.Length(), kMinCoverage)
+        << name << ": the line is found but its supported extent covers only "
+        << overlap << " of " << truth.Length() << " px";
+    return;
+  }
+  ADD_FAILURE() << name << " (" << truth.p0.transpose() << ") - (" << truth.p1.transpose()
+                << ") was not found among " << found.size() << " lines";
+}
+
+void ExpectAllInBands(const std::vector<IssaLine>& found, const std::vector<AngleBand>& bands) {
+  // The segment's angle is recomputed from its endpoints (foot + t * direction, in double):
+  // rounding of ~1e-13 rad, far below this slack; a band violation is >= 1 Hough step.
+  constexpr double kSlackDeg = 1e-6;
+  for (const IssaLine& l : found) {
+    const double alpha = l.segment.AngleRad() * kDegPerRad;
+    bool inside = false;
+    for (const AngleBand& b : bands) {
+      inside |= alpha >= b.min_deg - kSlackDeg && alpha <= b.max_deg + kSlackDeg;
+      inside |= b.min_deg == 0.0 && alpha >= 180.0 - kSlackDeg;
+    }
+    EXPECT_TRUE(inside) << "line at " << alpha << " deg (theta " << l.theta_rad * kDegPerRad
+                        << ", rho " << l.rho_px << ") lies outside every band";
+  }
+}
+
+// A corridor-like frame at the paper's 384x288: bright walls, a dark floor trapezoid whose
+// two oblique sides run towards a vanishing point near the image centre, and a door on the
+// left wall (two vertical jambs).
+struct Corridor {
+  cv::Mat grey;
+  LineSegment left_floor{Vec2(20, 287), Vec2(150, 160)};
+  LineSegment right_floor{Vec2(364, 287), Vec2(234, 160)};
+  LineSegment left_jamb{Vec2(59.5, 60), Vec2(59.5, 200)};
+  LineSegment right_jamb{Vec2(90.5, 60), Vec2(90.5, 200)};
+};
+
+Corridor DrawCorridor() {
+  Corridor c;
+  c.grey = cv::Mat(288, 384, CV_8UC1, cv::Scalar(170));
+  const std::vector<cv::Point> floor = {{20, 287}, {150, 160}, {234, 160}, {364, 287}};
+  cv::fillPoly(c.grey, std::vector<std::vector<cv::Point>>{floor}, cv::Scalar(70));
+  cv::rectangle(c.grey, cv::Point(60, 60), cv::Point(90, 200), cv::Scalar(30), cv::FILLED);
+  return c;
+}
+
+TEST(IssaLines, FindsDoorJambsAndFloorBoundariesOfACorridor) {
+  const Corridor c = DrawCorridor();
+  const IssaLineOptions options;
+  const std::vector<IssaLine> found = DetectIssaLinesDetailed(c.grey, options);
+  ExpectLineFound(found, c.left_floor, "left floor boundary");
+  ExpectLineFound(found, c.right_floor, "right floor boundary");
+  ExpectLineFound(found, c.left_jamb, "left door jamb");
+  ExpectLineFound(found, c.right_jamb, "right door jamb");
+  ExpectAllInBands(found, options.bands);
+  // The drawing has 8 straight edges (4 floor sides, 4 door sides; the floor's bottom side
+  // is the image border, where Canny finds nothing). NMS must leave one line per edge, not
+  // a fan of echoes.
+  EXPECT_LE(found.size(), 8u);
+  for (size_t i = 1; i < found.size(); ++i) EXPECT_GE(found[i - 1].votes, found[i].votes);
+}
+
+TEST(IssaLines, PlainSegmentsAreTheSupportedExtents) {
+  const Corridor c = DrawCorridor();
+  const IssaLineOptions options;
+  const std::vector<IssaLine> detailed = DetectIssaLinesDetailed(c.grey, options);
+  const std::vector<LineSegment> plain = DetectIssaLines(c.grey, options);
+  ASSERT_EQ(plain.size(), detailed.size());
+  for (size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(plain[i].p0, detailed[i].segment.p0);
+    EXPECT_EQ(plain[i].p1, detailed[i].segment.p1);
+    // The segment lies on its Hough line: rho = x cos(theta) + y sin(theta) at both ends
+    // (to float precision of the Hough output).
+    const double c0 = std::cos(detailed[i].theta_rad), s0 = std::sin(detailed[i].theta_rad);
+    EXPECT_NEAR(plain[i].p0.x() * c0 + plain[i].p0.y() * s0, detailed[i].rho_px, 1e-6);
+    EXPECT_NEAR(plain[i].p1.x() * c0 + plain[i].p1.y() * s0, detailed[i].rho_px, 1e-6);
+    EXPECT_GE(plain[i].Length(), options.min_segment_length_px);
+  }
+}
+
+TEST(IssaLines, ConstantImageGivesNoLines) {
+  const cv::Mat grey(288, 384, CV_8UC1, cv::Scalar(128));
+  EXPECT_TRUE(DetectIssaLines(grey, IssaLineOptions()).empty());
+}
+
+TEST(IssaLines, LineOutsideTheBandsIsNotReturned) {
+  // A dark half-plane whose boundary runs at 14 deg from the horizontal: inside the gap
+  // (8, 20) of the default bands.
+  cv::Mat grey(288, 384, CV_8UC1, cv::Scalar(200));
+  const double slope = std::tan(14.0 / kDegPerRad);
+  std::vector<cv::Point> dark = {{0, 100}, {383, static_cast<int>(std::lround(100 + 383 * slope))},
+                                 {383, 287}, {0, 287}};
+  cv::fillPoly(grey, std::vector<std::vector<cv::Point>>{dark}, cv::Scalar(40));
+  IssaLineOptions options;
+  EXPECT_TRUE(DetectIssaLinesDetailed(grey, options).empty());
+
+  // The same image with a band around 14 deg: the line is there to be found, so the empty
+  // result above is the band's doing.
+  options.bands.push_back({10.0, 18.0});
+  const std::vector<IssaLine> found = DetectIssaLinesDetailed(grey, options);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].DirectionDeg(), 14.0, kMaxAngleDeg);
+}
+
+TEST(IssaLines, EveryLineLiesInItsBandsOnSeededClutter) {
+  // Blurred seeded noise gives Canny edges in every direction; with narrow custom bands the
+  // Hough finds some lines, and all of them must lie in those bands.
+  cv::Mat noise(288, 384, CV_8UC1);
+  cv::RNG rng(20260214);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 2.0);
+  // Add some structure in many directions so that all bands have candidates.
+  for (int i = 0; i < 24; ++i) {
+    const double a = i * 7.5 / kDegPerRad;
+    const cv::Point p(192 + static_cast<int>(150 * std::cos(a)), 144 + static_cast<int>(130 * std::sin(a)));
+    const cv::Point q(192 - static_cast<int>(150 * std::cos(a)), 144 - static_cast<int>(130 * std::sin(a)));
+    cv::line(noise, p, q, cv::Scalar(i % 2 ? 255 : 0), 2);
+  }
+  IssaLineOptions options;
+  options.bands = {{0.0, 3.0}, {40.0, 50.0}, {88.0, 92.0}, {130.0, 140.0}, {177.0, 180.0}};
+  options.canny_low = 20;
+  options.canny_high = 60;
+  options.max_lines = 200;
+  const std::vector<IssaLine> found = DetectIssaLinesDetailed(noise, options);
+  EXPECT_GE(found.size(), 4u);
+  ExpectAllInBands(found, options.bands);
+  for (const IssaLine& l : found) {
+    bool inside = false;
+    for (const AngleBand& b : options.bands)
+      inside |= b.Contains(l.DirectionDeg()) || (b.min_deg == 0.0 && l.DirectionDeg() > 179.999);
+    EXPECT_TRUE(inside) << l.DirectionDeg();
+  }
+}
+
+TEST(IssaLines, CapKeepsTheStrongestLines) {
+  const Corridor c = DrawCorridor();
+  IssaLineOptions options;
+  const std::vector<IssaLine> all = DetectIssaLinesDetailed(c.grey, options);
+  ASSERT_GE(all.size(), 3u);
+  options.max_lines = 2;
+  const std::vector<IssaLine> capped = DetectIssaLinesDetailed(c.grey, options);
+  ASSERT_EQ(capped.size(), 2u);
+  for (size_t i = 0; i < capped.size(); ++i) {
+    EXPECT_FLOAT_EQ(capped[i].rho_px, all[i].rho_px);
+    EXPECT_FLOAT_EQ(capped[i].theta_rad, all[i].theta_rad);
+  }
+}
+
+TEST(IssaLines, SupportedExtentStopsAtALargeGap) {
+  // One vertical edge with a 30-px gap (a doorway, say): the segment is the longer piece,
+  // not the span of both pieces.
+  cv::Mat grey(288, 384, CV_8UC1, cv::Scalar(200));
+  cv::rectangle(grey, cv::Point(100, 20), cv::Point(383, 150), cv::Scalar(40), cv::FILLED);
+  cv::rectangle(grey, cv::Point(100, 180), cv::Point(383, 230), cv::Scalar(40), cv::FILLED);
+  IssaLineOptions options;
+  options.bands = {{85.0, 95.0}};
+  const std::vector<IssaLine> found = DetectIssaLinesDetailed(grey, options);
+  ASSERT_EQ(found.size(), 1u);
+  const double y0 = std::min(found[0].segment.p0.y(), found[0].segment.p1.y());
+  const double y1 = std::max(found[0].segment.p0.y(), found[0].segment.p1.y());
+  // Canny loses up to ~2 px at the corners of a filled rectangle.
+  EXPECT_NEAR(y0, 20, 2.5);
+  EXPECT_NEAR(y1, 150, 2.5);
+}
+
+TEST(IssaLines, CheckRefusesBadOptionsByName) {
+  std::string error;
+  IssaLineOptions options;
+  EXPECT_TRUE(options.Check(&error));
+  options.max_lines = 0;
+  EXPECT_FALSE(options.Check(&error));
+  EXPECT_NE(error.find("max_lines"), std::string::npos) << error;
+  options = IssaLineOptions();
+  options.bands = {{30.0, 20.0}};
+  EXPECT_FALSE(options.Check(&error));
+  EXPECT_NE(error.find("bands[0]"), std::string::npos) << error;
+  options.bands.clear();
+  EXPECT_FALSE(options.Check(&error));
+  const cv::Mat grey(10, 10, CV_8UC1, cv::Scalar(0));
+  EXPECT_THROW(DetectIssaLines(grey, options), Error);
+  EXPECT_THROW(DetectIssaLines(cv::Mat(10, 10, CV_8UC3), IssaLineOptions()), Error);
+}
+
+}  // namespace
+}  // namespace lineseg
