@@ -11,3 +11,4 @@ lineseg_add_test(segmenter polygons
 
 # Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.
 add_subdirectory(issa)
+add_subdirectory(regions)
