@@ -1,0 +1,40 @@
+"""Names, units and reference numbers shown in the report (no matplotlib, no numpy)."""
+
+# How each sweep axis is drawn: label with unit, log x or not, and tick labels.
+AXES = {
+    "exposure": {"label": "exposure (gain × default, log scale)", "log": True,
+                 "suffix": "×"},
+    "color_temperature": {"label": "colour temperature of the lights (K)", "log": False},
+    "lamps": {"label": "ceiling lamps (count)", "log": False},
+    "lamp_intensity": {"label": "lamp intensity (× default, log scale)", "log": True,
+                       "suffix": "×"},
+    "sun": {"label": "sunlight with hard shadows", "log": False,
+            "categories": {0.0: "off", 1.0: "on"}},
+    "sun_intensity": {"label": "sun intensity (× default)", "log": False},
+    "floor_gloss": {"label": "floor gloss (specular weight, 0 = matte)", "log": False},
+    "noise": {"label": "sensor shot noise σ (fraction of full scale)", "log": False},
+}
+AXIS_TITLES = {
+    "exposure": "Exposure", "color_temperature": "Colour temperature",
+    "lamps": "Number of ceiling lamps", "lamp_intensity": "Lamp strength",
+    "sun": "Sunlight off / on", "sun_intensity": "Sun strength",
+    "floor_gloss": "Floor gloss", "noise": "Sensor noise",
+}
+
+PAPER_TABLE_I_MS = {  # the paper's Table I: 384x288 on a 2.6 GHz machine
+    "preprocess": 8.251, "edges": 1.734, "lines": 9.769, "intersections": 0.928,
+    "polygons": 1.965, "homogeneity": 51.221, "merge": 0.193, "total": 75.121}
+STAGE_LABELS = {
+    "preprocess": "preprocess", "edges": "edge detection",
+    "lines": "line segmentation + fitting", "intersections": "intersections",
+    "polygons": "polygon generation", "homogeneity": "homogeneity test",
+    "merge": "merge", "total": "total"}
+
+
+def format_value(value, axis):
+    """A swept value as its tick label: 0.5×, 5500, off."""
+    meta = AXES[axis]
+    if "categories" in meta:
+        return meta["categories"].get(value, f"{value:g}")
+    text = f"{value:g}"
+    return text + meta.get("suffix", "")

@@ -1,0 +1,234 @@
+"""The report's charts: IoU and line recall against each lighting axis, frames per second,
+and the per-stage timing (the paper's Table I, measured). Each function draws one PNG from
+results.csv rows and returns nothing; sizes come from style.py."""
+
+import math
+
+import numpy as np
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+
+import style
+import summary
+from labels import AXES, AXIS_TITLES, PAPER_TABLE_I_MS, STAGE_LABELS, format_value
+from lineseg_results import ALL_CLASS, CLASSES, STAGES
+
+def _setup_x(ax, axis, values, min_gap=0.08):
+    """x axis of a sweep: log or linear scale, a tick at every swept value."""
+    meta = AXES[axis]
+    values = sorted(values)
+    if meta["log"]:
+        ax.set_xscale("log")
+        ax.xaxis.set_minor_locator(NullLocator())
+    if "categories" in meta:
+        ax.set_xlim(-0.4, 1.4)
+    elif len(values) > 1 and not meta["log"]:
+        pad = 0.05 * (values[-1] - values[0])
+        ax.set_xlim(values[0] - pad, values[-1] + pad)
+    elif len(values) > 1:
+        ax.set_xlim(values[0] / 1.15, values[-1] * 1.15)
+    ax.xaxis.set_major_locator(FixedLocator(values))
+    labelled = _spaced(values, meta["log"], min_gap)
+    ax.xaxis.set_major_formatter(FuncFormatter(
+        lambda v, _: format_value(v, axis) if v in labelled else ""))
+
+
+def _spaced(values, log, min_gap=0.08):
+    """The values that get a tick label: the smallest and the largest, and in between,
+    from the large end down, every value at least min_gap of the axis span away from the
+    previous labelled one, so crowded small values (noise 0, 0.01, 0.02) do not overprint.
+    Every value keeps its tick mark."""
+    if len(values) < 2:
+        return set(values)
+    pos = {v: (math.log(v) if log else v) for v in values}
+    span = (max(pos.values()) - min(pos.values())) or 1.0
+    smallest = min(values)
+    keep = [max(values)]
+    for v in sorted(values, reverse=True)[1:-1]:
+        if (pos[keep[-1]] - pos[v]) / span >= min_gap and \
+                (pos[v] - pos[smallest]) / span >= min_gap:
+            keep.append(v)
+    keep.append(smallest)
+    return set(keep)
+
+
+def _band(ax, series, color, label, categorical_offset=None):
+    """Median line with markers and an interquartile band; series = {x: [values]}. On a
+    categorical axis (sun off/on) the band between categories would mean nothing: there
+    the spread is a whisker, the method's points shifted by categorical_offset."""
+    if not series:
+        return False
+    xs = sorted(series)
+    q = np.array([summary.quartiles(series[x]) for x in xs])
+    if categorical_offset is None:
+        ax.fill_between(xs, q[:, 0], q[:, 2], color=color, alpha=0.18, linewidth=0)
+        ax.plot(xs, q[:, 1], color=color, marker="o", label=label)
+    else:
+        shifted = np.asarray(xs) + categorical_offset
+        ax.errorbar(shifted, q[:, 1], yerr=[q[:, 1] - q[:, 0], q[:, 2] - q[:, 1]],
+                    color=color, marker="o", capsize=5, linewidth=1.2, linestyle=":",
+                    label=label)
+    return True
+
+
+def _offset(axis, index, count):
+    """x shift of method index on a categorical axis, None on a numeric one."""
+    if "categories" not in AXES[axis]:
+        return None
+    return (index - (count - 1) / 2.0) * 0.08
+
+
+def _method_handles(fig, methods, colors, extra=()):
+    import matplotlib.lines as mlines
+    import matplotlib.patches as mpatches
+    handles = [mlines.Line2D([], [], color=colors[m], marker="o", label=style.method_label(m))
+               for m in methods]
+    handles.append(mpatches.Patch(color="#555555", alpha=0.18,
+                                  label="interquartile range over scenes/seeds"))
+    return list(handles) + list(extra)
+
+
+def sweep_iou(rows, axis, methods, colors, path):
+    """IoU per class (2x2 panels) against one lighting axis, one line + band per method."""
+    fig = style.figure(style.SIZE_SWEEP_IOU)
+    axes = fig.subplots(2, 2, sharex=True, sharey=True)
+    values = sorted({r["sweep_value"] for r in rows if r["sweep"] == axis})
+    n_frames = {}
+    for ax, cls in zip(axes.flat, CLASSES):
+        drawn = False
+        for i, method in enumerate(methods):
+            series = summary.by_sweep_value(rows, method, cls, "mean_iou", axis)
+            drawn |= _band(ax, series, colors[method], style.method_label(method),
+                           _offset(axis, i, len(methods)))
+            for v, vals in series.items():
+                n_frames[v] = max(n_frames.get(v, 0), len(vals))
+        ax.set_title(cls)
+        ax.set_ylim(0.0, 1.02)
+        _setup_x(ax, axis, values)
+        if not drawn:
+            ax.text(0.5, 0.5, f"no {cls} objects in this sweep", transform=ax.transAxes,
+                    ha="center", va="center", color="#777777")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("mean IoU with ground truth")
+    for ax in axes[1, :]:
+        ax.set_xlabel(AXES[axis]["label"])
+    frames = max(n_frames.values()) if n_frames else 0
+    fig.suptitle(f"{AXIS_TITLES[axis]}: region IoU per class  "
+                 f"(median over {frames} frames per value)")
+    fig.legend(handles=_method_handles(fig, methods, colors), loc="upper center",
+               bbox_to_anchor=(0.5, 0.955), ncol=len(methods) + 1, frameon=False)
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.86, bottom=0.08, hspace=0.22,
+                        wspace=0.06)
+    style.save_png(fig, path)
+
+
+def line_recall(rows, axes_list, methods, colors, path):
+    """Line recall (length-based, 2 px / 5 deg) against every lighting axis, 2x4 panels."""
+    fig = style.figure(style.SIZE_LINE_RECALL)
+    grid = fig.subplots(2, 4, sharey=True)
+    with_lines = [m for m in methods
+                  if summary.metric_values(rows, m, ALL_CLASS, "line_recall")]
+    for i, ax in enumerate(grid.flat):
+        if i >= len(axes_list):
+            ax.set_visible(False)
+            continue
+        axis = axes_list[i]
+        values = sorted({r["sweep_value"] for r in rows if r["sweep"] == axis})
+        for j, method in enumerate(with_lines):
+            _band(ax, summary.by_sweep_value(rows, method, ALL_CLASS, "line_recall", axis),
+                  colors[method], style.method_label(method),
+                  _offset(axis, j, len(with_lines)))
+        ax.set_title(AXIS_TITLES[axis])
+        ax.set_xlabel(AXES[axis]["label"].replace(" (", "\n("), fontsize=10)
+        ax.set_ylim(0.0, 1.02)
+        _setup_x(ax, axis, values, min_gap=0.14)
+    for ax in grid[:, 0]:
+        ax.set_ylabel("line recall")
+    without = [m for m in methods if m not in with_lines]
+    note = ("  ·  no lines: " + ", ".join(style.method_label(m) for m in without)
+            if without else "")
+    fig.suptitle("Line recall against each lighting axis  (ground-truth length within 2 px "
+                 "and 5° of a detected segment)")
+    fig.legend(handles=_method_handles(fig, with_lines, colors), loc="upper center",
+               bbox_to_anchor=(0.5, 0.95), ncol=len(with_lines) + 1, frameon=False)
+    if note:
+        fig.text(0.99, 0.005, note.strip(" ·"), ha="right", va="bottom", fontsize=9,
+                 color="#666666")
+    fig.subplots_adjust(left=0.05, right=0.99, top=0.85, bottom=0.12, hspace=0.55,
+                        wspace=0.08)
+    style.save_png(fig, path)
+
+
+def fps(rows, methods, colors, path):
+    """Frames per second per method over every frame: bar = median, whisker = IQR."""
+    fig = style.figure(style.SIZE_FPS)
+    ax = fig.subplots()
+    xs = np.arange(len(methods))
+    top = 0.0
+    for x, method in zip(xs, methods):
+        values = summary.fps_values(rows, method)
+        if not values:
+            continue
+        q25, med, q75 = summary.quartiles(values)
+        ax.bar(x, med, width=0.6, color=colors[method], zorder=2)
+        ax.errorbar(x, med, yerr=[[med - q25], [q75 - med]], color="#222222", capsize=8,
+                    linewidth=1.5, zorder=3)
+        ax.annotate(f"{med:.0f} fps\n({1000.0 / med:.2f} ms)", (x, q75),
+                    textcoords="offset points", xytext=(0, 6), ha="center", va="bottom",
+                    fontsize=10)
+        top = max(top, q75)
+    paper_fps = 1000.0 / PAPER_TABLE_I_MS["total"]
+    ax.axhline(paper_fps, color=style.REFERENCE_COLOR, linestyle="--", linewidth=1.5,
+               zorder=1, label=f"paper's own figure: {paper_fps:.1f} fps (Table I, 384×288, "
+                               f"2.6 GHz)")
+    ax.legend(loc="upper left", frameon=False)
+    n = len(summary.frame_rows(rows, methods[0])) if methods else 0
+    ax.set_xticks(xs, [style.method_label(m) for m in methods])
+    ax.set_ylabel("frames per second (1000 / median ms per frame)")
+    ax.set_ylim(0.0, max(top, paper_fps) * 1.25 + 1.0)
+    ax.set_xlim(-0.6, len(methods) - 0.4)
+    ax.set_title(f"Segmentation speed per method  (bar: median, whisker: interquartile "
+                 f"range over {n} frames)", fontsize=12)
+    ax.grid(axis="x", visible=False)
+    fig.subplots_adjust(left=0.09, right=0.98, top=0.9, bottom=0.09)
+    style.save_png(fig, path)
+
+
+def timing(rows, methods, colors, path):
+    """Per-stage median time (the paper's Table I, measured) for every method that reports
+    stages, grouped per stage, beside the paper's own Table I; log time axis, since the
+    paper's homogeneity test alone is 51 ms."""
+    staged = [m for m in methods
+              if any(k != "total" for k in summary.stage_medians(rows, m))]
+    unstaged = [m for m in methods if m not in staged]
+    fig = style.figure(style.SIZE_TIMING)
+    ax = fig.subplots()
+    rows_order = list(STAGES) + ["total"]
+    groups = [("paper, Table I (2.6 GHz)", PAPER_TABLE_I_MS, style.REFERENCE_COLOR, "//")]
+    groups += [(style.method_label(m), summary.stage_medians(rows, m), colors[m], None)
+               for m in staged]
+    groups += [(style.method_label(m) + " (total only)", summary.stage_medians(rows, m),
+                colors[m], None) for m in unstaged]
+    height = 0.8 / len(groups)
+    ys = np.arange(len(rows_order))[::-1].astype(float)
+    ys[-1] -= 0.35  # set "total" a little apart from the stages
+    for g, (label, values, color, hatch) in enumerate(groups):
+        offsets = ys + 0.4 - height * (g + 0.5)
+        widths = [values.get(stage, math.nan) for stage in rows_order]
+        ax.barh(offsets, widths, height=height * 0.92, color=color, hatch=hatch,
+                edgecolor="white" if hatch else color, linewidth=0, label=label, zorder=2)
+        for y, w in zip(offsets, widths):
+            if not math.isnan(w):
+                ax.text(w * 1.06, y, f"{w:.3g}", va="center", ha="left", fontsize=8,
+                        color="#333333")
+    ax.set_xscale("log")
+    ax.set_yticks(ys, [STAGE_LABELS[s] for s in rows_order])
+    ax.axhline(ys[-1] + 0.6, color="#BBBBBB", linewidth=1)
+    ax.set_xlabel("median time per frame (ms, log scale)")
+    ax.grid(axis="y", visible=False)
+    finite = [v for _, values, _, _ in groups for v in values.values() if v > 0]
+    ax.set_xlim(min(finite) / 2.0, max(finite) * 4.0)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=len(groups),
+              frameon=False)
+    fig.suptitle("Time per pipeline stage (the paper's Table I, measured on this machine)")
+    fig.subplots_adjust(left=0.2, right=0.98, top=0.88, bottom=0.08)
+    style.save_png(fig, path)

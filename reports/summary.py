@@ -1,0 +1,160 @@
+"""Aggregations of results.csv rows shared by the plots and the HTML tables (numpy only).
+
+Conventions, stated once:
+  * a frame is one (sweep, sweep_value, scene); every method is scored on the same frames;
+  * a class metric of a frame counts only when the frame has at least one scored object of
+    that class (n_objects > 0) and the value is not empty;
+  * spreads are over the frames of one sweep value (scenes and seeds): the median is the
+    line, the interquartile range (25th..75th percentile) the band;
+  * frames per second of a frame = 1000 / ms_total (the median total time of its repeats).
+"""
+
+import math
+
+import numpy as np
+
+from lineseg_results import ALL_CLASS, CLASSES, NO_SWEEP, STAGES, SWEEPS
+
+
+def methods_of(rows):
+    return sorted({r["method"] for r in rows})
+
+
+def sweeps_of(rows):
+    """Sweep axes present in the rows, in the schema's order."""
+    present = {r["sweep"] for r in rows}
+    return [s for s in SWEEPS if s in present]
+
+
+def frame_rows(rows, method, sweep=None):
+    """The class=all row of every frame of a method (one per frame), optionally one sweep."""
+    return [r for r in rows if r["method"] == method and r["class"] == ALL_CLASS
+            and (sweep is None or r["sweep"] == sweep)]
+
+
+def _valid(value):
+    return not (isinstance(value, float) and math.isnan(value))
+
+
+def metric_values(rows, method, cls, metric, sweep=None):
+    """Values of a metric over frames (class rows with objects; empty cells skipped)."""
+    out = []
+    for r in rows:
+        if r["method"] != method or r["class"] != cls:
+            continue
+        if sweep is not None and r["sweep"] != sweep:
+            continue
+        if cls != ALL_CLASS and metric in ("mean_iou", "covering", "recall_50") \
+                and r["n_objects"] == 0:
+            continue
+        if _valid(r[metric]):
+            out.append(r[metric])
+    return out
+
+
+def by_sweep_value(rows, method, cls, metric, sweep):
+    """{sweep_value: [metric over the frames at that value]} for one sweep axis."""
+    out = {}
+    for r in rows:
+        if r["method"] != method or r["class"] != cls or r["sweep"] != sweep:
+            continue
+        if cls != ALL_CLASS and r["n_objects"] == 0:
+            continue
+        if _valid(r[metric]):
+            out.setdefault(r["sweep_value"], []).append(r[metric])
+    return dict(sorted(out.items()))
+
+
+def quartiles(values):
+    """(25th percentile, median, 75th percentile) of a non-empty list."""
+    q = np.percentile(np.asarray(values, float), [25.0, 50.0, 75.0])
+    return float(q[0]), float(q[1]), float(q[2])
+
+
+def fps_values(rows, method, sweep=None):
+    return [1000.0 / r["ms_total"] for r in frame_rows(rows, method, sweep)
+            if r["ms_total"] > 0]
+
+
+def stage_medians(rows, method):
+    """{stage: median ms over frames} for the stages the method reports (others omitted),
+    plus "total"."""
+    frames = frame_rows(rows, method)
+    out = {}
+    for stage in STAGES:
+        values = [r["ms_" + stage] for r in frames if _valid(r["ms_" + stage])]
+        if values:
+            out[stage] = float(np.median(values))
+    totals = [r["ms_total"] for r in frames]
+    if totals:
+        out["total"] = float(np.median(totals))
+    return out
+
+
+def _mean(values):
+    return float(np.mean(values)) if values else math.nan
+
+
+def summary_table(rows, methods, sweep_filter):
+    """One summary row per method over the frames selected by sweep_filter(sweep):
+    mean IoU per class and over all objects, line recall/precision/F (means over frames),
+    median fps and the number of frames."""
+    table = []
+    for method in methods:
+        selected = [r for r in rows if sweep_filter(r["sweep"])]
+        entry = {"method": method}
+        for cls in CLASSES + (ALL_CLASS,):
+            entry["iou_" + cls] = _mean(metric_values(selected, method, cls, "mean_iou"))
+        for metric in ("line_recall", "line_precision", "line_f"):
+            entry[metric] = _mean(metric_values(selected, method, ALL_CLASS, metric))
+        fps = fps_values(selected, method)
+        entry["fps"] = float(np.median(fps)) if fps else math.nan
+        entry["frames"] = len(frame_rows(selected, method))
+        table.append(entry)
+    return table
+
+
+def default_suite_table(rows, methods):
+    return summary_table(rows, methods, lambda sweep: sweep == NO_SWEEP)
+
+
+def sweeps_table(rows, methods):
+    return summary_table(rows, methods, lambda sweep: sweep != NO_SWEEP)
+
+
+def breaking_points(rows, methods):
+    """Per sweep axis and method: the median IoU over all objects at each value, its best
+    and its worst value. This is the table that says where a method holds up and where it
+    breaks under each lighting axis."""
+    out = []
+    for sweep in sweeps_of(rows):
+        for method in methods:
+            series = by_sweep_value(rows, method, ALL_CLASS, "mean_iou", sweep)
+            if not series:
+                continue
+            medians = {v: float(np.median(vals)) for v, vals in series.items()}
+            worst = min(medians, key=lambda v: (medians[v], v))
+            best = max(medians, key=lambda v: (medians[v], -v))
+            out.append({"sweep": sweep, "method": method, "best_value": best,
+                        "best_iou": medians[best], "worst_value": worst,
+                        "worst_iou": medians[worst],
+                        "drop": medians[best] - medians[worst]})
+    return out
+
+
+def worst_frames(rows, method, count):
+    """The count worst frames of a method by mean IoU over all objects, at most one per
+    scene (its worst lighting), worst first; ties broken by frame key so the choice is
+    deterministic. Returns the class=all rows."""
+    frames = sorted(frame_rows(rows, method),
+                    key=lambda r: (r["mean_iou"] if _valid(r["mean_iou"]) else -1.0,
+                                   r["scene"], r["sweep"], r["sweep_value"]))
+    chosen, scenes = [], set()
+    for r in frames:
+        if r["scene"] in scenes:
+            continue
+        scenes.add(r["scene"])
+        chosen.append(r)
+        if len(chosen) == count:
+            break
+    return chosen
