@@ -8,7 +8,7 @@ endif()
 # One ctest per unittest TestCase of make_report_test.py, named like the C++ tests:
 # reports/make_report_test.<TestCase>.
 foreach(test_case IN ITEMS ReportOutputTest BadInputTest SummaryKnownAnswerTest
-                           ReaderAndNamesTest)
+                           MinimalInputTest ReaderAndNamesTest)
   add_test(NAME reports/make_report_test.${test_case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_report_test.py
                    ${test_case})

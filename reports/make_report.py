@@ -161,6 +161,13 @@ def make_plots(inputs, args, plot_dir):
     def out(name):
         return os.path.join(plot_dir, name)
 
+    if inputs.sweeps:
+        plots.iou_overview(inputs.rows, inputs.sweeps, inputs.methods, colors,
+                           out("iou_overview.png"))
+        made.append(("sweeps", "iou_overview.png", "Robustness at a glance",
+                     "Mean IoU over all scored objects of a frame against every lighting "
+                     "axis. Line: median over the scenes and seeds at each value; band "
+                     "(whiskers for sun off/on): interquartile range."))
     for axis in inputs.sweeps:
         name = f"iou_{axis}.png"
         plots.sweep_iou(inputs.rows, axis, inputs.methods, colors, out(name))

@@ -9,6 +9,7 @@ ctest runs each TestCase as reports/make_report_test.<TestCase> (label unit).
 
 import base64
 import csv
+import json
 import os
 import re
 import shutil
@@ -36,7 +37,7 @@ PANELS = os.path.join(TESTDATA, "panels")
 GALLERY_ROWS = 4
 EXPECTED_PNGS = dict(
     [(f"iou_{axis}.png", (1200, 860)) for axis in lineseg_results.SWEEPS] +
-    [("line_recall.png", (1600, 820)), ("fps.png", (1000, 620)),
+    [("iou_overview.png", (1600, 820)), ("line_recall.png", (1600, 820)), ("fps.png", (1000, 620)),
      ("timing_stages.png", (1200, 760)), ("fig6_panels.png", (1200, 700))] +
     [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS))
      for m in ("paper", "issa", "felzenszwalb")])
@@ -307,6 +308,37 @@ class SummaryKnownAnswerTest(unittest.TestCase):
                           for s, e, t in (("a", 1.0, 3.0), ("b", 3.0, 5.0),
                                           ("c", 2.0, 4.0))])
         self.assertEqual(summary.stage_medians(rows, "issa"), {"edges": 2.0, "total": 4.0})
+
+
+class MinimalInputTest(unittest.TestCase):
+    """A default-suite-only run (no sweeps, no image paths, no panels) with a `lines:<src>`
+    method: only the plots that data support, and the page says what is left out."""
+
+    def test_default_suite_only(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            results = os.path.join(tmp, "eval")
+            os.makedirs(results)
+            write_csv(os.path.join(results, "results.csv"),
+                      [{"scene": s, "method": m, "mean_iou": iou, "line_recall": 0.9,
+                        "ms_total": 3.0, "ms_edges": 1.0}
+                       for s in ("a", "b") for m, iou in (("paper", 0.9),
+                                                          ("lines:lsd", 0.5))])
+            with open(os.path.join(results, "results.json"), "w") as handle:
+                json.dump({"schema": lineseg_results.SCHEMA, "suite": "two scenes",
+                           "methods": ["paper", "lines:lsd"], "params": {}, "software": {},
+                           "frames": [{"scene": s, "sweep": "none", "sweep_value": 0,
+                                       "methods": {}} for s in ("a", "b")]}, handle)
+            out = os.path.join(tmp, "report")
+            run = run_report(results, out)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertEqual(sorted(os.listdir(os.path.join(out, "plots"))),
+                             ["fps.png", "timing_stages.png"])
+            self.assertEqual(png_info(os.path.join(out, "plots", "fps.png")), (1000, 620))
+            with open(os.path.join(out, "index.html"), encoding="utf-8") as handle:
+                html = handle.read()
+            self.assertIn("names no image/gt files", html)
+            self.assertIn("GL_RENDERER = not recorded", html)
+            self.assertIn("lines:lsd", html)
 
 
 class ReaderAndNamesTest(unittest.TestCase):

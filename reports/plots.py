@@ -83,7 +83,8 @@ def _method_handles(fig, methods, colors, extra=()):
     handles = [mlines.Line2D([], [], color=colors[m], marker="o", label=style.method_label(m))
                for m in methods]
     handles.append(mpatches.Patch(color="#555555", alpha=0.18,
-                                  label="interquartile range over scenes/seeds"))
+                                  label="band or whisker: interquartile range over "
+                                        "scenes and seeds"))
     return list(handles) + list(extra)
 
 
@@ -121,41 +122,52 @@ def sweep_iou(rows, axis, methods, colors, path):
     style.save_png(fig, path)
 
 
-def line_recall(rows, axes_list, methods, colors, path):
-    """Line recall (length-based, 2 px / 5 deg) against every lighting axis, 2x4 panels."""
-    fig = style.figure(style.SIZE_LINE_RECALL)
+def _axis_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
+               missing_note):
+    """One metric of the class=all rows against every lighting axis, 2x4 panels."""
+    fig = style.figure(style.SIZE_AXIS_GRID)
     grid = fig.subplots(2, 4, sharey=True)
-    with_lines = [m for m in methods
-                  if summary.metric_values(rows, m, ALL_CLASS, "line_recall")]
+    shown = [m for m in methods if summary.metric_values(rows, m, ALL_CLASS, metric)]
     for i, ax in enumerate(grid.flat):
         if i >= len(axes_list):
             ax.set_visible(False)
             continue
         axis = axes_list[i]
         values = sorted({r["sweep_value"] for r in rows if r["sweep"] == axis})
-        for j, method in enumerate(with_lines):
-            _band(ax, summary.by_sweep_value(rows, method, ALL_CLASS, "line_recall", axis),
-                  colors[method], style.method_label(method),
-                  _offset(axis, j, len(with_lines)))
+        for j, method in enumerate(shown):
+            _band(ax, summary.by_sweep_value(rows, method, ALL_CLASS, metric, axis),
+                  colors[method], style.method_label(method), _offset(axis, j, len(shown)))
         ax.set_title(AXIS_TITLES[axis])
         ax.set_xlabel(AXES[axis]["label"].replace(" (", "\n("), fontsize=10)
         ax.set_ylim(0.0, 1.02)
         _setup_x(ax, axis, values, min_gap=0.14)
     for ax in grid[:, 0]:
-        ax.set_ylabel("line recall")
-    without = [m for m in methods if m not in with_lines]
-    note = ("  ·  no lines: " + ", ".join(style.method_label(m) for m in without)
-            if without else "")
-    fig.suptitle("Line recall against each lighting axis  (ground-truth length within 2 px "
-                 "and 5° of a detected segment)")
-    fig.legend(handles=_method_handles(fig, with_lines, colors), loc="upper center",
-               bbox_to_anchor=(0.5, 0.95), ncol=len(with_lines) + 1, frameon=False)
-    if note:
-        fig.text(0.99, 0.005, note.strip(" ·"), ha="right", va="bottom", fontsize=9,
-                 color="#666666")
+        ax.set_ylabel(ylabel)
+    without = [m for m in methods if m not in shown]
+    fig.suptitle(title)
+    fig.legend(handles=_method_handles(fig, shown, colors), loc="upper center",
+               bbox_to_anchor=(0.5, 0.95), ncol=len(shown) + 1, frameon=False)
+    if without:
+        fig.text(0.99, 0.005, missing_note + ", ".join(style.method_label(m) for m in without),
+                 ha="right", va="bottom", fontsize=9, color="#666666")
     fig.subplots_adjust(left=0.05, right=0.99, top=0.85, bottom=0.12, hspace=0.55,
                         wspace=0.08)
     style.save_png(fig, path)
+
+
+def iou_overview(rows, axes_list, methods, colors, path):
+    """Mean IoU over all objects against every lighting axis: robustness at a glance."""
+    _axis_grid(rows, axes_list, methods, colors, path, "mean_iou",
+               "mean IoU, all objects",
+               "Robustness at a glance: mean IoU over all objects against each lighting "
+               "axis", "no regions: ")
+
+
+def line_recall(rows, axes_list, methods, colors, path):
+    """Line recall (length-based, 2 px / 5 deg) against every lighting axis, 2x4 panels."""
+    _axis_grid(rows, axes_list, methods, colors, path, "line_recall", "line recall",
+               "Line recall against each lighting axis  (ground-truth length within 2 px "
+               "and 5° of a detected segment)", "no lines: ")
 
 
 def fps(rows, methods, colors, path):
@@ -203,7 +215,8 @@ def timing(rows, methods, colors, path):
     fig = style.figure(style.SIZE_TIMING)
     ax = fig.subplots()
     rows_order = list(STAGES) + ["total"]
-    groups = [("paper, Table I (2.6 GHz)", PAPER_TABLE_I_MS, style.REFERENCE_COLOR, "//")]
+    groups = [("published Table I (384×288, 2.6 GHz)", PAPER_TABLE_I_MS,
+               style.REFERENCE_COLOR, "//")]
     groups += [(style.method_label(m), summary.stage_medians(rows, m), colors[m], None)
                for m in staged]
     groups += [(style.method_label(m) + " (total only)", summary.stage_medians(rows, m),
@@ -221,6 +234,7 @@ def timing(rows, methods, colors, path):
                 ax.text(w * 1.06, y, f"{w:.3g}", va="center", ha="left", fontsize=8,
                         color="#333333")
     ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     ax.set_yticks(ys, [STAGE_LABELS[s] for s in rows_order])
     ax.axhline(ys[-1] + 0.6, color="#BBBBBB", linewidth=1)
     ax.set_xlabel("median time per frame (ms, log scale)")

@@ -18,7 +18,7 @@ DPI = 100  # pixels per inch of every saved figure
 
 # Pixel size (width, height) of each plot family = figsize * DPI.
 SIZE_SWEEP_IOU = (1200, 860)
-SIZE_LINE_RECALL = (1600, 820)
+SIZE_AXIS_GRID = (1600, 820)     # one metric against every axis, 2x4
 SIZE_FPS = (1000, 620)
 SIZE_TIMING = (1200, 760)
 SIZE_PANELS = (1200, 700)
