@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "segmenter/regions/disjoint_sets.h"
 
 namespace lineseg {
 
@@ -139,20 +140,6 @@ double CoveredLength(const std::vector<std::pair<double, double>>& intervals, do
   return covered;
 }
 
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int Find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void Unite(int a, int b) {
-    a = Find(a);
-    b = Find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-
 struct Crossing {
   Vec2 position;
   int line_a, line_b;
@@ -261,7 +248,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
 
   // --- Snap crossings closer than `snap` (single linkage over a hash grid). ---
   const int n_cross = static_cast<int>(crossings.size());
-  UnionFind uf(n_cross);
+  DisjointSets uf(n_cross);
   {
     std::unordered_map<int64_t, std::vector<int>> grid;
     grid.reserve(n_cross * 2 + 1);
@@ -337,7 +324,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   // corner both land on it): merge those too, so no two vertices are closer than `snap`.
   {
     const int nc = static_cast<int>(clusters.size());
-    UnionFind near(nc);
+    DisjointSets near(nc);
     std::vector<int> order(nc);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {

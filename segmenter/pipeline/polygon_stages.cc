@@ -1,0 +1,56 @@
+#include "segmenter/pipeline/polygon_stages.h"
+
+#include <chrono>
+
+#include "core/error.h"
+
+namespace lineseg {
+
+bool PolygonStagesOptions::Check(std::string* error) const {
+  return arrangement.Check(error) && homogeneity.Check(error) && merge.Check(error) &&
+         objects.Check(error);
+}
+
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+}  // namespace
+
+PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, const cv::Mat& yuv,
+                                     const PolygonStagesOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (yuv.empty() || yuv.type() != CV_8UC3) {
+    throw Error("SegmentFromLines: expected a non-empty CV_8UC3 YUV image, got type " +
+                std::to_string(yuv.type()));
+  }
+  PolygonStagesResult r;
+  auto t = std::chrono::steady_clock::now();
+  r.arrangement = BuildArrangement(lines, yuv.cols, yuv.rows, options.arrangement);
+  r.ms_intersections = MsSince(t);
+
+  t = std::chrono::steady_clock::now();
+  r.faces = BuildFaces(&r.arrangement);
+  if (options.validate) {
+    ValidateOptions v;
+    v.convexity_tolerance_px = 2.0 * options.arrangement.snap_distance_px;
+    if (!Validate(r.arrangement, &error, v)) r.validation_error = error;
+  }
+  r.ms_polygons = MsSince(t);
+
+  t = std::chrono::steady_clock::now();
+  r.homogeneity = TestHomogeneity(r.arrangement, r.faces, yuv, options.homogeneity);
+  r.ms_homogeneity = MsSince(t);
+
+  t = std::chrono::steady_clock::now();
+  r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
+  r.regions = BuildObjects(r.arrangement, r.faces, r.homogeneity.stats, r.merge, options.objects);
+  r.ms_merge = MsSince(t);
+  return r;
+}
+
+}  // namespace lineseg
