@@ -38,3 +38,22 @@ def format_value(value, axis):
         return meta["categories"].get(value, f"{value:g}")
     text = f"{value:g}"
     return text + meta.get("suffix", "")
+
+
+def format_values(chosen, all_values, axis):
+    """A subset of an axis's values as text: a run of neighbouring values as "a – b", the
+    whole axis as "all", else a list."""
+    if list(chosen) == list(all_values):
+        return "all values"
+    runs, run = [], []
+    for v in all_values:
+        if v in chosen:
+            run.append(v)
+        elif run:
+            runs.append(run)
+            run = []
+    if run:
+        runs.append(run)
+    return ", ".join(format_value(r[0], axis) if len(r) == 1 else
+                     f"{format_value(r[0], axis)} – {format_value(r[-1], axis)}"
+                     for r in runs)

@@ -252,7 +252,9 @@ def render_html(inputs, args, made, colors, plot_dir):
         "sweeps_table": summary.sweeps_table(inputs.rows, inputs.methods),
         "breaking": [dict(b, axis=labels.AXIS_TITLES[b["sweep"]],
                           best=labels.format_value(b["best_value"], b["sweep"]),
-                          worst=labels.format_value(b["worst_value"], b["sweep"]))
+                          worst=labels.format_value(b["worst_value"], b["sweep"]),
+                          holds_text=labels.format_values(b["holds"], b["values"],
+                                                          b["sweep"]))
                      for b in summary.breaking_points(inputs.rows, inputs.methods)],
         "timing": timing_table(inputs),
         "classes": lineseg_results.CLASSES,

@@ -9,6 +9,7 @@ ctest runs each TestCase as reports/make_report_test.<TestCase> (label unit).
 
 import base64
 import csv
+import html.parser
 import json
 import os
 import re
@@ -23,6 +24,7 @@ import zlib
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import labels  # noqa: E402
 import lineseg_results  # noqa: E402
 import sheets_inputs  # noqa: E402
 import summary  # noqa: E402
@@ -51,6 +53,26 @@ def run_report(results, out, *extra, env_extra=None, drop_mplconfig=False):
     return subprocess.run([sys.executable, SCRIPT, "--results", results, "--out", out,
                            "--quiet", *extra], capture_output=True, text=True, env=env,
                           timeout=300)
+
+
+class _TagBalance(html.parser.HTMLParser):
+    """Records every start/end tag mismatch of a page (void elements excepted)."""
+    VOID = {"meta", "img", "br", "hr", "link", "input"}
+
+    def __init__(self):
+        super().__init__()
+        self.stack, self.errors = [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag not in self.VOID:
+            self.stack.append((tag, self.getpos()))
+
+    def handle_endtag(self, tag):
+        if not self.stack or self.stack[-1][0] != tag:
+            self.errors.append(f"</{tag}> at line {self.getpos()[0]} closes "
+                               f"{self.stack[-1] if self.stack else 'nothing'}")
+        else:
+            self.stack.pop()
 
 
 def png_info(path):
@@ -129,6 +151,13 @@ class ReportOutputTest(unittest.TestCase):
         self.assertNotRegex(html, r'(src|href)="(https?:)?//', "external asset referenced")
         self.assertNotIn("<script", html)
         self.assertNotIn("<link", html)
+
+    def test_index_is_well_formed(self):
+        with open(os.path.join(self.out, "index.html"), encoding="utf-8") as handle:
+            checker = _TagBalance()
+            checker.feed(handle.read())
+        self.assertEqual(checker.errors, [])
+        self.assertEqual(checker.stack, [], "unclosed tags")
 
     def test_index_shows_tables_software_and_parameters(self):
         with open(os.path.join(self.out, "index.html"), encoding="utf-8") as handle:
@@ -289,6 +318,16 @@ class SummaryKnownAnswerTest(unittest.TestCase):
         (point,) = summary.breaking_points(rows, ["issa"])
         self.assertEqual((point["best_value"], point["worst_value"]), (1.0, 0.1))
         self.assertAlmostEqual(point["drop"], 0.6, places=12)
+        self.assertEqual(point["holds"], [1.0])  # 0.2 < 0.9 * 0.8
+
+    def test_value_ranges_as_text(self):
+        values = [0.1, 0.2, 0.5, 1.0, 2.0, 4.0]
+        self.assertEqual(labels.format_values([0.5, 1.0, 2.0], values, "exposure"),
+                         "0.5× – 2×")
+        self.assertEqual(labels.format_values([0.1, 1.0, 2.0], values, "exposure"),
+                         "0.1×, 1× – 2×")
+        self.assertEqual(labels.format_values(values, values, "exposure"), "all values")
+        self.assertEqual(labels.format_values([0.0], [0.0, 1.0], "sun"), "off")
 
     def test_worst_frames_one_per_scene_worst_first(self):
         rows = self.read([

@@ -74,11 +74,14 @@ def gallery(method, entries, rows_count, color, path):
     top = 1.0 - style.GALLERY_HEADER / size[1]
     fig.suptitle(f"Worst frames: {style.method_label(method)}", y=1.0 - 22.0 / size[1],
                  color=color)
+    shown = ["floor", "wall", "door", "ceiling"]
+    if any(o["class"] not in shown for _, (_, gt, _, _) in entries for o in gt["objects"]):
+        shown.append("other")
     handles = [mpatches.Patch(color=style.CLASS_COLORS[c], label=c, alpha=0.7)
-               for c in ("floor", "wall", "door", "ceiling")]
+               for c in shown]
     handles.append(mpatches.Patch(facecolor="#DDDDDD", edgecolor="#555555", hatch="//",
                                   label="region matched to no object"))
-    fig.legend(handles=handles, loc="upper center", ncol=5, frameon=False,
+    fig.legend(handles=handles, loc="upper center", ncol=len(handles), frameon=False,
                bbox_to_anchor=(0.5, 1.0 - 38.0 / size[1]))
     grid = fig.subplots(rows_count, 2, squeeze=False)
     fig.subplots_adjust(left=0.01, right=0.99, top=top, bottom=0.01, wspace=0.03,

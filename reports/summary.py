@@ -122,10 +122,14 @@ def sweeps_table(rows, methods):
     return summary_table(rows, methods, lambda sweep: sweep != NO_SWEEP)
 
 
+HOLDS_FRACTION = 0.9  # a method "holds up" at a value where it keeps 90% of its best IoU
+
+
 def breaking_points(rows, methods):
     """Per sweep axis and method: the median IoU over all objects at each value, its best
-    and its worst value. This is the table that says where a method holds up and where it
-    breaks under each lighting axis."""
+    and its worst value, and the values where it holds up (median IoU at least
+    HOLDS_FRACTION of its best). This is the table that says where a method holds up and
+    where it breaks under each lighting axis."""
     out = []
     for sweep in sweeps_of(rows):
         for method in methods:
@@ -138,7 +142,10 @@ def breaking_points(rows, methods):
             out.append({"sweep": sweep, "method": method, "best_value": best,
                         "best_iou": medians[best], "worst_value": worst,
                         "worst_iou": medians[worst],
-                        "drop": medians[best] - medians[worst]})
+                        "drop": medians[best] - medians[worst],
+                        "holds": [v for v in sorted(medians)
+                                  if medians[v] >= HOLDS_FRACTION * medians[best]],
+                        "values": sorted(medians)})
     return out
 
 
