@@ -42,6 +42,7 @@ if _MISSING:
 
 import labels  # noqa: E402
 import lineseg_results  # noqa: E402
+import sheets_inputs  # noqa: E402
 import summary  # noqa: E402
 from lineseg_results import SchemaError  # noqa: E402
 
@@ -109,14 +110,12 @@ class Inputs:
         self.sweeps = summary.sweeps_of(self.rows)
         self.panels = None
         if args.panels:
-            import sheets_inputs
             self.panels = sheets_inputs.resolve_panels(args.panels)
         self.gallery, self.gallery_note = {}, ""
         if args.gallery > 0:
             self._load_gallery(args)
 
     def _load_gallery(self, args):
-        import sheets_inputs
         base = args.frames_root or args.results
         frames = {(f["scene"], f.get("sweep", "none"), float(f.get("sweep_value", 0.0))): f
                   for f in self.results["frames"]}

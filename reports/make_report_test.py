@@ -388,6 +388,20 @@ class ReaderAndNamesTest(unittest.TestCase):
                          set(lineseg_results.CLASSES) | {"all"})
         self.assertEqual(results["software"]["gl_renderer"][:8], "llvmpipe")
 
+    def test_fixtures_are_what_make_fixtures_writes(self):
+        # The committed fixtures are generated, never hand-edited: regenerating them into a
+        # temporary folder must give the same bytes.
+        with tempfile.TemporaryDirectory() as tmp:
+            subprocess.run([sys.executable, os.path.join(TESTDATA, "make_fixtures.py"), tmp],
+                           check=True, timeout=120)
+            for folder, _, files in os.walk(tmp):
+                for name in files:
+                    made = os.path.join(folder, name)
+                    committed = os.path.join(TESTDATA, os.path.relpath(made, tmp))
+                    with self.subTest(file=os.path.relpath(made, tmp)):
+                        with open(made, "rb") as a, open(committed, "rb") as b:
+                            self.assertEqual(a.read(), b.read())
+
     def test_unknown_class_named_with_line(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "results.csv")

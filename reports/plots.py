@@ -4,6 +4,8 @@ results.csv rows and returns nothing; sizes come from style.py."""
 
 import math
 
+import matplotlib.lines as mlines
+import matplotlib.patches as mpatches
 import numpy as np
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
@@ -77,15 +79,14 @@ def _offset(axis, index, count):
     return (index - (count - 1) / 2.0) * 0.08
 
 
-def _method_handles(fig, methods, colors, extra=()):
-    import matplotlib.lines as mlines
-    import matplotlib.patches as mpatches
+def _method_handles(methods, colors):
+    """Legend entries: one per method, then the meaning of the spread."""
     handles = [mlines.Line2D([], [], color=colors[m], marker="o", label=style.method_label(m))
                for m in methods]
     handles.append(mpatches.Patch(color="#555555", alpha=0.18,
                                   label="band or whisker: interquartile range over "
                                         "scenes and seeds"))
-    return list(handles) + list(extra)
+    return handles
 
 
 def sweep_iou(rows, axis, methods, colors, path):
@@ -115,7 +116,7 @@ def sweep_iou(rows, axis, methods, colors, path):
     frames = max(n_frames.values()) if n_frames else 0
     fig.suptitle(f"{AXIS_TITLES[axis]}: region IoU per class  "
                  f"(median over {frames} frames per value)")
-    fig.legend(handles=_method_handles(fig, methods, colors), loc="upper center",
+    fig.legend(handles=_method_handles(methods, colors), loc="upper center",
                bbox_to_anchor=(0.5, 0.955), ncol=len(methods) + 1, frameon=False)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.86, bottom=0.08, hspace=0.22,
                         wspace=0.06)
@@ -145,7 +146,7 @@ def _axis_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
         ax.set_ylabel(ylabel)
     without = [m for m in methods if m not in shown]
     fig.suptitle(title)
-    fig.legend(handles=_method_handles(fig, shown, colors), loc="upper center",
+    fig.legend(handles=_method_handles(shown, colors), loc="upper center",
                bbox_to_anchor=(0.5, 0.95), ncol=len(shown) + 1, frameon=False)
     if without:
         fig.text(0.99, 0.005, missing_note + ", ".join(style.method_label(m) for m in without),

@@ -18,7 +18,6 @@ Only the standard library and numpy are used; PNGs are written by a small encode
 """
 
 import csv
-import io
 import json
 import math
 import os
