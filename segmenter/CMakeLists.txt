@@ -20,3 +20,4 @@ lineseg_add_test(segmenter polygon_stages
 # Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.
 add_subdirectory(issa)
 add_subdirectory(regions)
+add_subdirectory(baselines)

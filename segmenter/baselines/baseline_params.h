@@ -1,0 +1,28 @@
+#pragma once
+// The options of the baselines as JSON, for the "params" block of lineseg.segmentation/1
+// and for `--params FILE.json`. Field names are the C++ member names; units are in the
+// option headers (segmenter/issa/issa_lines.h, segmenter/regions/{felzenszwalb,meanshift}.h).
+//
+// UpdateFromJson overrides only the keys present in `j`, and throws Error naming
+// `where.key` for an unknown key or a value of the wrong type. Range checks are the
+// options' Check(), which the caller runs afterwards (so the message names the range).
+
+#include <string>
+
+#include "core/json_io.h"
+#include "segmenter/issa/issa_lines.h"
+#include "segmenter/regions/felzenszwalb.h"
+#include "segmenter/regions/meanshift.h"
+
+namespace lineseg {
+
+Json ToJson(const IssaLineOptions& options);
+Json ToJson(const FelzenszwalbOptions& options);
+Json ToJson(const MeanShiftOptions& options);
+
+// IssaLineOptions::bands is an array of [min_deg, max_deg] pairs.
+void UpdateFromJson(const Json& j, const std::string& where, IssaLineOptions* options);
+void UpdateFromJson(const Json& j, const std::string& where, FelzenszwalbOptions* options);
+void UpdateFromJson(const Json& j, const std::string& where, MeanShiftOptions* options);
+
+}  // namespace lineseg

@@ -1,0 +1,75 @@
+#include "segmenter/baselines/baseline_params.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace lineseg {
+namespace {
+
+TEST(BaselineParams, RoundTripsEveryIssaOption) {
+  IssaLineOptions changed;
+  changed.canny_low = 11;
+  changed.canny_high = 33;
+  changed.rho_step_px = 2;
+  changed.theta_step_deg = 0.5;
+  changed.min_votes = 17;
+  changed.bands = {{1, 2}, {85, 95}};
+  changed.nms_rho_px = 3;
+  changed.nms_theta_deg = 4;
+  changed.max_lines = 5;
+  changed.support_distance_px = 2.5;
+  changed.max_gap_px = 7;
+  changed.min_segment_length_px = 9;
+  IssaLineOptions read;
+  UpdateFromJson(ToJson(changed), "params.issa", &read);
+  // Comparing the JSON compares every field, and ToJson of the defaults differs in each.
+  EXPECT_EQ(ToJson(read), ToJson(changed));
+  const Json defaults = ToJson(IssaLineOptions()), expected = ToJson(changed);
+  for (const auto& [key, value] : defaults.items())
+    EXPECT_NE(value, expected[key]) << key << " is not exercised by this test";
+}
+
+TEST(BaselineParams, RoundTripsRegionOptions) {
+  FelzenszwalbOptions f;
+  f.sigma_px = 1.5;
+  f.k = 700;
+  f.min_size_px = 20;
+  FelzenszwalbOptions f_read;
+  UpdateFromJson(ToJson(f), "params.felzenszwalb", &f_read);
+  EXPECT_EQ(ToJson(f_read), ToJson(f));
+  MeanShiftOptions m;
+  m.spatial_radius_px = 5;
+  m.colour_radius = 30;
+  m.max_pyramid_level = 2;
+  m.max_iterations = 9;
+  m.join_distance = 2;
+  m.min_region_px = 10;
+  MeanShiftOptions m_read;
+  UpdateFromJson(ToJson(m), "params.meanshift", &m_read);
+  EXPECT_EQ(ToJson(m_read), ToJson(m));
+}
+
+TEST(BaselineParams, OverridesOnlyGivenKeys) {
+  IssaLineOptions o;
+  UpdateFromJson(Json{{"max_lines", 7}}, "params.issa", &o);
+  EXPECT_EQ(o.max_lines, 7);
+  EXPECT_EQ(o.min_votes, IssaLineOptions().min_votes);
+}
+
+TEST(BaselineParams, RefusesUnknownKeysAndWrongTypesByName) {
+  IssaLineOptions o;
+  try {
+    UpdateFromJson(Json{{"max_line", 7}}, "params.issa", &o);
+    FAIL() << "an unknown key was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("params.issa.max_line"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(UpdateFromJson(Json{{"max_lines", 2.5}}, "params.issa", &o), Error);
+  EXPECT_THROW(UpdateFromJson(Json{{"bands", {{1, 2, 3}}}}, "params.issa", &o), Error);
+  MeanShiftOptions m;
+  EXPECT_THROW(UpdateFromJson(Json{{"colour_radius", "big"}}, "params.meanshift", &m), Error);
+}
+
+}  // namespace
+}  // namespace lineseg
