@@ -1,0 +1,37 @@
+#include "segmenter/baselines/region_methods.h"
+
+#include <chrono>
+
+namespace lineseg {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+template <typename LabelFn>
+PixelRegionsResult Run(const cv::Mat& yuv, LabelFn labels_of) {
+  PixelRegionsResult result;
+  auto t0 = std::chrono::steady_clock::now();
+  result.labels = labels_of();
+  result.ms_segment = MsSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  result.regions = RegionsFromLabels(result.labels, yuv);
+  result.ms_regions = MsSince(t0);
+  return result;
+}
+
+}  // namespace
+
+PixelRegionsResult SegmentFelzenszwalb(const cv::Mat& bgr, const cv::Mat& yuv,
+                                       const FelzenszwalbOptions& options) {
+  return Run(yuv, [&] { return FelzenszwalbLabels(bgr, options); });
+}
+
+PixelRegionsResult SegmentMeanShift(const cv::Mat& bgr, const cv::Mat& yuv,
+                                    const MeanShiftOptions& options) {
+  return Run(yuv, [&] { return MeanShiftLabels(bgr, options); });
+}
+
+}  // namespace lineseg
