@@ -1,3 +1,4 @@
 # eval: see ARCHITECTURE.md. Bottom to top: metrics (pure), datasets (readers), runs.
 add_subdirectory(metrics)
 add_subdirectory(datasets)
+add_subdirectory(bench)
