@@ -1,5 +1,26 @@
 # segmenter: see ARCHITECTURE.md and segmenter/README.md.
 
+# Stages 1-5: the paper's line detector.
+lineseg_add_library(segmenter_preprocess SOURCES preprocess/preprocess.cc DEPS lineseg_core)
+lineseg_add_library(segmenter_edges SOURCES edges/edges.cc DEPS lineseg_core)
+lineseg_add_library(segmenter_thinning SOURCES thinning/thinning.cc DEPS lineseg_core)
+lineseg_add_library(segmenter_chains SOURCES chains/chains.cc DEPS lineseg_core)
+lineseg_add_library(segmenter_lines
+  SOURCES lines/lines.cc lines/paper_lines.cc
+  DEPS lineseg_segmenter_preprocess lineseg_segmenter_edges lineseg_segmenter_thinning
+       lineseg_segmenter_chains)
+
+lineseg_add_test(segmenter preprocess SOURCES preprocess/preprocess_test.cc
+  DEPS lineseg_segmenter_preprocess)
+lineseg_add_test(segmenter edges SOURCES edges/edges_test.cc DEPS lineseg_segmenter_edges)
+lineseg_add_test(segmenter thinning SOURCES thinning/thinning_test.cc
+  DEPS lineseg_segmenter_thinning)
+lineseg_add_test(segmenter chains SOURCES chains/chains_test.cc DEPS lineseg_segmenter_chains)
+lineseg_add_test(segmenter lines SOURCES lines/lines_test.cc lines/paper_lines_test.cc
+  DEPS lineseg_segmenter_lines)
+lineseg_add_test(segmenter lines_york SOURCES lines/paper_lines_york_test.cc
+  DEPS lineseg_segmenter_lines LABELS accuracy TIMEOUT 300)
+
 # Stages 6-10 (arrangement, polygons, homogeneity, merge, objects).
 lineseg_add_library(segmenter_arrangement
   SOURCES arrangement/arrangement.cc polygons/polygons.cc

@@ -1,0 +1,71 @@
+#pragma once
+// Stage 2: Canny edges (OpenCV's cv::Canny).
+//
+// Canny's hysteresis thresholds are in units of the gradient magnitude cv::Canny computes
+// from its Sobel aperture. With aperture 3 an axis-aligned step of h grey levels has
+// magnitude 4h (the Sobel weights 1+2+1 times the difference h across two pixels), before
+// any smoothing; a Gaussian of sigma s spreads the step and lowers the peak to
+// 4h (Phi(1.5/s) - Phi(-0.5/s)), Phi the normal CDF (0.62 of 4h at s = 1).
+//
+// Two ways of choosing them:
+//  * kAbsolute: low_threshold / high_threshold are used as given.
+//  * kMedianRelative: the thresholds scale with the image's contrast,
+//        low  = max(min_low_threshold, low_ratio  * m),
+//        high = max(min_low_threshold * high_ratio / low_ratio, high_ratio * m),
+//    where m is the median of the gradient magnitude over all pixels (the typical
+//    magnitude of the image's texture and noise: most pixels are not on edges). The floor
+//    keeps a clean or nearly flat image, whose median is 0 or tiny, from turning its
+//    noise into edges; on such images the rule reduces to the floor's thresholds.
+
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace lineseg {
+
+enum class CannyThresholdMode { kAbsolute, kMedianRelative };
+
+struct EdgeOptions {
+  // How the thresholds are chosen (see above). Default kAbsolute: on the York Urban
+  // photos the relative rule gave no better recall for its extra gradient pass
+  // (numbers in segmenter/README.md).
+  CannyThresholdMode mode = CannyThresholdMode::kAbsolute;
+
+  // Absolute hysteresis thresholds, in gradient-magnitude units (see above). A pixel
+  // with magnitude above `high_threshold` starts an edge, one above `low_threshold`
+  // continues it. Defaults measured on York Urban (segmenter/README.md); Canny
+  // suggests high = 2..3 x low.
+  double low_threshold = 40.0;
+  double high_threshold = 100.0;
+
+  // kMedianRelative: thresholds as multiples of the median gradient magnitude.
+  double low_ratio = 1.0;
+  double high_ratio = 2.5;
+  // kMedianRelative: lower bound of the low threshold (gradient units), so that a flat,
+  // noisy image does not produce edges from its noise.
+  double min_low_threshold = 10.0;
+
+  // Sobel aperture of cv::Canny: 3, 5 or 7. Larger apertures smooth more but scale the
+  // magnitude (thresholds must then grow roughly 4x per step).
+  int aperture_size = 3;
+
+  // Use the L2 gradient norm sqrt(Gx^2 + Gy^2) instead of |Gx| + |Gy|. The L2 norm is
+  // isotropic (the L1 norm overstates diagonal edges by up to sqrt 2); cost is small.
+  bool l2_gradient = true;
+
+  bool Check(std::string* error) const;
+};
+
+struct EdgeThresholds {
+  double low = 0.0;
+  double high = 0.0;
+};
+
+// The thresholds `options` gives for this image (computes the gradient median for
+// kMedianRelative).
+EdgeThresholds ChooseEdgeThresholds(const cv::Mat& grey, const EdgeOptions& options);
+
+// Edge map of a CV_8UC1 image: CV_8UC1, 255 on edge pixels, 0 elsewhere. Throws
+// lineseg::Error for another image type or invalid options.
+cv::Mat DetectEdges(const cv::Mat& grey, const EdgeOptions& options);
+
+}  // namespace lineseg

@@ -1,0 +1,266 @@
+#include "segmenter/lines/lines.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace lineseg {
+
+Eigen::Matrix2d LineAccumulator::Scatter() const {
+  Eigen::Matrix2d c;
+  if (n <= 0.0) return Eigen::Matrix2d::Zero();
+  c(0, 0) = sxx - sx * sx / n;
+  c(0, 1) = c(1, 0) = sxy - sx * sy / n;
+  c(1, 1) = syy - sy * sy / n;
+  return c;
+}
+
+InfiniteLine FitLine(const LineAccumulator& sums, LineFitMethod method,
+                     double* sum_squared_distance) {
+  InfiniteLine line;
+  if (sums.n <= 0.0) {
+    if (sum_squared_distance) *sum_squared_distance = 0.0;
+    return line;
+  }
+  line.point = sums.Centroid();
+  const Eigen::Matrix2d c = sums.Scatter();
+  if (method == LineFitMethod::kTotalLeastSquares) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver;
+    solver.computeDirect(c);
+    // Eigenvalues ascending: column 1 is the direction, column 0 the normal.
+    const Vec2 d = solver.eigenvectors().col(1);
+    if (d.allFinite() && d.norm() > 0.0) line.direction = d.normalized();
+  } else if (c(0, 0) >= c(1, 1)) {
+    // y = a x + b, a = Cxy / Cxx.
+    const double a = c(0, 0) > 0.0 ? c(0, 1) / c(0, 0) : 0.0;
+    line.direction = Vec2(1.0, a).normalized();
+  } else {
+    // x = a y + b, a = Cxy / Cyy.
+    const double a = c(0, 1) / c(1, 1);
+    line.direction = Vec2(a, 1.0).normalized();
+  }
+  if (sum_squared_distance) {
+    // Sum of squared perpendicular distances from the line through the centroid with
+    // normal m: m^T C m.
+    const Vec2 m = line.Normal();
+    *sum_squared_distance = std::max(0.0, m.dot(c * m));
+  }
+  return line;
+}
+
+bool LineFitOptions::Check(std::string* error) const {
+  std::ostringstream s;
+  if (!(split_max_distance_px > 0.0 && split_max_distance_px <= 100.0)) {
+    s << "fit.split_max_distance_px = " << split_max_distance_px << " is outside (0, 100]";
+  } else if (min_points < 2 || min_points > 100000) {
+    s << "fit.min_points = " << min_points << " is outside [2, 100000]";
+  } else if (!(merge_max_angle_deg >= 0.0 && merge_max_angle_deg <= 45.0)) {
+    s << "fit.merge_max_angle_deg = " << merge_max_angle_deg << " is outside [0, 45]";
+  } else if (!(merge_max_offset_px >= 0.0 && merge_max_offset_px <= 50.0)) {
+    s << "fit.merge_max_offset_px = " << merge_max_offset_px << " is outside [0, 50]";
+  } else if (!(merge_max_gap_px >= 0.0 && merge_max_gap_px <= 10000.0)) {
+    s << "fit.merge_max_gap_px = " << merge_max_gap_px << " is outside [0, 10000]";
+  } else if (!(merge_max_rms_px > 0.0 && merge_max_rms_px <= 50.0)) {
+    s << "fit.merge_max_rms_px = " << merge_max_rms_px << " is outside (0, 50]";
+  } else {
+    return true;
+  }
+  if (error) *error = s.str();
+  return false;
+}
+
+namespace {
+
+Vec2 ToVec(const cv::Point& p) { return Vec2(p.x, p.y); }
+
+// The segment of `line` spanned by the projections of points[lo, hi).
+LineSegment Extent(const InfiniteLine& line, const std::vector<cv::Point>& points, int lo,
+                   int hi) {
+  double t_min = std::numeric_limits<double>::infinity();
+  double t_max = -t_min;
+  for (int k = lo; k < hi; ++k) {
+    const double t = (ToVec(points[k]) - line.point).dot(line.direction);
+    t_min = std::min(t_min, t);
+    t_max = std::max(t_max, t);
+  }
+  return {line.point + t_min * line.direction, line.point + t_max * line.direction};
+}
+
+// Fits points[lo, hi) of one chain, splitting it while the fit is too far off (see
+// LineFitOptions::split_chains):
+//  1. Trim: while an end point lies farther than the threshold from the current fit, drop
+//     that end (the farther one) and refit from the running sums, O(1) per point. A short
+//     hook where the edge turns into a corner goes; the trimmed runs are fitted again on
+//     their own, so a genuine second arm becomes its own segment.
+//  2. Split: if a point inside is still too far, split at the point farthest from the
+//     chord between the ends (Douglas-Peucker; strictly inside, so both parts shrink).
+//     Also used when trimming would leave fewer than min_points (a symmetric bend).
+void FitRange(const std::vector<cv::Point>& points, const std::vector<LineAccumulator>& prefix,
+              int lo, int hi, const LineFitOptions& options, std::vector<FittedSegment>* out) {
+  if (hi - lo < options.min_points) return;
+  LineAccumulator sums = prefix[hi];
+  sums.Subtract(prefix[lo]);
+  double ssd = 0.0;
+  InfiniteLine line = FitLine(sums, options.method, &ssd);
+  const double tol = options.split_max_distance_px;
+  auto distance = [&](int k) { return std::abs(line.SignedDistance(ToVec(points[k]))); };
+  int a = lo, b = hi;
+  if (options.split_chains) {
+    while (b - a >= options.min_points) {
+      const double da = distance(a), db = distance(b - 1);
+      if (std::max(da, db) <= tol) break;
+      LineAccumulator end;
+      const cv::Point& p = da >= db ? points[a++] : points[--b];
+      end.Add(p.x, p.y);
+      sums.Subtract(end);
+      line = FitLine(sums, options.method, &ssd);
+    }
+    int split = -1;
+    if (b - a < options.min_points) {
+      a = lo;
+      b = hi;
+      split = lo;  // trimming failed: split the whole range
+    } else {
+      for (int k = a; k < b; ++k) {
+        if (distance(k) > tol) {
+          split = k;
+          break;
+        }
+      }
+    }
+    if (split >= 0) {
+      const Vec2 pa = ToVec(points[a]);
+      const Vec2 ab = ToVec(points[b - 1]) - pa;
+      const double ab_norm = ab.norm();
+      int at = a + (b - a) / 2;
+      double farthest = -1.0;
+      for (int k = a + 1; k + 1 < b; ++k) {
+        const Vec2 ap = ToVec(points[k]) - pa;
+        const double d = ab_norm > 0.0 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / ab_norm
+                                       : ap.norm();
+        if (d > farthest) {
+          farthest = d;
+          at = k;
+        }
+      }
+      FitRange(points, prefix, lo, a, options, out);
+      FitRange(points, prefix, a, at + 1, options, out);
+      FitRange(points, prefix, at, b, options, out);
+      FitRange(points, prefix, b, hi, options, out);
+      return;
+    }
+  }
+  FitRange(points, prefix, lo, a, options, out);
+  FittedSegment s;
+  s.line = line;
+  s.sums = sums;
+  s.rms_px = std::sqrt(ssd / sums.n);
+  s.segment = Extent(line, points, a, b);
+  out->push_back(s);
+  FitRange(points, prefix, b, hi, options, out);
+}
+
+}  // namespace
+
+std::vector<FittedSegment> FitChains(const std::vector<PointChain>& chains,
+                                     const LineFitOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  std::vector<FittedSegment> out;
+  std::vector<LineAccumulator> prefix;
+  for (const PointChain& chain : chains) {
+    const std::vector<cv::Point>& points = chain.points;
+    prefix.assign(points.size() + 1, LineAccumulator());
+    for (size_t k = 0; k < points.size(); ++k) {
+      prefix[k + 1] = prefix[k];
+      prefix[k + 1].Add(points[k].x, points[k].y);
+    }
+    FitRange(points, prefix, 0, static_cast<int>(points.size()), options, &out);
+  }
+  return out;
+}
+
+namespace {
+
+// Interval of the segment's endpoints along the unit direction d, from origin o.
+std::pair<double, double> Interval(const LineSegment& s, const Vec2& o, const Vec2& d) {
+  const double t0 = (s.p0 - o).dot(d), t1 = (s.p1 - o).dot(d);
+  return {std::min(t0, t1), std::max(t0, t1)};
+}
+
+}  // namespace
+
+std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
+                                          const LineFitOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  auto by_length = [](const FittedSegment& a, const FittedSegment& b) {
+    return a.segment.Length() > b.segment.Length();
+  };
+  std::stable_sort(segments.begin(), segments.end(), by_length);
+  if (!options.merge_collinear) return segments;
+
+  const double min_cos = std::cos(options.merge_max_angle_deg * std::numbers::pi / 180.0);
+  const int n = static_cast<int>(segments.size());
+  std::vector<bool> alive(n, true);
+  // Segment i (the longer, earlier one) absorbs j when the rules of LineFitOptions hold.
+  auto try_merge = [&](FittedSegment* a, const FittedSegment& b) {
+    if (std::abs(a->line.direction.dot(b.line.direction)) < min_cos) return false;
+    const double tol = options.merge_max_offset_px;
+    if (std::abs(a->line.SignedDistance(b.segment.p0)) > tol ||
+        std::abs(a->line.SignedDistance(b.segment.p1)) > tol ||
+        std::abs(b.line.SignedDistance(a->segment.p0)) > tol ||
+        std::abs(b.line.SignedDistance(a->segment.p1)) > tol) {
+      return false;
+    }
+    const Vec2& o = a->line.point;
+    const Vec2& d = a->line.direction;
+    const auto [a0, a1] = Interval(a->segment, o, d);
+    const auto [b0, b1] = Interval(b.segment, o, d);
+    if (std::max(b0 - a1, a0 - b1) > options.merge_max_gap_px) return false;
+    LineAccumulator sums = a->sums;
+    sums.Add(b.sums);
+    double ssd = 0.0;
+    const InfiniteLine line = FitLine(sums, options.method, &ssd);
+    const double rms = std::sqrt(ssd / sums.n);
+    if (rms > options.merge_max_rms_px) return false;
+    const Vec2 ends[4] = {a->segment.p0, a->segment.p1, b.segment.p0, b.segment.p1};
+    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    for (const Vec2& e : ends) {
+      const double t = (e - line.point).dot(line.direction);
+      t_min = std::min(t_min, t);
+      t_max = std::max(t_max, t);
+    }
+    a->line = line;
+    a->sums = sums;
+    a->rms_px = rms;
+    a->segment = {line.point + t_min * line.direction, line.point + t_max * line.direction};
+    return true;
+  };
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (!alive[i]) continue;
+      for (int j = i + 1; j < n; ++j) {
+        if (!alive[j]) continue;
+        if (try_merge(&segments[i], segments[j])) {
+          alive[j] = false;
+          changed = true;
+        }
+      }
+    }
+  }
+  std::vector<FittedSegment> merged;
+  for (int i = 0; i < n; ++i) {
+    if (alive[i]) merged.push_back(segments[i]);
+  }
+  std::stable_sort(merged.begin(), merged.end(), by_length);
+  return merged;
+}
+
+}  // namespace lineseg

@@ -1,0 +1,90 @@
+#include "segmenter/preprocess/preprocess.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace lineseg {
+
+bool PreprocessOptions::Check(std::string* error) const {
+  if (!(smoothing_sigma_px >= 0.0 && smoothing_sigma_px <= 10.0)) {
+    if (error) {
+      std::ostringstream s;
+      s << "preprocess.smoothing_sigma_px = " << smoothing_sigma_px << " is outside [0, 10]";
+      *error = s.str();
+    }
+    return false;
+  }
+  return true;
+}
+
+cv::Mat SmoothGrey(const cv::Mat& image, double sigma_px) {
+  if (sigma_px <= 0.0) return image.clone();
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma_px));
+  cv::Mat out;
+  cv::GaussianBlur(image, out, cv::Size(2 * radius + 1, 2 * radius + 1), sigma_px, sigma_px,
+                   cv::BORDER_REPLICATE);
+  return out;
+}
+
+namespace {
+
+// 8-bit BGR or grey view of `image` (alpha dropped, 16 bit scaled).
+cv::Mat To8Bit(const cv::Mat& image) {
+  if (image.empty()) throw Error("preprocess: the image is empty");
+  const int depth = image.depth();
+  const int channels = image.channels();
+  if ((depth != CV_8U && depth != CV_16U) ||
+      !(channels == 1 || channels == 3 || channels == 4)) {
+    std::ostringstream s;
+    s << "preprocess: unsupported image type (depth " << depth << ", " << channels
+      << " channels); expected 8 or 16 bit unsigned with 1, 3 or 4 channels";
+    throw Error(s.str());
+  }
+  cv::Mat eight;
+  if (depth == CV_16U) {
+    image.convertTo(eight, CV_8U, 255.0 / 65535.0);
+  } else {
+    eight = image;
+  }
+  if (channels == 4) {
+    cv::Mat bgr;
+    cv::cvtColor(eight, bgr, cv::COLOR_BGRA2BGR);
+    return bgr;
+  }
+  return eight;
+}
+
+}  // namespace
+
+PreprocessedImage Preprocess(const cv::Mat& image, const PreprocessOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  const cv::Mat eight = To8Bit(image);
+  PreprocessedImage out;
+  cv::Mat grey;
+  if (eight.channels() == 1) {
+    grey = eight;
+    if (options.compute_yuv) {
+      const cv::Mat planes[3] = {grey, cv::Mat(grey.size(), CV_8UC1, cv::Scalar(128)),
+                                 cv::Mat(grey.size(), CV_8UC1, cv::Scalar(128))};
+      cv::merge(planes, 3, out.yuv);
+    }
+  } else if (!options.compute_yuv) {
+    cv::cvtColor(eight, grey, cv::COLOR_BGR2GRAY);
+  } else {
+    cv::Mat yuv;
+    cv::cvtColor(eight, yuv, cv::COLOR_BGR2YUV);
+    cv::extractChannel(yuv, grey, 0);
+    if (options.compute_yuv) out.yuv = yuv;
+  }
+  out.grey = SmoothGrey(grey, options.smoothing_sigma_px);
+  if (options.compute_yuv && options.smooth_yuv) {
+    out.yuv = SmoothGrey(out.yuv, options.smoothing_sigma_px);
+  }
+  return out;
+}
+
+}  // namespace lineseg
