@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -165,6 +166,32 @@ std::pair<size_t, size_t> LongestRun(const std::vector<SupportPixel>& pixels, do
   return {best_begin, best_end};
 }
 
+// Total least squares refit of `line` to pixels[begin, end) (see IssaLineOptions::refine).
+// With the centroid (mx, my) and the central second moments Sxx, Syy, Sxy, the principal
+// direction is phi = atan2(2 Sxy, Sxx - Syy) / 2; the normal angle is theta = phi + pi/2 and
+// rho = mx cos(theta) + my sin(theta). Kept only when its direction lies in the bands.
+void Refine(const std::vector<SupportPixel>& pixels, size_t begin, size_t end,
+            const std::vector<AngleBand>& bands, IssaLine* line) {
+  const double n = static_cast<double>(end - begin);
+  double mx = 0, my = 0;
+  for (size_t i = begin; i < end; ++i) mx += pixels[i].x, my += pixels[i].y;
+  mx /= n;
+  my /= n;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (size_t i = begin; i < end; ++i) {
+    const double dx = pixels[i].x - mx, dy = pixels[i].y - my;
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
+  }
+  double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy) + 0.5 * kPi;
+  double rho = mx * std::cos(theta) + my * std::sin(theta);
+  NormalizeLine(&rho, &theta);
+  if (!LiesInBands(DirectionDegOf(theta), bands)) return;
+  line->rho_px = rho;
+  line->theta_rad = theta;
+}
+
 // Gives `line` its supported segment, unless the rules of the header drop it: the longest
 // run is shorter than min_segment_length_px, or fewer than min_votes of its pixels are
 // still unclaimed by stronger accepted lines. Claims the run's pixels when it accepts.
@@ -181,9 +208,17 @@ bool AcceptWithSupport(const cv::Mat& edges, const IssaLineOptions& o, cv::Mat* 
     unclaimed += claimed->at<uint8_t>(pixels[i].y, pixels[i].x) == 0;
   if (unclaimed < o.min_votes) return false;
   for (size_t i = begin; i < end; ++i) claimed->at<uint8_t>(pixels[i].y, pixels[i].x) = 1;
+  if (o.refine) Refine(pixels, begin, end, o.bands, line);
+  // Segment: the run's extreme pixels projected on the (refined) line.
   const double c = std::cos(line->theta_rad), s = std::sin(line->theta_rad);
+  double u0 = std::numeric_limits<double>::infinity(), u1 = -u0;
+  for (size_t i = begin; i < end; ++i) {
+    const double u = -pixels[i].x * s + pixels[i].y * c;
+    u0 = std::min(u0, u);
+    u1 = std::max(u1, u);
+  }
   const Vec2 foot(line->rho_px * c, line->rho_px * s), dir(-s, c);
-  line->segment = LineSegment{foot + t0 * dir, foot + t1 * dir};
+  line->segment = LineSegment{foot + u0 * dir, foot + u1 * dir};
   line->support_pixels = static_cast<int>(end - begin);
   return true;
 }
@@ -278,7 +313,8 @@ std::vector<IssaLine> DetectIssaLinesFromEdges(const cv::Mat& edges,
                                    accepted[i].theta_rad, options);
     if (suppressed || !AcceptWithSupport(edges, options, &claimed, &cand)) continue;
     accepted.push_back(cand);
-    accepted_rho_c.push_back(rho_c);
+    // Later candidates are compared with the accepted line as refined.
+    accepted_rho_c.push_back(CentredRho(cand.rho_px, cand.theta_rad, cx, cy));
   }
   return accepted;
 }

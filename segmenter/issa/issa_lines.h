@@ -114,14 +114,24 @@ struct IssaLineOptions {
   double max_gap_px = 5.0;
   double min_segment_length_px = 20.0;
 
+  // Refit each accepted line to the pixels of its supported run by total least squares
+  // (the line through their centroid along the principal axis of their scatter). Ours, in
+  // the baseline's favour: Canny puts the pixels of a noisy step edge on both sides of it,
+  // so the strongest 1 px x 1 deg cell is often 1-2 deg off (a tilted cell collects the
+  // pixels of both rows); the refit removes that quantization error, which would otherwise
+  // put a sliver of the neighbouring surface into every face along the line and fail its
+  // homogeneity test. A refit that would leave the bands is not applied (the Hough line is
+  // kept), so every line still lies in its bands. false gives the raw Hough lines.
+  bool refine = true;
+
   bool Check(std::string* error) const;
 };
 
 // One detected line: the infinite Hough line and its supported segment.
 struct IssaLine {
-  double rho_px = 0.0;       // normal form, see above
+  double rho_px = 0.0;       // normal form, see above (after refinement, if any)
   double theta_rad = 0.0;    // in [0, pi)
-  int votes = 0;             // accumulator value of the cell
+  int votes = 0;             // accumulator value of the Hough cell
   LineSegment segment;       // supported extent, lying exactly on the Hough line
   int support_pixels = 0;    // edge pixels in the supported run
   double DirectionDeg() const;  // alpha, in [0, 180)

@@ -207,6 +207,37 @@ TEST(IssaLines, SupportedExtentStopsAtALargeGap) {
   EXPECT_NEAR(y1, 150, 2.5);
 }
 
+TEST(IssaLines, RefitRemovesTheHoughQuantizationOfANoisyEdge) {
+  // A horizontal step edge 80 px long with seeded sensor noise: Canny's pixels alternate
+  // between the two rows beside the step, so a tilted Hough cell can collect more votes
+  // than the true one. The refit must bring the line back to the true direction.
+  cv::Mat grey(288, 384, CV_8UC1, cv::Scalar(180));
+  cv::rectangle(grey, cv::Point(100, 100), cv::Point(179, 200), cv::Scalar(80), cv::FILLED);
+  cv::Mat noise(grey.size(), CV_16SC1);
+  cv::RNG rng(2026);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 3.0);
+  cv::add(grey, noise, grey, cv::noArray(), CV_8UC1);
+  IssaLineOptions options;
+  options.bands = {{0.0, 8.0}, {172.0, 180.0}};
+  const std::vector<IssaLine> refined = DetectIssaLinesDetailed(grey, options);
+  options.refine = false;
+  const std::vector<IssaLine> raw = DetectIssaLinesDetailed(grey, options);
+  ASSERT_EQ(refined.size(), 2u);  // top and bottom of the rectangle
+  ASSERT_EQ(raw.size(), 2u);
+  // 80 support pixels spread over two rows: the TLS direction is good to ~0.3 deg.
+  constexpr double kMaxRefinedErrorDeg = 0.3;
+  for (const IssaLine& l : refined) {
+    EXPECT_LE(AngleBetweenRad(l.theta_rad, std::numbers::pi / 2) * kDegPerRad, kMaxRefinedErrorDeg);
+    const double y = 0.5 * (l.segment.p0.y() + l.segment.p1.y());
+    EXPECT_TRUE(std::abs(y - 99.5) <= 1.0 || std::abs(y - 200.5) <= 1.0) << y;
+  }
+  // Raw lines stay on the 1-deg grid.
+  for (const IssaLine& l : raw) {
+    const double deg = l.theta_rad * kDegPerRad;
+    EXPECT_NEAR(deg, std::round(deg), 1e-9);
+  }
+}
+
 TEST(IssaLines, CheckRefusesBadOptionsByName) {
   std::string error;
   IssaLineOptions options;
