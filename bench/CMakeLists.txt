@@ -5,3 +5,7 @@ add_executable(baselines_bench baselines_bench.cc)
 target_link_libraries(baselines_bench PRIVATE lineseg_segmenter_issa lineseg_segmenter_regions
   benchmark::benchmark)
 target_compile_definitions(baselines_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")
+
+# The OSMesa renderer (issue 2): frames per second of Renderer::Render at 384x288.
+add_executable(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE lineseg_render_test_worlds benchmark::benchmark)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -23,30 +25,56 @@ bool InRange(const char* field, double value, double lo, double hi, std::string*
 
 // The 8-bit level of linear value x is round(255 * x^(1/gamma)) after clipping to [0, 1].
 // Level k >= 1 starts at t_k = ((k - 0.5) / 255)^gamma, so the level is the number of
-// thresholds <= x: exact, and much cheaper than a pow() per sample.
-std::array<float, 255> GammaThresholds(double gamma) {
-  std::array<float, 255> t;
-  for (int k = 1; k <= 255; ++k) {
-    t[k - 1] = static_cast<float>(std::pow((k - 0.5) / 255.0, gamma));
+// thresholds <= x: exact, and much cheaper than a pow() per sample. To find it fast, a
+// table gives the level at the start of each of kBins equal bins of [0, 1]; from there a
+// few threshold comparisons finish (at most 2 for gamma <= 2.2: the narrowest level, level
+// 1, is wider than a bin; more for larger gammas, still exact).
+class GammaQuantizer {
+ public:
+  explicit GammaQuantizer(double gamma) {
+    for (int k = 1; k <= 255; ++k) {
+      thresholds_[k - 1] = static_cast<float>(std::pow((k - 0.5) / 255.0, gamma));
+    }
+    thresholds_[255] = std::numeric_limits<float>::infinity();
+    int level = 0;
+    for (int b = 0; b < kBins; ++b) {
+      const float x = static_cast<float>(b) / kBins;
+      while (x >= thresholds_[level]) ++level;
+      bin_level_[b] = static_cast<uint8_t>(level);
+    }
   }
-  return t;
-}
+  uint8_t operator()(float x) const {
+    if (!(x > 0.0f)) return 0;  // also NaN
+    if (x >= 1.0f) return 255;
+    int level = bin_level_[static_cast<int>(x * kBins)];
+    while (x >= thresholds_[level]) ++level;
+    return static_cast<uint8_t>(level);
+  }
+
+ private:
+  static constexpr int kBins = 1 << 16;
+  std::array<float, 256> thresholds_;  // thresholds_[k] = start of level k + 1
+  std::array<uint8_t, kBins> bin_level_;
+};
 
 }  // namespace
 
 GaussianSource::GaussianSource(uint64_t seed) : rng_(seed) {}
 
-double GaussianSource::Next() {
+float GaussianSource::Next() {
   if (has_spare_) {
     has_spare_ = false;
     return spare_;
   }
-  // 53 random bits each: u1 in (0, 1] (so log(u1) is finite), u2 in [0, 1).
-  constexpr double kTwoPow53 = 9007199254740992.0;
-  const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) / kTwoPow53;
-  const double u2 = static_cast<double>(rng_() >> 11) / kTwoPow53;
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double phi = 2.0 * M_PI * u2;
+  // Box-Muller in float (a third of the double cost; a camera's noise needs no more): 24
+  // random bits each, u1 in (0, 1] so log(u1) is finite (the largest |n| is then
+  // sqrt(-2 ln 2^-24) = 5.8), u2 in [0, 1).
+  constexpr float kTwoPowMinus24 = 1.0f / 16777216.0f;
+  const uint64_t bits = rng_();
+  const float u1 = (static_cast<float>(bits >> 40) + 1.0f) * kTwoPowMinus24;
+  const float u2 = static_cast<float>((bits >> 16) & 0xffffff) * kTwoPowMinus24;
+  const float r = std::sqrt(-2.0f * std::log(u1));
+  const float phi = 2.0f * static_cast<float>(M_PI) * u2;
   spare_ = r * std::sin(phi);
   has_spare_ = true;
   return r * std::cos(phi);
@@ -71,17 +99,22 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
   const int w = radiance_bgr32f.cols, h = radiance_bgr32f.rows;
 
   // 1 + 2: exposure and vignetting in one pass.
-  cv::Mat x(h, w, CV_32FC3);
-  const double cu = 0.5 * (w - 1), cv_ = 0.5 * (h - 1);
-  const double r2_corner = std::max(cu * cu + cv_ * cv_, 1e-12);
-  for (int j = 0; j < h; ++j) {
-    const cv::Vec3f* in = radiance_bgr32f.ptr<cv::Vec3f>(j);
-    cv::Vec3f* out = x.ptr<cv::Vec3f>(j);
-    for (int i = 0; i < w; ++i) {
-      const double r2 = (i - cu) * (i - cu) + (j - cv_) * (j - cv_);
-      const float gain =
-          static_cast<float>(effects.exposure * (1.0 - effects.vignetting * r2 / r2_corner));
-      out[i] = in[i] * gain;
+  cv::Mat x;
+  if (effects.vignetting == 0.0f) {
+    radiance_bgr32f.convertTo(x, CV_32FC3, effects.exposure);
+  } else {
+    x.create(h, w, CV_32FC3);
+    const double cu = 0.5 * (w - 1), cv_ = 0.5 * (h - 1);
+    const double r2_corner = std::max(cu * cu + cv_ * cv_, 1e-12);
+    for (int j = 0; j < h; ++j) {
+      const cv::Vec3f* in = radiance_bgr32f.ptr<cv::Vec3f>(j);
+      cv::Vec3f* out = x.ptr<cv::Vec3f>(j);
+      for (int i = 0; i < w; ++i) {
+        const double r2 = (i - cu) * (i - cu) + (j - cv_) * (j - cv_);
+        const float gain =
+            static_cast<float>(effects.exposure * (1.0 - effects.vignetting * r2 / r2_corner));
+        out[i] = in[i] * gain;
+      }
     }
   }
 
@@ -94,27 +127,23 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
   // 4: shot + read noise.
   if (effects.shot_noise > 0.0f || effects.read_noise > 0.0f) {
     GaussianSource gauss(effects.noise_seed);
-    const double shot2 = double(effects.shot_noise) * effects.shot_noise;
-    const double read2 = double(effects.read_noise) * effects.read_noise;
+    const float shot2 = effects.shot_noise * effects.shot_noise;
+    const float read2 = effects.read_noise * effects.read_noise;
     for (int j = 0; j < h; ++j) {
       float* p = x.ptr<float>(j);
       for (int k = 0; k < 3 * w; ++k) {
-        const double sigma = std::sqrt(shot2 * std::max(0.0, double(p[k])) + read2);
-        p[k] = static_cast<float>(p[k] + sigma * gauss.Next());
+        p[k] += std::sqrt(shot2 * std::max(0.0f, p[k]) + read2) * gauss.Next();
       }
     }
   }
 
   // 5 + 6: clip, gamma, quantization.
-  const std::array<float, 255> thresholds = GammaThresholds(effects.gamma);
+  const auto quantize = std::make_unique<GammaQuantizer>(effects.gamma);
   cv::Mat image(h, w, CV_8UC3);
   for (int j = 0; j < h; ++j) {
     const float* p = x.ptr<float>(j);
     uint8_t* q = image.ptr<uint8_t>(j);
-    for (int k = 0; k < 3 * w; ++k) {
-      q[k] = static_cast<uint8_t>(
-          std::upper_bound(thresholds.begin(), thresholds.end(), p[k]) - thresholds.begin());
-    }
+    for (int k = 0; k < 3 * w; ++k) q[k] = (*quantize)(p[k]);
   }
 
   // 7: JPEG round trip.

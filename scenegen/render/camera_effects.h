@@ -23,8 +23,8 @@ bool CheckCameraEffects(const CameraEffects& effects, std::string* error);
 //  3. blur:       Gaussian, sigma = blur_sigma_px, kernel radius ceil(3 sigma) (OpenCV's
 //                 default size for float images), reflected borders; skipped when 0.
 //  4. noise:      x += sigma * n with sigma^2 = shot_noise^2 * max(x, 0) + read_noise^2 and
-//                 n ~ N(0, 1) from Box-Muller over std::mt19937_64(noise_seed), drawn in
-//                 row, column, channel order (B, G, R); skipped when both are 0.
+//                 n ~ N(0, 1) from GaussianSource(noise_seed), drawn in row, column,
+//                 channel order (B, G, R); skipped when both are 0.
 //  5. gamma:      clip to [0, 1], encode y = x^(1 / gamma).
 //  6. quantize:   round(255 y) to 8 bits.
 //  7. JPEG:       when jpeg_quality > 0, encode and decode at that quality (libjpeg via
@@ -33,16 +33,17 @@ bool CheckCameraEffects(const CameraEffects& effects, std::string* error);
 // Throws lineseg::Error when the input is not CV_32FC3 or CheckCameraEffects fails.
 cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& effects);
 
-// Standard normal deviates by the Box-Muller transform over a 64-bit Mersenne Twister (not
-// std::normal_distribution, whose algorithm differs between standard libraries).
+// Standard normal deviates by the Box-Muller transform (float, one 64-bit draw per pair)
+// over a 64-bit Mersenne Twister (not std::normal_distribution, whose algorithm differs
+// between standard libraries). Deviates are bounded by 5.8 (24-bit uniforms).
 class GaussianSource {
  public:
   explicit GaussianSource(uint64_t seed);
-  double Next();
+  float Next();
 
  private:
   std::mt19937_64 rng_;
-  double spare_ = 0.0;
+  float spare_ = 0.0f;
   bool has_spare_ = false;
 };
 

@@ -64,9 +64,11 @@ void CheckGlError(const char* where) {
   }
 }
 
-GLuint CompileShader(GLenum type, const char* source, const char* name) {
+// `header` (may be empty) is prepended to `source` (for #version and #defines).
+GLuint CompileShader(GLenum type, const char* header, const char* source, const char* name) {
   const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
+  const char* parts[] = {header, source};
+  glShaderSource(shader, 2, parts, nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -79,9 +81,10 @@ GLuint CompileShader(GLenum type, const char* source, const char* name) {
   return shader;
 }
 
-GLuint LinkProgram(const char* vertex, const char* fragment, const char* name) {
-  const GLuint vs = CompileShader(GL_VERTEX_SHADER, vertex, name);
-  const GLuint fs = CompileShader(GL_FRAGMENT_SHADER, fragment, name);
+GLuint LinkProgram(const char* vertex, const char* fragment_header, const char* fragment,
+                   const char* name) {
+  const GLuint vs = CompileShader(GL_VERTEX_SHADER, "", vertex, name);
+  const GLuint fs = CompileShader(GL_FRAGMENT_SHADER, fragment_header, fragment, name);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -307,7 +310,7 @@ struct Renderer::Impl {
   std::vector<uint8_t> default_buffer;  // 1x1 RGBA: OSMesa needs a buffer; we draw to FBOs
   std::string gl_renderer, gl_version;
 
-  GLuint scene_program = 0, shadow_program = 0;
+  GLuint scene_program = 0, scene_program_sun = 0, shadow_program = 0;
   GLuint vao = 0, vbo = 0, materials_ssbo = 0, lights_ssbo = 0;
   // Main pass targets, recreated when the camera size changes.
   GLuint fbo = 0, radiance_texture = 0, id_texture = 0, depth_renderbuffer = 0;
@@ -367,9 +370,12 @@ void Renderer::Impl::CreateContext() {
 }
 
 void Renderer::Impl::CreatePipeline() {
-  scene_program = LinkProgram(shaders::kSceneVertex, shaders::kSceneFragment, "scene program");
+  scene_program = LinkProgram(shaders::kSceneVertex, shaders::kSceneFragmentHeaderNoSun,
+                              shaders::kSceneFragment, "scene program");
+  scene_program_sun = LinkProgram(shaders::kSceneVertex, shaders::kSceneFragmentHeaderSun,
+                                  shaders::kSceneFragment, "scene program with sun");
   shadow_program =
-      LinkProgram(shaders::kShadowVertex, shaders::kShadowFragment, "shadow program");
+      LinkProgram(shaders::kShadowVertex, "", shaders::kShadowFragment, "shadow program");
   glGenVertexArrays(1, &vao);
   glGenBuffers(1, &vbo);
   glGenBuffers(1, &materials_ssbo);
@@ -569,7 +575,7 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   glClearBufferuiv(GL_COLOR, 1, no_object);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
 
-  const GLuint p = im.scene_program;
+  const GLuint p = sun ? im.scene_program_sun : im.scene_program;
   glUseProgram(p);
   // GL's near and far planes sit just outside the CPU clip (ClipToViewVolume), so float
   // rounding of a vertex exactly on the near plane never makes GL clip it again.
@@ -581,7 +587,6 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   SetVec3(p, "u_camera_in_world", camera_in_world);
   SetVec3(p, "u_ambient", glm::dvec3(world.ambient));
   glUniform1i(glGetUniformLocation(p, "u_num_lights"), static_cast<int>(world.lights.size()));
-  glUniform1i(glGetUniformLocation(p, "u_sun_enabled"), sun ? 1 : 0);
   glActiveTexture(GL_TEXTURE0 + shaders::kShadowMapUnit);
   if (sun) {
     SetMatrix(p, "u_sun_clip_from_world", sun_clip_from_world);
@@ -612,9 +617,15 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, ids.data);
   CheckGlError("reading the framebuffer back");
-  cv::flip(rgb, rgb, 0);
-  cv::cvtColor(rgb, view.radiance, cv::COLOR_RGB2BGR);
-  cv::flip(ids, view.ids, 0);
+  // Flip rows and swap RGB -> BGR in one pass.
+  view.radiance.create(h, w, CV_32FC3);
+  view.ids.create(h, w, CV_16U);
+  for (int j = 0; j < h; ++j) {
+    const cv::Vec3f* in = rgb.ptr<cv::Vec3f>(h - 1 - j);
+    cv::Vec3f* out = view.radiance.ptr<cv::Vec3f>(j);
+    for (int i = 0; i < w; ++i) out[i] = cv::Vec3f(in[i][2], in[i][1], in[i][0]);
+    std::memcpy(view.ids.ptr(j), ids.ptr(h - 1 - j), sizeof(uint16_t) * w);
+  }
   view.image = ApplyCameraEffects(view.radiance, effects);
   return view;
 }

@@ -29,7 +29,10 @@ void main() {
 }
 )GLSL";
 
-const char* const kSceneFragment = R"GLSL(#version 450 core
+// Compiled twice: with "#define SUN 1" prepended (sun and shadow map) and without, so the
+// common sunless frame does not pay for the sun's code (llvmpipe runs both sides of a
+// branch over a SIMD batch more often than not).
+const char* const kSceneFragment = R"GLSL(
 struct Material {
   vec4 albedo_kind;          // rgb albedo, texture kind (0 flat, 1 tiles, 2 wood grain)
   vec4 grout_noise;          // rgb grout albedo, noise amplitude
@@ -46,7 +49,6 @@ layout(std430, binding = 1) readonly buffer Lights { Light lights[]; };
 uniform int u_num_lights;
 uniform vec3 u_camera_in_world;
 uniform vec3 u_ambient;
-uniform bool u_sun_enabled;
 uniform vec3 u_sun_direction;    // unit, the direction sunlight travels
 uniform vec3 u_sun_radiance;     // colour * intensity
 uniform float u_sun_texel_m;      // shadow-map texel size, metres
@@ -169,7 +171,8 @@ void main() {
     float n_dot_l = max(dot(n, l), 0.0);
     radiance += incoming * (albedo * n_dot_l + Specular(m, n, l, to_eye, n_dot_l));
   }
-  if (u_sun_enabled) {
+#if SUN
+  {
     vec3 l = -u_sun_direction;
     float n_dot_l = max(dot(n, l), 0.0);
     if (n_dot_l > 0.0) {
@@ -184,10 +187,14 @@ void main() {
       radiance += visible * u_sun_radiance * (albedo * n_dot_l + Specular(m, n, l, to_eye, n_dot_l));
     }
   }
+#endif
   out_radiance = vec4(radiance, 1.0);
   out_object_id = v_object_id;
 }
 )GLSL";
+
+const char* const kSceneFragmentHeaderSun = "#version 450 core\n#define SUN 1\n";
+const char* const kSceneFragmentHeaderNoSun = "#version 450 core\n#define SUN 0\n";
 
 const char* const kShadowVertex = R"GLSL(#version 450 core
 layout(location = 1) in vec3 in_point_in_world;

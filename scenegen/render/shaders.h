@@ -5,8 +5,11 @@ namespace lineseg::scenegen::shaders {
 
 // Main pass: linear Blinn-Phong radiance into colour attachment 0 (RGBA32F) and the
 // object id into colour attachment 1 (R16UI).
+// kSceneFragment has no #version line: prepend kSceneFragmentHeaderSun or ...NoSun.
 extern const char* const kSceneVertex;
 extern const char* const kSceneFragment;
+extern const char* const kSceneFragmentHeaderSun;
+extern const char* const kSceneFragmentHeaderNoSun;
 // Sun shadow-map pass: depth only, orthographic from the sun.
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;
