@@ -222,6 +222,25 @@ TEST(Renderer, BackFacesAreInvisible) {
   EXPECT_EQ(cv::countNonZero(SharedRenderer().Render(world, c, CameraEffects()).ids), 0);
 }
 
+TEST(Renderer, ClosedCorridorHasNoCracks) {
+  // Inside a closed box (the test corridor plus a wall closing its start at x = 0) every
+  // pixel must hit a face: a background pixel is a crack between faces sharing an edge.
+  // Shared edges run past the camera and behind it, so they are cut by the near plane
+  // and the image border, which is where float clipping in GL used to open cracks.
+  testing::CorridorOptions options;
+  options.doors_per_side = 0;
+  World world = testing::MakeCorridor(options);
+  const int start = testing::AddObject(&world, ObjectClass::kWall, "wall_start");
+  const double hw = 0.5 * options.width_m, h = options.height_m;
+  world.faces.push_back(MakeQuad({0, -hw, 0}, {0, hw, 0}, {0, hw, h}, {0, -hw, h}, start, 1));
+  for (const Camera& c :
+       {testing::CorridorCamera(), testing::LookAtCamera(384, 288, 90.0, {0.2, 0.9, 2.5}, {3, -1, 0}),
+        testing::LookAtCamera(320, 240, 100.0, {1.0, -0.95, 0.06}, {1.5, 0.5, 2.0})}) {
+    const cv::Mat ids = SharedRenderer().Render(world, c, CameraEffects()).ids;
+    EXPECT_EQ(cv::countNonZero(ids == 0), 0);
+  }
+}
+
 TEST(Renderer, BackgroundWhereNothingIsHit) {
   World world = OneMaterialWorld();
   const Camera c = TestCamera({0, 0, 1}, {1, 0, 1});
