@@ -2,3 +2,4 @@
 add_subdirectory(metrics)
 add_subdirectory(datasets)
 add_subdirectory(bench)
+add_subdirectory(baselines)
