@@ -30,18 +30,13 @@ struct Vertex {
   uint32_t material;
 };
 
-// std430 mirrors of the shader structs (vec4 members only, so no padding surprises).
+// std430 mirror of the shader's Material (vec4 members only, so no padding surprises).
 struct GpuMaterial {
   float albedo_kind[4];
   float grout_noise[4];
   float tile_grout_gloss_shininess[4];
   float emission[4];
 };
-struct GpuLight {
-  float position_falloff[4];
-  float radiance[4];
-};
-
 // Largest id the R16UI attachment holds.
 constexpr int kMaxObjectId = 65535;
 
@@ -209,6 +204,11 @@ void CheckWorld(const World& world) {
     }
     throw Error(s.str());
   }
+  if (world.lights.size() > static_cast<size_t>(shaders::kMaxLights)) {
+    throw Error("render: the world has " + std::to_string(world.lights.size()) +
+                " point lights; the renderer supports at most " +
+                std::to_string(shaders::kMaxLights));
+  }
   for (size_t k = 0; k < world.lights.size(); ++k) {
     if (!(world.lights[k].falloff_m > 0.0f)) {
       std::ostringstream s;
@@ -311,7 +311,7 @@ struct Renderer::Impl {
   std::string gl_renderer, gl_version;
 
   GLuint scene_program = 0, scene_program_sun = 0, shadow_program = 0;
-  GLuint vao = 0, vbo = 0, materials_ssbo = 0, lights_ssbo = 0;
+  GLuint vao = 0, vbo = 0, materials_ssbo = 0;
   // Main pass targets, recreated when the camera size changes.
   GLuint fbo = 0, radiance_texture = 0, id_texture = 0, depth_renderbuffer = 0;
   int fbo_width = 0, fbo_height = 0;
@@ -379,7 +379,6 @@ void Renderer::Impl::CreatePipeline() {
   glGenVertexArrays(1, &vao);
   glGenBuffers(1, &vbo);
   glGenBuffers(1, &materials_ssbo);
-  glGenBuffers(1, &lights_ssbo);
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   const GLsizei stride = sizeof(Vertex);
@@ -507,17 +506,6 @@ void Renderer::Impl::UploadWorld(const World& world) {
   glBufferData(GL_SHADER_STORAGE_BUFFER, materials.size() * sizeof(GpuMaterial),
                materials.data(), GL_STREAM_DRAW);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shaders::kMaterialsBinding, materials_ssbo);
-  std::vector<GpuLight> lights(std::max<size_t>(1, world.lights.size()));
-  for (size_t k = 0; k < world.lights.size(); ++k) {
-    const PointLight& l = world.lights[k];
-    const glm::vec3 radiance = l.color * l.intensity;
-    lights[k] = {{float(l.position.x), float(l.position.y), float(l.position.z), l.falloff_m},
-                 {radiance.r, radiance.g, radiance.b, 0.0f}};
-  }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, lights_ssbo);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, lights.size() * sizeof(GpuLight), lights.data(),
-               GL_STREAM_DRAW);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shaders::kLightsBinding, lights_ssbo);
   CheckGlError("uploading the world");
 }
 
@@ -586,7 +574,18 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   const glm::dvec3 camera_in_world(glm::inverse(camera.cam_from_world) * glm::dvec4(0, 0, 0, 1));
   SetVec3(p, "u_camera_in_world", camera_in_world);
   SetVec3(p, "u_ambient", glm::dvec3(world.ambient));
-  glUniform1i(glGetUniformLocation(p, "u_num_lights"), static_cast<int>(world.lights.size()));
+  std::vector<glm::vec4> light_position_falloff, light_radiance;
+  for (const PointLight& l : world.lights) {
+    light_position_falloff.emplace_back(glm::vec3(l.position), 1.0f / (l.falloff_m * l.falloff_m));
+    light_radiance.emplace_back(l.color * l.intensity, 0.0f);
+  }
+  const GLsizei num_lights = static_cast<GLsizei>(world.lights.size());
+  glUniform1i(glGetUniformLocation(p, "u_num_lights"), num_lights);
+  if (num_lights > 0) {
+    glUniform4fv(glGetUniformLocation(p, "u_light_position_falloff"), num_lights,
+                 &light_position_falloff[0][0]);
+    glUniform4fv(glGetUniformLocation(p, "u_light_radiance"), num_lights, &light_radiance[0][0]);
+  }
   glActiveTexture(GL_TEXTURE0 + shaders::kShadowMapUnit);
   if (sun) {
     SetMatrix(p, "u_sun_clip_from_world", sun_clip_from_world);
@@ -609,10 +608,11 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
 
   // Readback: GL rows start at the bottom; flip to the image convention (row 0 on top).
   RenderedView view;
-  cv::Mat rgb(h, w, CV_32FC3);
+  // RGBA as stored (a plain copy in Mesa; GL_RGB would take a per-pixel conversion path).
+  cv::Mat rgba(h, w, CV_32FC4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, rgb.data);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data);
   cv::Mat ids(h, w, CV_16U);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, ids.data);
@@ -621,7 +621,7 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   view.radiance.create(h, w, CV_32FC3);
   view.ids.create(h, w, CV_16U);
   for (int j = 0; j < h; ++j) {
-    const cv::Vec3f* in = rgb.ptr<cv::Vec3f>(h - 1 - j);
+    const cv::Vec4f* in = rgba.ptr<cv::Vec4f>(h - 1 - j);
     cv::Vec3f* out = view.radiance.ptr<cv::Vec3f>(j);
     for (int i = 0; i < w; ++i) out[i] = cv::Vec3f(in[i][2], in[i][1], in[i][0]);
     std::memcpy(view.ids.ptr(j), ids.ptr(h - 1 - j), sizeof(uint16_t) * w);

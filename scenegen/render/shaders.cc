@@ -39,12 +39,11 @@ struct Material {
   vec4 tile_grout_gloss_shin;// tile size m, grout width m, gloss, shininess
   vec4 emission;             // rgb emitted radiance, unused
 };
-struct Light {
-  vec4 position_falloff;     // xyz metres, falloff metres
-  vec4 radiance;             // rgb = colour * intensity, unused
-};
 layout(std430, binding = 0) readonly buffer Materials { Material materials[]; };
-layout(std430, binding = 1) readonly buffer Lights { Light lights[]; };
+// Point lights as plain uniform arrays: the loop index is the same in every SIMD lane, so
+// llvmpipe loads them once per batch (an SSBO would be gathered lane by lane).
+uniform vec4 u_light_position_falloff[MAX_LIGHTS];  // xyz metres, w = 1 / falloff^2 (1/m^2)
+uniform vec4 u_light_radiance[MAX_LIGHTS];          // rgb = colour * intensity
 
 uniform int u_num_lights;
 uniform vec3 u_camera_in_world;
@@ -132,12 +131,11 @@ vec3 Albedo(Material m, vec2 uv) {
 // Normalized Blinn-Phong lobe: gloss * (s + 8) / 8 * (n.h)^s * (n.l). The (s + 8) / 8 factor
 // keeps the reflected energy about constant as the lobe tightens, so a tight highlight on a
 // glossy floor is correspondingly brighter (the mirror image of the lamp).
-vec3 Specular(Material m, vec3 n, vec3 l, vec3 to_eye, float n_dot_l) {
-  float gloss = m.tile_grout_gloss_shin.z;
-  if (gloss <= 0.0 || n_dot_l <= 0.0) return vec3(0.0);
-  float s = m.tile_grout_gloss_shin.w;
+// `lobe_scale` = gloss * (s + 8) / 8 (0 for matte: no branch, the product is 0), n_dot_l
+// already clamped at 0.
+float Specular(float lobe_scale, float s, vec3 n, vec3 l, vec3 to_eye, float n_dot_l) {
   vec3 h = normalize(l + to_eye);
-  return vec3(gloss * (s + 8.0) / 8.0 * pow(max(dot(n, h), 0.0), s) * n_dot_l);
+  return lobe_scale * pow(max(dot(n, h), 0.0), s) * n_dot_l;
 }
 
 // Sun shadow lookup (one nearest-texel comparison, no PCF: hard-edged shadows). The
@@ -161,15 +159,18 @@ void main() {
   if (dot(n, to_eye) < 0.0) n = -n;
   vec3 albedo = Albedo(m, v_uv);
 
+  float shininess = m.tile_grout_gloss_shin.w;
+  float lobe_scale = m.tile_grout_gloss_shin.z * (shininess + 8.0) / 8.0;
+
   vec3 radiance = u_ambient * albedo + m.emission.rgb;
   for (int k = 0; k < u_num_lights; ++k) {
-    vec3 d = lights[k].position_falloff.xyz - p;
-    float dist = length(d);
-    vec3 l = d / max(dist, 1e-6);
-    float q = dist / lights[k].position_falloff.w;
-    vec3 incoming = lights[k].radiance.rgb / (1.0 + q * q);
+    // Attenuation 1 / (1 + d^2 / falloff^2), with 1 / falloff^2 precomputed (.w).
+    vec3 d = u_light_position_falloff[k].xyz - p;
+    float d2 = max(dot(d, d), 1e-12);
+    vec3 l = d * inversesqrt(d2);
     float n_dot_l = max(dot(n, l), 0.0);
-    radiance += incoming * (albedo * n_dot_l + Specular(m, n, l, to_eye, n_dot_l));
+    vec3 incoming = u_light_radiance[k].rgb * (n_dot_l / (1.0 + d2 * u_light_position_falloff[k].w));
+    radiance += incoming * (albedo + Specular(lobe_scale, shininess, n, l, to_eye, 1.0));
   }
 #if SUN
   {
@@ -184,7 +185,8 @@ void main() {
       if (all(greaterThanEqual(coord, vec3(0.0))) && all(lessThanEqual(coord, vec3(1.0)))) {
         visible = texture(u_shadow_map, vec3(coord.xy, coord.z - u_sun_depth_bias));
       }
-      radiance += visible * u_sun_radiance * (albedo * n_dot_l + Specular(m, n, l, to_eye, n_dot_l));
+      radiance += visible * u_sun_radiance *
+                  (albedo * n_dot_l + Specular(lobe_scale, shininess, n, l, to_eye, n_dot_l));
     }
   }
 #endif
@@ -193,8 +195,10 @@ void main() {
 }
 )GLSL";
 
-const char* const kSceneFragmentHeaderSun = "#version 450 core\n#define SUN 1\n";
-const char* const kSceneFragmentHeaderNoSun = "#version 450 core\n#define SUN 0\n";
+const char* const kSceneFragmentHeaderSun =
+    "#version 450 core\n#define SUN 1\n#define MAX_LIGHTS 64\n";
+const char* const kSceneFragmentHeaderNoSun =
+    "#version 450 core\n#define SUN 0\n#define MAX_LIGHTS 64\n";
 
 const char* const kShadowVertex = R"GLSL(#version 450 core
 layout(location = 1) in vec3 in_point_in_world;

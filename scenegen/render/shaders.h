@@ -16,7 +16,7 @@ extern const char* const kShadowFragment;
 
 // Binding points and vertex attribute locations shared by the C++ side and the shaders.
 constexpr int kMaterialsBinding = 0;  // SSBO of GpuMaterial
-constexpr int kLightsBinding = 1;     // SSBO of GpuLight
+constexpr int kMaxLights = 64;        // MAX_LIGHTS of the fragment shader headers
 constexpr int kShadowMapUnit = 0;     // texture unit of the sun's shadow map
 
 }  // namespace lineseg::scenegen::shaders
