@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -61,6 +62,15 @@ class GammaQuantizer {
 
 GaussianSource::GaussianSource(uint64_t seed) : rng_(seed) {}
 
+uint64_t NoiseRowSeed(uint64_t noise_seed, int row) {
+  // SplitMix64's finalizer over seed + (row + 1) * golden ratio: nearby seeds and rows give
+  // unrelated Mersenne Twister states.
+  uint64_t z = noise_seed + (static_cast<uint64_t>(row) + 1) * 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
 float GaussianSource::Next() {
   if (has_spare_) {
     has_spare_ = false;
@@ -98,15 +108,15 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
   if (!CheckCameraEffects(effects, &error)) throw Error(error);
   const int w = radiance_bgr32f.cols, h = radiance_bgr32f.rows;
 
-  // 1 + 2: exposure and vignetting in one pass.
-  cv::Mat x;
-  if (effects.vignetting == 0.0f) {
-    radiance_bgr32f.convertTo(x, CV_32FC3, effects.exposure);
-  } else {
-    x.create(h, w, CV_32FC3);
-    const double cu = 0.5 * (w - 1), cv_ = 0.5 * (h - 1);
-    const double r2_corner = std::max(cu * cu + cv_ * cv_, 1e-12);
-    for (int j = 0; j < h; ++j) {
+  // Every step before the JPEG works row by row (the noise of row j has its own stream,
+  // NoiseRowSeed), so rows run in parallel and the result does not depend on how they are
+  // scheduled.
+  const double cu = 0.5 * (w - 1), cv_ = 0.5 * (h - 1);
+  const double r2_corner = std::max(cu * cu + cv_ * cv_, 1e-12);
+  // 1 + 2: exposure and vignetting.
+  cv::Mat x(h, w, CV_32FC3);
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int j = rows.start; j < rows.end; ++j) {
       const cv::Vec3f* in = radiance_bgr32f.ptr<cv::Vec3f>(j);
       cv::Vec3f* out = x.ptr<cv::Vec3f>(j);
       for (int i = 0; i < w; ++i) {
@@ -116,7 +126,7 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
         out[i] = in[i] * gain;
       }
     }
-  }
+  });
 
   // 3: blur.
   if (effects.blur_sigma_px > 0.0f) {
@@ -124,27 +134,25 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
                      cv::BORDER_REFLECT_101);
   }
 
-  // 4: shot + read noise.
-  if (effects.shot_noise > 0.0f || effects.read_noise > 0.0f) {
-    GaussianSource gauss(effects.noise_seed);
-    const float shot2 = effects.shot_noise * effects.shot_noise;
-    const float read2 = effects.read_noise * effects.read_noise;
-    for (int j = 0; j < h; ++j) {
-      float* p = x.ptr<float>(j);
-      for (int k = 0; k < 3 * w; ++k) {
-        p[k] += std::sqrt(shot2 * std::max(0.0f, p[k]) + read2) * gauss.Next();
-      }
-    }
-  }
-
-  // 5 + 6: clip, gamma, quantization.
+  // 4: shot + read noise; 5 + 6: clip, gamma, quantization.
+  const bool noise = effects.shot_noise > 0.0f || effects.read_noise > 0.0f;
+  const float shot2 = effects.shot_noise * effects.shot_noise;
+  const float read2 = effects.read_noise * effects.read_noise;
   const auto quantize = std::make_unique<GammaQuantizer>(effects.gamma);
   cv::Mat image(h, w, CV_8UC3);
-  for (int j = 0; j < h; ++j) {
-    const float* p = x.ptr<float>(j);
-    uint8_t* q = image.ptr<uint8_t>(j);
-    for (int k = 0; k < 3 * w; ++k) q[k] = (*quantize)(p[k]);
-  }
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int j = rows.start; j < rows.end; ++j) {
+      float* p = x.ptr<float>(j);
+      if (noise) {
+        GaussianSource gauss(NoiseRowSeed(effects.noise_seed, j));
+        for (int k = 0; k < 3 * w; ++k) {
+          p[k] += std::sqrt(shot2 * std::max(0.0f, p[k]) + read2) * gauss.Next();
+        }
+      }
+      uint8_t* q = image.ptr<uint8_t>(j);
+      for (int k = 0; k < 3 * w; ++k) q[k] = (*quantize)(p[k]);
+    }
+  });
 
   // 7: JPEG round trip.
   if (effects.jpeg_quality > 0) {

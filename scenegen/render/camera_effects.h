@@ -23,13 +23,14 @@ bool CheckCameraEffects(const CameraEffects& effects, std::string* error);
 //  3. blur:       Gaussian, sigma = blur_sigma_px, kernel radius ceil(3 sigma) (OpenCV's
 //                 default size for float images), reflected borders; skipped when 0.
 //  4. noise:      x += sigma * n with sigma^2 = shot_noise^2 * max(x, 0) + read_noise^2 and
-//                 n ~ N(0, 1) from GaussianSource(noise_seed), drawn in row, column,
-//                 channel order (B, G, R); skipped when both are 0.
+//                 n ~ N(0, 1); row j draws from GaussianSource(NoiseRowSeed(noise_seed,
+//                 j)) in column, channel (B, G, R) order; skipped when both are 0.
 //  5. gamma:      clip to [0, 1], encode y = x^(1 / gamma).
 //  6. quantize:   round(255 y) to 8 bits.
 //  7. JPEG:       when jpeg_quality > 0, encode and decode at that quality (libjpeg via
 //                 OpenCV) so blocking and ringing are those a JPEG camera would deliver.
-// Deterministic: the same input and effects give the same bytes.
+// Deterministic: the same input and effects give the same bytes (rows are processed in
+// parallel, each independently of the others and of the thread count).
 // Throws lineseg::Error when the input is not CV_32FC3 or CheckCameraEffects fails.
 cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& effects);
 
@@ -46,5 +47,8 @@ class GaussianSource {
   float spare_ = 0.0f;
   bool has_spare_ = false;
 };
+
+// The seed of row `row`'s noise stream (a SplitMix64 hash of noise_seed and row).
+uint64_t NoiseRowSeed(uint64_t noise_seed, int row);
 
 }  // namespace lineseg::scenegen

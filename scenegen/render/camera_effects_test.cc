@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 
 #include "core/error.h"
 
@@ -116,6 +117,24 @@ TEST(ApplyCameraEffects, NoiseIsSeededAndHasTheRequestedSigma) {
   // Zero-mean: the standard error of the mean is 0.02 / sqrt(n) = 5e-5 and the noise
   // dithers away the quantization bias, so 1e-3 (20 standard errors) catches any offset.
   EXPECT_NEAR(cv::mean(c)[0] / 255.0, 0.25, 1e-3);
+}
+
+TEST(ApplyCameraEffects, ResultDoesNotDependOnTheThreadCount) {
+  cv::Mat input(97, 131, CV_32FC3);
+  cv::randu(input, 0.0, 1.2);
+  CameraEffects e;
+  e.vignetting = 0.3f;
+  e.blur_sigma_px = 1.1f;
+  e.shot_noise = 0.03f;
+  e.read_noise = 0.01f;
+  e.noise_seed = 99;
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const cv::Mat one = ApplyCameraEffects(input, e);
+  cv::setNumThreads(2);
+  const cv::Mat two = ApplyCameraEffects(input, e);
+  cv::setNumThreads(threads);
+  EXPECT_EQ(cv::norm(one, two, cv::NORM_INF), 0.0);
 }
 
 TEST(GaussianSource, HasUnitVarianceAndIsReproducible) {
