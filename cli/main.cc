@@ -21,6 +21,7 @@ const std::vector<Command>& Commands() {
   using namespace lineseg::cli;
   static const std::vector<Command> commands = {
       {"version", "print the version and the libraries' versions", RunVersion},
+      {"segment", "segment images into objects with the paper's method", RunSegment},
   };
   return commands;
 }

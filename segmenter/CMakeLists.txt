@@ -38,6 +38,14 @@ lineseg_add_test(segmenter homogeneity
 lineseg_add_test(segmenter polygon_stages
   SOURCES pipeline/polygon_stages_test.cc DEPS lineseg_segmenter_polygon_stages)
 
+# The whole pipeline (stages 1-10), its options and lineseg.segmentation/1 IO, the panels.
+lineseg_add_library(segmenter_pipeline
+  SOURCES pipeline/pipeline.cc pipeline/options_io.cc pipeline/segmentation_io.cc
+          pipeline/panels.cc
+  DEPS lineseg_segmenter_lines lineseg_segmenter_polygon_stages)
+lineseg_add_test(segmenter pipeline
+  SOURCES pipeline/pipeline_test.cc DEPS lineseg_segmenter_pipeline)
+
 # Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.
 add_subdirectory(issa)
 add_subdirectory(regions)

@@ -246,29 +246,23 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     }
   }
 
-  // --- Snap crossings closer than `snap` (single linkage over a hash grid). ---
+  // --- Snap crossings closer than `snap` (single linkage; a sweep over x). ---
   const int n_cross = static_cast<int>(crossings.size());
   DisjointSets uf(n_cross);
   {
-    std::unordered_map<int64_t, std::vector<int>> grid;
-    grid.reserve(n_cross * 2 + 1);
-    auto cell_key = [](int64_t cx, int64_t cy) { return (cx << 32) ^ (cy & 0xffffffffLL); };
+    std::vector<int> by_x(n_cross);
+    std::iota(by_x.begin(), by_x.end(), 0);
+    std::sort(by_x.begin(), by_x.end(), [&](int p, int q) {
+      return crossings[p].position.x() < crossings[q].position.x();
+    });
     const double snap2 = snap * snap;
-    for (int k = 0; k < n_cross; ++k) {
-      const int64_t cx = static_cast<int64_t>(std::floor(crossings[k].position.x() / snap));
-      const int64_t cy = static_cast<int64_t>(std::floor(crossings[k].position.y() / snap));
-      for (int64_t dx = -1; dx <= 1; ++dx) {
-        for (int64_t dy = -1; dy <= 1; ++dy) {
-          auto it = grid.find(cell_key(cx + dx, cy + dy));
-          if (it == grid.end()) continue;
-          for (int other : it->second) {
-            if ((crossings[other].position - crossings[k].position).squaredNorm() <= snap2) {
-              uf.Unite(k, other);
-            }
-          }
-        }
+    for (int i = 0; i < n_cross; ++i) {
+      const Vec2& pi = crossings[by_x[i]].position;
+      for (int j = i + 1; j < n_cross; ++j) {
+        const Vec2& pj = crossings[by_x[j]].position;
+        if (pj.x() - pi.x() > snap) break;
+        if ((pj - pi).squaredNorm() <= snap2) uf.Unite(by_x[i], by_x[j]);
       }
-      grid[cell_key(cx, cy)].push_back(k);
     }
   }
 
@@ -395,15 +389,19 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   constexpr int kMaxSnapPasses = 8;
   for (int pass = 0; pass < kMaxSnapPasses; ++pass) {
     std::vector<std::pair<int, int>> added;  // (line, vertex)
+    // index_on_line[v] = (line, index of v in vertices_on_line[line]) for each line of v.
+    std::vector<std::vector<std::pair<int, int>>> index_on_line(arrangement.NumVertices());
+    for (int l = 0; l < num_lines; ++l) {
+      for (int k = 0; k < static_cast<int>(vertices_on_line[l].size()); ++k) {
+        index_on_line[vertices_on_line[l][k].second].emplace_back(l, k);
+      }
+    }
     for (int l = 0; l < num_lines; ++l) {
       const ArrangementLine& line_l = kept[l].line;
       for (const auto& [t, p] : vertices_on_line[l]) {
-        for (int m : lines_of_vertex[p]) {
+        for (const auto& [m, k] : index_on_line[p]) {
           if (m == l) continue;
           const auto& on_m = vertices_on_line[m];
-          const int k = static_cast<int>(
-              std::find_if(on_m.begin(), on_m.end(), [&](const auto& e) { return e.second == p; }) -
-              on_m.begin());
           for (int dir : {-1, 1}) {
             for (int q = k + dir; q >= 0 && q < static_cast<int>(on_m.size()); q += dir) {
               const int w = on_m[q].second;
@@ -438,6 +436,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   };
   std::vector<EdgeBuild> edges;
   std::unordered_map<int64_t, int> edge_of_pair;
+  edge_of_pair.reserve(4 * crossings.size() + 64);
   for (int l = 0; l < num_lines; ++l) {
     const auto& on_line = vertices_on_line[l];
     const ArrangementLine& line = kept[l].line;
@@ -471,23 +470,31 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   // --- next/prev: at each vertex sort the outgoing half-edges by angle (mathematical
   // sense, atan2 on pixel coordinates); next(h) is the outgoing half-edge immediately
   // clockwise of twin(h), i.e. the previous one in counter-clockwise order. ---
-  std::vector<std::vector<std::pair<double, int>>> outgoing(arrangement.NumVertices());
-  for (int h = 0; h < arrangement.NumHalfEdges(); ++h) {
-    const HalfEdgeId id(h);
-    const Vec2 d = arrangement.DestPosition(id) - arrangement.OriginPosition(id);
-    outgoing[arrangement.Origin(id).value].emplace_back(std::atan2(d.y(), d.x()), h);
+  // Outgoing half-edges grouped by origin (counting sort), then sorted by angle.
+  const int nv = arrangement.NumVertices(), nh = arrangement.NumHalfEdges();
+  std::vector<int> offset(nv + 1, 0);
+  for (int h = 0; h < nh; ++h) ++offset[arrangement.Origin(HalfEdgeId(h)).value + 1];
+  for (int v = 0; v < nv; ++v) offset[v + 1] += offset[v];
+  std::vector<std::pair<double, int>> outgoing(nh);
+  {
+    std::vector<int> fill(offset.begin(), offset.end() - 1);
+    for (int h = 0; h < nh; ++h) {
+      const HalfEdgeId id(h);
+      const Vec2 d = arrangement.DestPosition(id) - arrangement.OriginPosition(id);
+      outgoing[fill[arrangement.Origin(id).value]++] = {std::atan2(d.y(), d.x()), h};
+    }
   }
-  std::vector<int> index_at_origin(arrangement.NumHalfEdges());
-  for (auto& out : outgoing) {
-    std::sort(out.begin(), out.end());
-    for (int k = 0; k < static_cast<int>(out.size()); ++k) index_at_origin[out[k].second] = k;
+  std::vector<int> index_at_origin(nh);
+  for (int v = 0; v < nv; ++v) {
+    std::sort(outgoing.begin() + offset[v], outgoing.begin() + offset[v + 1]);
+    for (int k = offset[v]; k < offset[v + 1]; ++k) index_at_origin[outgoing[k].second] = k;
   }
-  for (int h = 0; h < arrangement.NumHalfEdges(); ++h) {
+  for (int h = 0; h < nh; ++h) {
     const HalfEdgeId twin = Arrangement::Twin(HalfEdgeId(h));
-    const auto& out = outgoing[arrangement.Origin(twin).value];
-    const int n = static_cast<int>(out.size());
+    const int v = arrangement.Origin(twin).value;
     const int k = index_at_origin[twin.value];
-    arrangement.SetNext(HalfEdgeId(h), HalfEdgeId(out[(k - 1 + n) % n].second));
+    const int prev = k == offset[v] ? offset[v + 1] - 1 : k - 1;
+    arrangement.SetNext(HalfEdgeId(h), HalfEdgeId(outgoing[prev].second));
   }
   return arrangement;
 }

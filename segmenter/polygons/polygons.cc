@@ -67,26 +67,27 @@ bool Validate(const Arrangement& a, std::string* error, const ValidateOptions& o
   for (int i = 0; i < n; ++i) {
     const HalfEdgeId h(i);
     const HalfEdge& he = a.half_edge(h);
-    e.str("");
-    e << "half-edge " << i << ": ";
+    auto fail = [&](const char* what) {
+      return Fail(error, "half-edge " + std::to_string(i) + ": " + what);
+    };
     if (!valid_h(he.twin) || he.twin == h || a.half_edge(he.twin).twin != h) {
-      return Fail(error, e.str() + "twin(twin(h)) != h");
+      return fail("twin(twin(h)) != h");
     }
     if (!he.origin.IsValid() || he.origin.value >= a.NumVertices()) {
-      return Fail(error, e.str() + "invalid origin");
+      return fail("invalid origin");
     }
-    if (!valid_h(he.next) || !valid_h(he.prev)) return Fail(error, e.str() + "next/prev unset");
+    if (!valid_h(he.next) || !valid_h(he.prev)) return fail("next/prev unset");
     if (a.Prev(he.next) != h || a.Next(he.prev) != h) {
-      return Fail(error, e.str() + "prev(next(h)) != h or next(prev(h)) != h");
+      return fail("prev(next(h)) != h or next(prev(h)) != h");
     }
-    if (a.Origin(he.next) != a.Dest(h)) return Fail(error, e.str() + "origin(next) != dest");
+    if (a.Origin(he.next) != a.Dest(h)) return fail("origin(next) != dest");
     if (a.Origin(h) == a.Dest(h) || (a.OriginPosition(h) - a.DestPosition(h)).norm() == 0.0) {
-      return Fail(error, e.str() + "zero-length edge");
+      return fail("zero-length edge");
     }
     if (!he.face.IsValid() || he.face.value >= a.NumFaces()) {
-      return Fail(error, e.str() + "no face");
+      return fail("no face");
     }
-    if (a.Face(he.next) != he.face) return Fail(error, e.str() + "face(next(h)) != face(h)");
+    if (a.Face(he.next) != he.face) return fail("face(next(h)) != face(h)");
   }
   for (int v = 0; v < a.NumVertices(); ++v) {
     const HalfEdgeId inc = a.vertex(VertexId(v)).incident;
@@ -98,19 +99,21 @@ bool Validate(const Arrangement& a, std::string* error, const ValidateOptions& o
   const double area_tol = options.area_relative_tolerance * image_area;
   int cycle_total = 0, num_unbounded = 0;
   double bounded_sum = 0.0;
+  Ring ring;
   for (int fi = 0; fi < a.NumFaces(); ++fi) {
     const FaceId f(fi);
     const ArrangementFace& face = a.face(f);
-    e.str("");
-    e << "face " << fi << ": ";
-    if (!valid_h(face.outer)) return Fail(error, e.str() + "no boundary half-edge");
-    Ring ring;
+    auto fail = [&](const std::string& what) {
+      return Fail(error, "face " + std::to_string(fi) + ": " + what);
+    };
+    if (!valid_h(face.outer)) return fail("no boundary half-edge");
+    ring.clear();
     HalfEdgeId h = face.outer;
     do {
-      if (a.Face(h) != f) return Fail(error, e.str() + "cycle half-edge has another face");
+      if (a.Face(h) != f) return fail("cycle half-edge has another face");
       ring.push_back(a.OriginPosition(h));
       h = a.Next(h);
-      if (static_cast<int>(ring.size()) > n) return Fail(error, e.str() + "cycle not closed");
+      if (static_cast<int>(ring.size()) > n) return fail("cycle not closed");
     } while (h != face.outer);
     cycle_total += static_cast<int>(ring.size());
     const double area = SignedArea(ring);
@@ -118,13 +121,13 @@ bool Validate(const Arrangement& a, std::string* error, const ValidateOptions& o
       ++num_unbounded;
       if (std::abs(area + image_area) > area_tol) {
         e << "unbounded face area " << area << " != -" << image_area;
-        return Fail(error, e.str());
+        return fail(e.str());
       }
       continue;
     }
     if (!(area > 0.0)) {
       e << "bounded face with area " << area << " <= 0";
-      return Fail(error, e.str());
+      return fail(e.str());
     }
     bounded_sum += area;
     const size_t m = ring.size();
@@ -142,7 +145,7 @@ bool Validate(const Arrangement& a, std::string* error, const ValidateOptions& o
       if (dist > options.convexity_tolerance_px) {
         e << "not convex at vertex (" << q.x() << ", " << q.y() << "): " << dist
           << " px on the reflex side";
-        return Fail(error, e.str());
+        return fail(e.str());
       }
     }
   }

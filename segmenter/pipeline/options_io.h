@@ -1,0 +1,31 @@
+#pragma once
+// PaperSegmenterOptions <-> JSON, for `lineseg segment --params FILE.json`, `--set` and the
+// "params" block of lineseg.segmentation/1. One object per stage, one key per option field,
+// named as in the C++ structs:
+//   { "preprocess": {...}, "edges": {...}, "thinning": {...}, "chains": {...},
+//     "fit": {...}, "arrangement": {...}, "homogeneity": {...}, "merge": {...},
+//     "objects": {...}, "pipeline": {"validate": true, "max_megapixels": 16} }
+// Enums are strings: edges.mode "absolute" | "median_relative", fit.method
+// "total_least_squares" | "two_form".
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "segmenter/pipeline/pipeline.h"
+
+namespace lineseg {
+
+// Every option in effect.
+nlohmann::json OptionsToJson(const PaperSegmenterOptions& options);
+
+// Sets the options named in `j` (a subset of OptionsToJson's shape); the others keep their
+// values. Throws Error naming `where` and the key for an unknown section or key, a value of
+// the wrong type, and (after all keys are applied) the first option out of its range.
+void ApplyOptionsJson(const nlohmann::json& j, const std::string& where,
+                      PaperSegmenterOptions* options);
+
+// Applies one "section.key=value" assignment; the value is parsed as JSON (numbers, true,
+// false) or else taken as a string. Throws Error like ApplyOptionsJson.
+void ApplyOptionAssignment(const std::string& assignment, PaperSegmenterOptions* options);
+
+}  // namespace lineseg

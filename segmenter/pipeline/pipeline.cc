@@ -1,0 +1,127 @@
+#include "segmenter/pipeline/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "core/error.h"
+#include "segmenter/pipeline/options_io.h"
+
+namespace lineseg {
+
+bool PaperSegmenterOptions::Check(std::string* error) const {
+  if (!lines.Check(error) || !polygons.Check(error)) return false;
+  if (!(max_megapixels >= 0.01 && max_megapixels <= 100)) {
+    if (error) {
+      std::ostringstream e;
+      e << "pipeline.max_megapixels must be in [0.01, 100], got " << max_megapixels;
+      *error = e.str();
+    }
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+void ScaleRing(double s, Ring* ring) {
+  for (Vec2& p : *ring) p = (p + Vec2(0.5, 0.5)) * s - Vec2(0.5, 0.5);
+}
+
+}  // namespace
+
+std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions) {
+  std::vector<SegmentedRegion> out;
+  out.reserve(regions.size());
+  for (const Region& r : regions) {
+    out.push_back({r.id, r.polygons, r.mean_yuv, r.area, static_cast<int>(r.faces.size()),
+                   r.neighbours});
+  }
+  return out;
+}
+
+Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
+                              const PreprocessedImage& preprocessed,
+                              const PolygonStagesOptions& options, PolygonStagesResult* debug) {
+  PolygonStagesResult r = SegmentFromLines(lines, preprocessed.yuv, options);
+  Segmentation s;
+  s.width = preprocessed.yuv.cols;
+  s.height = preprocessed.yuv.rows;
+  s.lines = lines;
+  s.regions = ToSegmentedRegions(r.regions);
+  s.timing_ms.intersections = r.ms_intersections;
+  s.timing_ms.polygons = r.ms_polygons;
+  s.timing_ms.homogeneity = r.ms_homogeneity;
+  s.timing_ms.merge = r.ms_merge;
+  if (debug) *debug = std::move(r);
+  return s;
+}
+
+Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& options,
+                          SegmentationDebug* debug) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (input.empty()) throw Error("SegmentImage: empty image");
+  const auto t_total = Clock::now();
+
+  // Processed image = input downscaled to at most max_megapixels. Pixel centres map as
+  // x_in + 0.5 = (x_proc + 0.5) / scale (the image rectangles correspond exactly).
+  cv::Mat image = input;
+  double scale = 1.0;
+  const double pixels = static_cast<double>(input.cols) * input.rows;
+  if (pixels > options.max_megapixels * 1e6) {
+    scale = std::sqrt(options.max_megapixels * 1e6 / pixels);
+    cv::resize(input, image,
+               cv::Size(std::max(1, static_cast<int>(std::lround(input.cols * scale))),
+                        std::max(1, static_cast<int>(std::lround(input.rows * scale)))),
+               0, 0, cv::INTER_AREA);
+    scale = static_cast<double>(image.cols) / input.cols;
+  }
+
+  auto t = Clock::now();
+  PreprocessOptions pre_options = options.lines.preprocess;
+  pre_options.compute_yuv = true;
+  PreprocessedImage pre = Preprocess(image, pre_options);
+  const double ms_preprocess = MsSince(t);
+
+  LineDetection detection = DetectPaperLines(pre.grey, options.lines);
+  PolygonStagesResult* polygons_debug = debug ? &debug->polygons : nullptr;
+  Segmentation s = SegmentWithLines(detection.segments, pre, options.polygons, polygons_debug);
+  s.timing_ms.preprocess = ms_preprocess;
+  s.timing_ms.edges = detection.ms_edges;
+  s.timing_ms.lines = detection.ms_thinning + detection.ms_chains + detection.ms_fit;
+
+  s.width = input.cols;
+  s.height = input.rows;
+  if (scale != 1.0) {
+    const double inv = 1.0 / scale;
+    for (LineSegment& l : s.lines) {
+      l.p0 = (l.p0 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
+      l.p1 = (l.p1 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
+    }
+    for (SegmentedRegion& r : s.regions) {
+      for (Polygon& p : r.polygons) {
+        ScaleRing(inv, &p.outer);
+        for (Ring& h : p.holes) ScaleRing(inv, &h);
+      }
+      r.area *= inv * inv;
+    }
+  }
+  s.params = OptionsToJson(options);
+  if (debug) {
+    debug->preprocessed = std::move(pre);
+    debug->lines = std::move(detection);
+    debug->scale = scale;
+  }
+  s.timing_ms.total = MsSince(t_total);
+  return s;
+}
+
+}  // namespace lineseg

@@ -1,0 +1,85 @@
+#pragma once
+// The paper's whole pipeline (Figure 4): preprocess -> Canny -> Golay-L thinning -> point
+// link chains -> least-squares lines (segmenter/lines/paper_lines.h, stages 1-5) ->
+// arrangement -> convex faces -> homogeneity -> merge -> objects
+// (segmenter/pipeline/polygon_stages.h, stages 6-10).
+//
+// The line source is pluggable: SegmentWithLines runs stages 6-10 on any segments (a
+// baseline detector's, ground truth) with the same output type.
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "segmenter/lines/paper_lines.h"
+#include "segmenter/pipeline/polygon_stages.h"
+#include "segmenter/preprocess/preprocess.h"
+
+namespace lineseg {
+
+struct PaperSegmenterOptions {
+  PaperLineOptions lines;         // stages 1-5: preprocess, edges, thinning, chains, fit
+  PolygonStagesOptions polygons;  // stages 6-10: arrangement, homogeneity, merge, objects
+  // Images with more pixels are downscaled (cv::INTER_AREA) to this many megapixels before
+  // segmenting; all output coordinates are scaled back to the input image. The method is
+  // designed for 384x288 (0.1 MP); 16 MP keeps a run under a few seconds and its memory
+  // (a few 32-bit images) under a gigabyte. Range [0.01, 100].
+  double max_megapixels = 16.0;
+
+  bool Check(std::string* error) const;
+};
+
+struct Timing {  // milliseconds, wall clock
+  double preprocess = 0, edges = 0, lines = 0, intersections = 0, polygons = 0,
+         homogeneity = 0, merge = 0, total = 0;
+};
+
+// One region as written to lineseg.segmentation/1.
+struct SegmentedRegion {
+  int id = 0;
+  MultiPolygon polygons;
+  Eigen::Vector3d mean_yuv = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  int faces = 0;
+  std::vector<int> neighbours;
+};
+
+// The result of one image, exactly the content of lineseg.segmentation/1
+// (segmenter/pipeline/segmentation_io.h).
+struct Segmentation {
+  std::string image;  // file name (set by the caller)
+  int width = 0, height = 0;
+  std::string method = "paper";
+  nlohmann::json params;            // every option in effect
+  std::vector<LineSegment> lines;   // the line source's segments
+  std::vector<SegmentedRegion> regions;
+  Timing timing_ms;
+};
+
+// Intermediates for the Fig. 6 panels and for tests (at the processed scale).
+struct SegmentationDebug {
+  PreprocessedImage preprocessed;
+  LineDetection lines;
+  PolygonStagesResult polygons;
+  double scale = 1.0;  // processed = input * scale
+};
+
+// The whole pipeline on any image lineseg::ReadImage returns. Throws Error on bad options or
+// an unsupported image.
+Segmentation SegmentImage(const cv::Mat& image, const PaperSegmenterOptions& options,
+                          SegmentationDebug* debug = nullptr);
+
+// Stages 6-10 on given segments and a preprocessed image (the pluggable line source).
+// timing_ms.preprocess/edges/lines are left 0 for the caller to fill.
+Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
+                              const PreprocessedImage& preprocessed,
+                              const PolygonStagesOptions& options,
+                              PolygonStagesResult* debug = nullptr);
+
+// Converts stage 10's regions into the output form.
+std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions);
+
+}  // namespace lineseg

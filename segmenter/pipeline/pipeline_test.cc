@@ -1,0 +1,171 @@
+#include "segmenter/pipeline/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/polygon_ops.h"
+#include "segmenter/pipeline/options_io.h"
+#include "segmenter/pipeline/panels.h"
+#include "segmenter/pipeline/segmentation_io.h"
+
+namespace lineseg {
+namespace {
+
+constexpr int kWidth = 192;
+constexpr int kHeight = 144;
+
+Polygon PixelRect(int x0, int y0, int x1, int y1) {
+  return {{Vec2(x0 - 0.5, y0 - 0.5), Vec2(x1 + 0.5, y0 - 0.5), Vec2(x1 + 0.5, y1 + 0.5),
+           Vec2(x0 - 0.5, y1 + 0.5)},
+          {}};
+}
+
+// A wall with a door (pixels x 70..119, y 40..143, touching the bottom) and a window
+// (x 10..49, y 20..59), with seeded sensor noise (sigma 2 levels).
+cv::Mat WallScene() {
+  cv::Mat bgr(kHeight, kWidth, CV_8UC3, cv::Scalar(150, 170, 180));
+  bgr(cv::Rect(70, 40, 50, 104)).setTo(cv::Scalar(40, 60, 110));
+  bgr(cv::Rect(10, 20, 40, 40)).setTo(cv::Scalar(230, 220, 200));
+  cv::Mat noise(kHeight, kWidth, CV_16SC3);
+  cv::RNG rng(12);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 2.0);
+  cv::Mat out;
+  cv::add(bgr, noise, out, cv::noArray(), CV_8UC3);
+  return out;
+}
+
+double BestIoU(const Segmentation& s, const MultiPolygon& truth) {
+  double best = 0;
+  for (const SegmentedRegion& r : s.regions) best = std::max(best, IoU(r.polygons, truth));
+  return best;
+}
+
+// Detected lines are within about half a pixel of the drawn edges; half a pixel all round
+// a 50 x 104 door changes its area by ~3%, so 0.9 leaves room for that and nothing else
+// (a door merged into the wall or split in two scores below 0.6).
+constexpr double kMinDetectedIoU = 0.9;
+
+TEST(Pipeline, FindsTheDoorTheWindowAndTheWallWithItsOwnLines) {
+  SegmentationDebug debug;
+  const Segmentation s = SegmentImage(WallScene(), PaperSegmenterOptions{}, &debug);
+  ASSERT_TRUE(debug.polygons.validation_error.empty()) << debug.polygons.validation_error;
+  EXPECT_GE(s.lines.size(), 6u);
+  const MultiPolygon door{PixelRect(70, 40, 119, 143)};
+  const MultiPolygon window{PixelRect(10, 20, 49, 59)};
+  const MultiPolygon wall =
+      Difference(Difference({PixelRect(0, 0, kWidth - 1, kHeight - 1)}, door), window);
+  EXPECT_GE(BestIoU(s, door), kMinDetectedIoU);
+  EXPECT_GE(BestIoU(s, window), kMinDetectedIoU);
+  EXPECT_GE(BestIoU(s, wall), kMinDetectedIoU);
+  EXPECT_EQ(s.width, kWidth);
+  EXPECT_GT(s.timing_ms.total, 0.0);
+  EXPECT_EQ(RenderStagePanels(debug).size(), 7u);
+}
+
+TEST(Pipeline, ConstantImageIsOneRegionWithoutLines) {
+  const cv::Mat grey(kHeight, kWidth, CV_8UC1, cv::Scalar(77));
+  const Segmentation s = SegmentImage(grey, PaperSegmenterOptions{});
+  EXPECT_TRUE(s.lines.empty());
+  ASSERT_EQ(s.regions.size(), 1u);
+  EXPECT_NEAR(Area(s.regions[0].polygons), kWidth * kHeight, 1e-9);
+  EXPECT_NEAR(s.regions[0].mean_yuv[0], 77.0, 0.5);
+}
+
+TEST(Pipeline, SixteenBitAndDownscaledImagesKeepInputCoordinates) {
+  cv::Mat big;
+  cv::resize(WallScene(), big, cv::Size(2 * kWidth, 2 * kHeight), 0, 0, cv::INTER_NEAREST);
+  cv::Mat big16;
+  big.convertTo(big16, CV_16UC3, 257.0);
+  PaperSegmenterOptions options;
+  options.max_megapixels = kWidth * kHeight / 1e6;  // forces a 2x downscale
+  const Segmentation s = SegmentImage(big16, options);
+  EXPECT_EQ(s.width, 2 * kWidth);
+  EXPECT_EQ(s.height, 2 * kHeight);
+  double total = 0;
+  for (const SegmentedRegion& r : s.regions) total += Area(r.polygons);
+  EXPECT_LE(total, 4.0 * kWidth * kHeight * (1 + 1e-9));
+  // The door, in input coordinates (pixels 140..239, 80..287).
+  EXPECT_GE(BestIoU(s, {PixelRect(140, 80, 239, 287)}), kMinDetectedIoU);
+}
+
+TEST(OptionsIo, RoundTripsAndNamesBadOptions) {
+  PaperSegmenterOptions o;
+  o.polygons.merge.max_colour_distance = 7.5;
+  o.lines.edges.mode = CannyThresholdMode::kMedianRelative;
+  const nlohmann::json j = OptionsToJson(o);
+  PaperSegmenterOptions back;
+  ApplyOptionsJson(j, "params.json", &back);
+  EXPECT_EQ(OptionsToJson(back), j);
+  EXPECT_EQ(j["edges"]["mode"], "median_relative");
+
+  auto message = [](const nlohmann::json& bad) {
+    PaperSegmenterOptions x;
+    try {
+      ApplyOptionsJson(bad, "p.json", &x);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({{"merge", {{"max_color_distance", 3}}}}).find("merge.max_color_distance"),
+            std::string::npos);
+  EXPECT_NE(message({{"mergee", {{"x", 3}}}}).find("unknown section \"mergee\""),
+            std::string::npos);
+  const std::string range = message({{"homogeneity", {{"min_pixels", 0}}}});
+  EXPECT_NE(range.find("homogeneity.min_pixels"), std::string::npos) << range;
+  EXPECT_NE(message({{"fit", {{"method", "ransac"}}}}).find("two_form"), std::string::npos);
+  EXPECT_NE(message({{"edges", {{"aperture_size", 3.5}}}}).find("integer"), std::string::npos);
+
+  ApplyOptionAssignment("arrangement.snap_distance_px=0.25", &back);
+  EXPECT_EQ(back.polygons.arrangement.snap_distance_px, 0.25);
+  ApplyOptionAssignment("fit.method=two_form", &back);
+  EXPECT_EQ(back.lines.fit.method, LineFitMethod::kTwoForm);
+  EXPECT_THROW(ApplyOptionAssignment("arrangement.snap_distance_px=5", &back), Error);
+  EXPECT_THROW(ApplyOptionAssignment("nonsense", &back), Error);
+}
+
+TEST(SegmentationIo, WritesAndReadsBackEveryField) {
+  Segmentation s = SegmentImage(WallScene(), PaperSegmenterOptions{});
+  s.image = "wall.png";
+  const std::filesystem::path path =
+      std::filesystem::path(LINESEG_BINARY_DIR) / "test_tmp" / "segmentation_io" / "wall.json";
+  WriteSegmentation(path, s);
+  const Segmentation r = ReadSegmentation(path);
+  EXPECT_EQ(r.image, "wall.png");
+  EXPECT_EQ(r.width, s.width);
+  EXPECT_EQ(r.method, "paper");
+  EXPECT_EQ(r.params, s.params);
+  ASSERT_EQ(r.lines.size(), s.lines.size());
+  ASSERT_EQ(r.regions.size(), s.regions.size());
+  for (size_t i = 0; i < r.regions.size(); ++i) {
+    EXPECT_EQ(r.regions[i].id, s.regions[i].id);
+    EXPECT_EQ(r.regions[i].faces, s.regions[i].faces);
+    EXPECT_EQ(r.regions[i].neighbours, s.regions[i].neighbours);
+    EXPECT_DOUBLE_EQ(r.regions[i].area, s.regions[i].area);
+    // Coordinates are written with full precision: the rings come back bit-exact.
+    ASSERT_EQ(r.regions[i].polygons.size(), s.regions[i].polygons.size());
+    for (size_t k = 0; k < r.regions[i].polygons.size(); ++k) {
+      EXPECT_EQ(r.regions[i].polygons[k].outer, s.regions[i].polygons[k].outer);
+      EXPECT_EQ(r.regions[i].polygons[k].holes, s.regions[i].polygons[k].holes);
+    }
+    EXPECT_NEAR(r.regions[i].mean_yuv[0], s.regions[i].mean_yuv[0], 1e-3);  // 3 decimals
+  }
+  // A wrong schema is refused with the file's name.
+  nlohmann::json j = SegmentationToJson(s);
+  j["schema"] = "lineseg.segmentation/0";
+  EXPECT_THROW(SegmentationFromJson(j, "x.json"), Error);
+  j = SegmentationToJson(s);
+  j["regions"][0].erase("mean_yuv");
+  try {
+    SegmentationFromJson(j, "x.json");
+    FAIL() << "missing mean_yuv accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("x.json.regions[0]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lineseg
