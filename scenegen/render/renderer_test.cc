@@ -483,31 +483,39 @@ TEST(Renderer, SameInputsGiveIdenticalBytes) {
   EXPECT_EQ(cv::norm(a.radiance, b.radiance, cv::NORM_INF), 0.0);
 }
 
-// Runs a shell command, returning its exit status and its standard output + error.
-int RunChild(const std::string& command, std::string* output) {
-  // One log per test: ctest runs tests in parallel processes.
-  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string log = ::testing::TempDir() + "render_child_" + test->name() + ".log";
-  const int status = std::system((command + " > " + log + " 2>&1").c_str());
-  std::ifstream in(log);
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
   std::stringstream s;
   s << in.rdbuf();
-  *output = s.str();
+  return s.str();
+}
+
+// Runs a shell command, returning its exit status, standard output and standard error
+// (apart: sanitizer builds add reports to stderr).
+int RunChild(const std::string& command, std::string* out, std::string* err) {
+  // One log per test: ctest runs tests in parallel processes.
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string log = ::testing::TempDir() + "render_child_" + test->name();
+  const int status =
+      std::system((command + " > " + log + ".out 2> " + log + ".err").c_str());
+  *out = ReadText(log + ".out");
+  *err = ReadText(log + ".err");
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 TEST(Renderer, ImagesAreByteIdenticalWhateverLpNumThreads) {
-  std::string one, two;
-  ASSERT_EQ(RunChild("LP_NUM_THREADS=1 " RENDER_HASH_EXE, &one), 0) << one;
-  ASSERT_EQ(RunChild("LP_NUM_THREADS=2 " RENDER_HASH_EXE, &two), 0) << two;
+  std::string one, two, err;
+  ASSERT_EQ(RunChild("LP_NUM_THREADS=1 " RENDER_HASH_EXE, &one, &err), 0) << err;
+  ASSERT_EQ(RunChild("LP_NUM_THREADS=2 " RENDER_HASH_EXE, &two, &err), 0) << err;
   EXPECT_EQ(one.size(), 3u * 17u) << one;
   EXPECT_EQ(one, two);
 }
 
 TEST(Renderer, BogusGalliumDriverIsAClearErrorNotACrash) {
-  std::string out;
-  EXPECT_EQ(RunChild("GALLIUM_DRIVER=bogus " RENDER_HASH_EXE, &out), 1) << out;
-  EXPECT_NE(out.find("GALLIUM_DRIVER=\"bogus\""), std::string::npos) << out;
+  std::string out, err;
+  EXPECT_EQ(RunChild("GALLIUM_DRIVER=bogus " RENDER_HASH_EXE, &out, &err), 1) << err;
+  EXPECT_NE(err.find("GALLIUM_DRIVER=\"bogus\""), std::string::npos) << err;
+  EXPECT_TRUE(out.empty()) << out;
 }
 
 }  // namespace
