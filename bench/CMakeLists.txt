@@ -9,3 +9,8 @@ target_compile_definitions(baselines_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_Y
 # The OSMesa renderer (issue 2): frames per second of Renderer::Render at 384x288.
 add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE lineseg_render_test_worlds benchmark::benchmark)
+
+# Line detection (issue 3, stages 1-5): the paper's detector vs EDLines, LSD, FLD, Canny.
+add_executable(lines_bench lines_bench.cc)
+target_link_libraries(lines_bench PRIVATE lineseg_segmenter_lines benchmark::benchmark)
+target_compile_definitions(lines_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")

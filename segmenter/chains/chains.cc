@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <sstream>
 
@@ -28,70 +27,95 @@ double SquaredDistanceToSegment(const cv::Point& p, const cv::Point& a, const cv
   return ex * ex + ey * ey;
 }
 
+// Unit step vectors for the direction scores.
+constexpr double kInvSqrt2 = 0.70710678118654752440;
+constexpr double kUnitX[8] = {1, kInvSqrt2, 0, -kInvSqrt2, -1, -kInvSqrt2, 0, kInvSqrt2};
+constexpr double kUnitY[8] = {0, kInvSqrt2, 1, kInvSqrt2, 0, -kInvSqrt2, -1, -kInvSqrt2};
+
 // Follows and removes the chains of a padded 0/1 buffer.
 class ChainFollower {
  public:
   ChainFollower(const cv::Mat& thinned, const ChainOptions& options)
-      : options_(options), width_(thinned.cols), stride_(thinned.cols + 2) {
+      : options_(options), stride_(thinned.cols + 2) {
     buffer_.assign(static_cast<size_t>(stride_) * (thinned.rows + 2), 0);
     for (int y = 0; y < thinned.rows; ++y) {
       const uint8_t* row = thinned.ptr<uint8_t>(y);
       uint8_t* out = buffer_.data() + Index(0, y);
-      for (int x = 0; x < thinned.cols; ++x) out[x] = row[x] != 0;
+      for (int x = 0; x < thinned.cols; ++x) {
+        if (row[x]) {
+          out[x] = 1;
+          pixels_.emplace_back(x, y);
+        }
+      }
     }
     for (int d = 0; d < 8; ++d) offset_[d] = kStepY[d] * stride_ + kStepX[d];
   }
 
-  std::vector<PointChain> Run(const cv::Mat& thinned) {
-    // End pixels first (exactly one neighbour), then everything left, in raster order.
+  std::vector<PointChain> Run() {
+    // End pixels first (exactly one neighbour), then everything left, in raster order
+    // (pixels_ is in raster order).
     std::vector<cv::Point> ends;
-    for (int y = 0; y < thinned.rows; ++y) {
-      for (int x = 0; x < thinned.cols; ++x) {
-        const int i = Index(x, y);
-        if (!buffer_[i]) continue;
-        int neighbours = 0;
-        for (int d = 0; d < 8; ++d) neighbours += buffer_[i + offset_[d]];
-        if (neighbours == 1) ends.emplace_back(x, y);
-      }
+    for (const cv::Point& p : pixels_) {
+      const int i = Index(p.x, p.y);
+      int neighbours = 0;
+      for (int d = 0; d < 8; ++d) neighbours += buffer_[i + offset_[d]];
+      if (neighbours == 1) ends.push_back(p);
     }
     for (const cv::Point& p : ends) StartFrom(p);
-    for (int y = 0; y < thinned.rows; ++y) {
-      for (int x = 0; x < thinned.cols; ++x) StartFrom(cv::Point(x, y));
-    }
+    for (const cv::Point& p : pixels_) StartFrom(p);
     return std::move(chains_);
   }
 
  private:
   int Index(int x, int y) const { return (y + 1) * stride_ + x + 1; }
 
+  // Point k counted from the front end of the chain being grown (backward_ holds the
+  // points in front of the start, nearest first; forward_ the start and after).
+  const cv::Point& FromFront(int k) const {
+    const int nb = static_cast<int>(backward_.size());
+    return k < nb ? backward_[nb - 1 - k] : forward_[k - nb];
+  }
+  const cv::Point& FromBack(int k) const {
+    const int nf = static_cast<int>(forward_.size());
+    return k < nf ? forward_[nf - 1 - k] : backward_[k - nf];
+  }
+
   // Grows a chain from `seed` (if still set), then the chains that its curvature breaks
   // started.
   void StartFrom(const cv::Point& seed) {
+    if (!buffer_[Index(seed.x, seed.y)]) return;
     pending_.push_back(seed);
     while (!pending_.empty()) {
       const cv::Point s = pending_.back();
       pending_.pop_back();
       if (!buffer_[Index(s.x, s.y)]) continue;
       buffer_[Index(s.x, s.y)] = 0;
-      std::deque<cv::Point> chain = {s};
-      Grow(&chain, /*at_back=*/true);
-      Grow(&chain, /*at_back=*/false);
-      if (static_cast<int>(chain.size()) >= options_.min_length_points) {
-        chains_.push_back(PointChain{std::vector<cv::Point>(chain.begin(), chain.end())});
+      forward_.assign(1, s);
+      backward_.clear();
+      Grow(/*at_back=*/true);
+      Grow(/*at_back=*/false);
+      const int size = static_cast<int>(forward_.size() + backward_.size());
+      if (size >= options_.min_length_points) {
+        PointChain chain;
+        chain.points.reserve(size);
+        chain.points.assign(backward_.rbegin(), backward_.rend());
+        chain.points.insert(chain.points.end(), forward_.begin(), forward_.end());
+        chains_.push_back(std::move(chain));
       }
     }
   }
 
   // Extends one end of the chain until no neighbour is left or the string height passes
   // its threshold (the rejected candidate is queued as the start of the next chain).
-  void Grow(std::deque<cv::Point>* chain, bool at_back) {
+  void Grow(bool at_back) {
     const int span = options_.curvature_span_points;
+    std::vector<cv::Point>& grown = at_back ? forward_ : backward_;
     cv::Point window[kMaxSpan];
     while (true) {
-      const int size = static_cast<int>(chain->size());
-      const cv::Point p = at_back ? chain->back() : chain->front();
+      const int size = static_cast<int>(forward_.size() + backward_.size());
+      const cv::Point p = at_back ? FromBack(0) : FromFront(0);
       const int back = std::min(size - 1, span - 1);
-      const cv::Point q = at_back ? (*chain)[size - 1 - back] : (*chain)[back];
+      const cv::Point q = at_back ? FromBack(back) : FromFront(back);
       const double rx = p.x - q.x, ry = p.y - q.y;
       const int i = Index(p.x, p.y);
       int best = -1;
@@ -102,8 +126,7 @@ class ChainFollower {
           best = d;
           break;
         }
-        const double score = (kStepX[d] * rx + kStepY[d] * ry) /
-                             std::sqrt(double(kStepX[d] * kStepX[d] + kStepY[d] * kStepY[d]));
+        const double score = kUnitX[d] * rx + kUnitY[d] * ry;
         if (score > best_score) {
           best_score = score;
           best = d;
@@ -112,8 +135,9 @@ class ChainFollower {
       if (best < 0) return;
       const cv::Point c(p.x + kStepX[best], p.y + kStepY[best]);
       if (size >= span - 1) {
+        // The window in order along the chain, ending at the candidate.
         for (int k = 0; k < span - 1; ++k) {
-          window[k] = at_back ? (*chain)[size - span + 1 + k] : (*chain)[span - 2 - k];
+          window[k] = at_back ? FromBack(span - 2 - k) : FromFront(span - 2 - k);
         }
         window[span - 1] = c;
         if (StringHeight(window, span) > options_.max_string_height_px) {
@@ -122,19 +146,16 @@ class ChainFollower {
         }
       }
       buffer_[i + offset_[best]] = 0;
-      if (at_back) {
-        chain->push_back(c);
-      } else {
-        chain->push_front(c);
-      }
+      grown.push_back(c);
     }
   }
 
   const ChainOptions options_;
-  const int width_;
   const int stride_;
   int offset_[8];
   std::vector<uint8_t> buffer_;
+  std::vector<cv::Point> pixels_;  // the edge pixels in raster order
+  std::vector<cv::Point> forward_, backward_;
   std::vector<cv::Point> pending_;
   std::vector<PointChain> chains_;
 };
@@ -174,7 +195,7 @@ std::vector<PointChain> FindPointChains(const cv::Mat& thinned, const ChainOptio
                 std::to_string(thinned.type()));
   }
   ChainFollower follower(thinned, options);
-  return follower.Run(thinned);
+  return follower.Run();
 }
 
 }  // namespace lineseg

@@ -51,8 +51,10 @@ struct ChainOptions {
   double max_string_height_px = 1.0;
 
   // Chains with fewer points are dropped. An 8-connected chain of n points spans
-  // (n - 1) to (n - 1) sqrt(2) pixels. Tuned on York Urban. Range [2, 100000].
-  int min_length_points = 15;
+  // (n - 1) to (n - 1) sqrt(2) pixels. Default 8: short pieces of an edge broken at
+  // junctions are kept so that stage 5 can merge them; the final length filter is
+  // LineFitOptions::min_length_px. Tuned on York Urban. Range [2, 100000].
+  int min_length_points = 8;
 
   bool Check(std::string* error) const;
 };

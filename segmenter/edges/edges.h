@@ -32,10 +32,11 @@ struct EdgeOptions {
 
   // Absolute hysteresis thresholds, in gradient-magnitude units (see above). A pixel
   // with magnitude above `high_threshold` starts an edge, one above `low_threshold`
-  // continues it. Defaults measured on York Urban (segmenter/README.md); Canny
-  // suggests high = 2..3 x low.
-  double low_threshold = 40.0;
-  double high_threshold = 100.0;
+  // continues it. Defaults 20 / 60 (steps of about 8 and 24 grey levels after the default
+  // smoothing) measured on York Urban (segmenter/README.md): 40 / 100 lost 0.09 of the
+  // recall. Canny suggests high = 2..3 x low.
+  double low_threshold = 20.0;
+  double high_threshold = 60.0;
 
   // kMedianRelative: thresholds as multiples of the median gradient magnitude.
   double low_ratio = 1.0;

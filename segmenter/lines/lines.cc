@@ -64,6 +64,10 @@ bool LineFitOptions::Check(std::string* error) const {
     s << "fit.merge_max_offset_px = " << merge_max_offset_px << " is outside [0, 50]";
   } else if (!(merge_max_gap_px >= 0.0 && merge_max_gap_px <= 10000.0)) {
     s << "fit.merge_max_gap_px = " << merge_max_gap_px << " is outside [0, 10000]";
+  } else if (!(min_length_px >= 0.0 && min_length_px <= 100000.0)) {
+    s << "fit.min_length_px = " << min_length_px << " is outside [0, 100000]";
+  } else if (!(merge_min_support >= 0.0 && merge_min_support <= 1.0)) {
+    s << "fit.merge_min_support = " << merge_min_support << " is outside [0, 1]";
   } else if (!(merge_max_rms_px > 0.0 && merge_max_rms_px <= 50.0)) {
     s << "fit.merge_max_rms_px = " << merge_max_rms_px << " is outside (0, 50]";
   } else {
@@ -202,11 +206,19 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
     return a.segment.Length() > b.segment.Length();
   };
   std::stable_sort(segments.begin(), segments.end(), by_length);
-  if (!options.merge_collinear) return segments;
+  auto drop_short = [&](std::vector<FittedSegment>* list) {
+    while (!list->empty() && list->back().segment.Length() < options.min_length_px) {
+      list->pop_back();
+    }
+  };
+  if (!options.merge_collinear) {
+    drop_short(&segments);
+    return segments;
+  }
 
   const double min_cos = std::cos(options.merge_max_angle_deg * std::numbers::pi / 180.0);
   const int n = static_cast<int>(segments.size());
-  std::vector<bool> alive(n, true);
+  std::vector<char> alive(n, 1);
   // Segment i (the longer, earlier one) absorbs j when the rules of LineFitOptions hold.
   auto try_merge = [&](FittedSegment* a, const FittedSegment& b) {
     if (std::abs(a->line.direction.dot(b.line.direction)) < min_cos) return false;
@@ -235,31 +247,115 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
       t_min = std::min(t_min, t);
       t_max = std::max(t_max, t);
     }
+    const Vec2 extent = (t_max - t_min) * line.direction;
+    const double digital_length =
+        std::max(std::abs(extent.x()), std::abs(extent.y())) + 1.0;
+    if (sums.n < options.merge_min_support * digital_length) return false;
     a->line = line;
     a->sums = sums;
     a->rms_px = rms;
     a->segment = {line.point + t_min * line.direction, line.point + t_max * line.direction};
     return true;
   };
+  // Candidates by place and direction: two segments can only merge when their bounding
+  // boxes, grown by the gap and offset tolerances, overlap and their angles differ by at
+  // most the angle tolerance. Each pass files the live segments by (grid cell of the
+  // grown box, angle bin of width >= the tolerance) and compares a segment only with the
+  // segments filed in its cells and in its own and the two neighbouring angle bins. A
+  // segment that grows by a merge may reach new cells and turn a little; passes repeat
+  // until one merges nothing. The test of a pair depends only on the two segments, so
+  // after the first pass only pairs with a segment that grew in the previous pass are
+  // tested again.
+  const double reach = options.merge_max_gap_px + options.merge_max_offset_px;
+  const double cell = std::max(32.0, 2.0 * reach);
+  const double bin_width =
+      std::max(0.5, options.merge_max_angle_deg) * std::numbers::pi / 180.0;
+  const int bins = std::max(3, static_cast<int>(std::ceil(std::numbers::pi / bin_width)));
+  double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
+  double max_x = -min_x, max_y = -min_x;
+  for (const FittedSegment& f : segments) {
+    for (const Vec2& p : {f.segment.p0, f.segment.p1}) {
+      min_x = std::min(min_x, p.x());
+      min_y = std::min(min_y, p.y());
+      max_x = std::max(max_x, p.x());
+      max_y = std::max(max_y, p.y());
+    }
+  }
+  const int cols = n > 0 ? static_cast<int>((max_x - min_x + 2 * reach) / cell) + 1 : 0;
+  const int rows = n > 0 ? static_cast<int>((max_y - min_y + 2 * reach) / cell) + 1 : 0;
+  // Cell range [c0, c1] x [r0, r1] of a segment's grown box.
+  auto cells_of = [&](const LineSegment& s, int* c0, int* c1, int* r0, int* r1) {
+    const double x0 = std::min(s.p0.x(), s.p1.x()) - min_x;
+    const double x1 = std::max(s.p0.x(), s.p1.x()) + 2 * reach - min_x;
+    const double y0 = std::min(s.p0.y(), s.p1.y()) - min_y;
+    const double y1 = std::max(s.p0.y(), s.p1.y()) + 2 * reach - min_y;
+    *c0 = std::clamp(static_cast<int>(x0 / cell), 0, cols - 1);
+    *c1 = std::clamp(static_cast<int>(x1 / cell), 0, cols - 1);
+    *r0 = std::clamp(static_cast<int>(y0 / cell), 0, rows - 1);
+    *r1 = std::clamp(static_cast<int>(y1 / cell), 0, rows - 1);
+  };
+  auto bin_of = [&](const FittedSegment& f) {
+    double a = std::atan2(f.line.direction.y(), f.line.direction.x());
+    if (a < 0.0) a += std::numbers::pi;
+    return std::clamp(static_cast<int>(a / bin_width), 0, bins - 1) % bins;
+  };
+  const size_t keys = static_cast<size_t>(cols) * rows * bins;
+  // grid[key]: the segments filed under (cell, angle bin). Segments are visited from the
+  // shortest to the longest and each is filed after its own query, so a query sees only
+  // shorter segments, which the longer one absorbs; every pair is met once per pass.
+  std::vector<std::vector<int>> grid(keys);
+  std::vector<size_t> used_keys;
+  std::vector<int> seen(n, -1);
+  std::vector<char> grew(n, 1), grew_now(n, 0);  // pass 1 tests every pair
   bool changed = true;
   while (changed) {
     changed = false;
-    for (int i = 0; i < n; ++i) {
+    std::fill(grew_now.begin(), grew_now.end(), 0);
+    for (const size_t key : used_keys) grid[key].clear();
+    used_keys.clear();
+    std::fill(seen.begin(), seen.end(), -1);
+    for (int i = n - 1; i >= 0; --i) {
       if (!alive[i]) continue;
-      for (int j = i + 1; j < n; ++j) {
-        if (!alive[j]) continue;
-        if (try_merge(&segments[i], segments[j])) {
-          alive[j] = false;
-          changed = true;
+      int c0, c1, r0, r1;
+      cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
+      const int bin_i = bin_of(segments[i]);
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          for (const int db : {bins - 1, 0, 1}) {
+            const size_t key = static_cast<size_t>(r * cols + c) * bins + (bin_i + db) % bins;
+            for (const int j : grid[key]) {
+              // Only segments after i (shorter) are filed: i absorbs them.
+              if (!alive[j] || seen[j] == i) continue;
+              seen[j] = i;
+              if (!grew[i] && !grew[j] && !grew_now[i]) continue;  // tested before
+              if (try_merge(&segments[i], segments[j])) {
+                alive[j] = 0;
+                grew_now[i] = 1;
+                changed = true;
+              }
+            }
+          }
+        }
+      }
+      // File i (with its box after any merges) for the longer segments still to come.
+      cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
+      const int bin_after = bin_of(segments[i]);
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          const size_t key = static_cast<size_t>(r * cols + c) * bins + bin_after;
+          if (grid[key].empty()) used_keys.push_back(key);
+          grid[key].push_back(i);
         }
       }
     }
+    grew.swap(grew_now);
   }
   std::vector<FittedSegment> merged;
   for (int i = 0; i < n; ++i) {
     if (alive[i]) merged.push_back(segments[i]);
   }
   std::stable_sort(merged.begin(), merged.end(), by_length);
+  drop_short(&merged);
   return merged;
 }
 

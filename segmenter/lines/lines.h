@@ -98,12 +98,14 @@ struct LineFitOptions {
   // gentle curves, bends spread over more than 5 points, and the rounded corners that
   // smoothing leaves. Default on.
   bool split_chains = true;
-  // In pixels. A digital straight line lies within 0.5 px of its line; 1.5 px leaves
-  // room for edge noise. Tuned on York Urban. Range (0, 100].
-  double split_max_distance_px = 1.5;
+  // In pixels. A digital straight line lies within 0.5 px of its line; 1.0 px leaves
+  // room for edge noise. On York Urban 1.0 gave higher precision than 1.5 at the same
+  // recall. Range (0, 100].
+  double split_max_distance_px = 1.0;
 
-  // Pieces (of a split chain) with fewer points are dropped. Range [2, 100000].
-  int min_points = 15;
+  // Pieces (of a split chain) with fewer points are dropped; as
+  // ChainOptions::min_length_points. Range [2, 100000].
+  int min_points = 8;
 
   // Merge collinear segments (the same edge broken by a gap or a junction) before the
   // arrangement, which would otherwise fill with slivers between near-identical lines.
@@ -115,10 +117,27 @@ struct LineFitOptions {
   // and the merged points' rms distance from their new line is at most
   // merge_max_rms_px. Merged segments refit from the summed accumulators (O(1)).
   bool merge_collinear = true;
+  // Segments shorter than this after merging are dropped, in pixels. Separate from the
+  // chain and piece minimum (counted in points, before merging) so that pieces of one
+  // edge broken at junctions survive long enough to be joined. Default 15 px (tuned on
+  // York Urban). Range [0, 100000].
+  double min_length_px = 15.0;
+  // Defaults: 2° (twice the direction error of a 15 px fit with 0.5 px noise), 2 px (a
+  // little more than the 1 px split tolerance on both sides), 25 px (a door frame or a
+  // junction interrupts a wall edge by less), 1 px rms. Tuned on York Urban (recall
+  // +0.01 over 1.5 px / 20 px).
   double merge_max_angle_deg = 2.0;   // range [0, 45]
-  double merge_max_offset_px = 1.5;   // range [0, 50]
-  double merge_max_gap_px = 10.0;     // range [0, 10000]
+  double merge_max_offset_px = 2.0;   // range [0, 50]
+  double merge_max_gap_px = 25.0;     // range [0, 10000]
   double merge_max_rms_px = 1.0;      // range (0, 50]
+  // And the merged segment must be supported by edge points along at least this fraction
+  // of its length: n / (max(|dx|, |dy|) + 1) >= merge_min_support, where n is the number
+  // of chain points and dx, dy the segment's extent (a solid 8-connected digital line has
+  // exactly max(|dx|, |dy|) + 1 points, at any angle). Keeps merging from bridging
+  // texture into long lines: merged noise fragments have support about 0.5. Default 0.6
+  // (York Urban: 0.7 cost 0.006 recall, 0.5 let noise merge).
+  // Range [0, 1].
+  double merge_min_support = 0.6;
 
   bool Check(std::string* error) const;
 };
@@ -136,8 +155,9 @@ struct FittedSegment {
 std::vector<FittedSegment> FitChains(const std::vector<PointChain>& chains,
                                      const LineFitOptions& options);
 
-// Merges collinear near-duplicates (see LineFitOptions). Deterministic: longer segments
-// absorb shorter ones; the result is sorted by decreasing length.
+// Merges collinear near-duplicates (see LineFitOptions), then drops segments shorter than
+// min_length_px. Deterministic: longer segments absorb shorter ones; the result is sorted
+// by decreasing length.
 std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
                                           const LineFitOptions& options);
 

@@ -110,13 +110,15 @@ TEST(FitChains, BentChainIsSplitAtItsBend) {
   // Two arms at 150° to each other in one chain (a bend the 5-point string height would
   // let through): split at the bend into two segments. Near a bend of 30° the points of
   // one arm stay within the split threshold (1.5 px) of the other arm's line for
-  // 1.5 / sin(30°) = 3 px, so each segment ends within 3 px of it, plus 0.5 px pixel
-  // rounding and 0.5 px for the fit tilting towards the points it keeps: 4 px.
+  // 1.5 / sin(30°) = 3 px (with the split threshold set to 1.5 px here), so each segment
+  // ends within 3 px of it, plus 0.5 px pixel rounding and 0.5 px for the fit tilting
+  // towards the points it keeps: 4 px.
   PointChain chain = DigitalSegment(Vec2(10, 100), Vec2(100, 100));
   const PointChain second = DigitalSegment(Vec2(100, 100), Vec2(100 + 80 * std::cos(kPi / 6),
                                                                 100 - 80 * std::sin(kPi / 6)));
   chain.points.insert(chain.points.end(), second.points.begin() + 1, second.points.end());
   LineFitOptions options;
+  options.split_max_distance_px = 1.5;
   const std::vector<FittedSegment> fits = FitChains({chain}, options);
   ASSERT_EQ(fits.size(), 2u);
   for (const FittedSegment& f : fits) {
@@ -130,7 +132,10 @@ TEST(FitChains, BentChainIsSplitAtItsBend) {
 }
 
 TEST(MergeCollinear, MergesPiecesAcrossSmallGapsOnly) {
-  LineFitOptions options;  // gap 10 px, offset 1.5 px, angle 2°
+  LineFitOptions options;
+  options.merge_max_gap_px = 10.0;
+  options.merge_max_offset_px = 1.5;
+  options.merge_max_angle_deg = 2.0;
   auto fit = [&](const Vec2& a, const Vec2& b) {
     return FitChains({DigitalSegment(a, b)}, options).at(0);
   };

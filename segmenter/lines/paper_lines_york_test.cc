@@ -17,10 +17,11 @@ constexpr double kMaxDistancePx = 2.0;
 constexpr double kMaxAngleDeg = 5.0;
 
 // Floors earned by measurement with the default options (segmenter/README.md,
-// "Stages 1-5: lines": recall 0.665, precision 0.413 on the 51 images), a little below
+// "Stages 1-5: lines": recall 0.811, precision 0.363 on the 51 images), a little below
 // the measured values so that harmless changes (rounding, OpenCV versions) do not fail.
-constexpr double kMinRecall = 0.64;
-constexpr double kMinPrecision = 0.39;
+// EDLines reaches recall 0.80, precision 0.35 in the same metric.
+constexpr double kMinRecall = 0.79;
+constexpr double kMinPrecision = 0.34;
 
 TEST(PaperLinesYork, RecallAndPrecisionFloors) {
   const std::vector<testing::YorkImage> images = testing::ListYorkImages(LINESEG_YORK_DIR);

@@ -22,9 +22,10 @@ struct PreprocessOptions {
   // Standard deviation of the Gaussian applied to `grey` before edge detection, in
   // pixels; 0 disables smoothing. OpenCV's Canny does not smooth (its Sobel aperture is
   // the only low-pass), so without it sensor noise and JPEG blocking become edges.
-  // Default 1.0 px: measured on the York Urban training photos, see segmenter/README.md.
-  // Range [0, 10]. The kernel covers +-3 sigma (size 2*ceil(3 sigma)+1).
-  double smoothing_sigma_px = 1.0;
+  // Default 0.7 px: on the York Urban training photos 0.7 kept more faint edges than 1.0
+  // (recall +0.06 at the same thresholds) while 0 and 0.5 let noise break the lines
+  // (segmenter/README.md). Range [0, 10]. Kernel size 2*ceil(3 sigma)+1.
+  double smoothing_sigma_px = 0.7;
 
   // Also smooth `yuv` with the same Gaussian. Off by default: the homogeneity test
   // measures the colour spread of the pixels themselves.

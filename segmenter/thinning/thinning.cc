@@ -20,38 +20,90 @@ Table MakeTable(const NeighbourhoodElement& element) {
   return table;
 }
 
-// One parallel hit-or-miss pass of one element over the foreground list; returns the
-// number of pixels removed. `hits` is scratch space.
-int ApplyElement(const Table& table, int stride, const std::vector<int>& foreground,
-                 uint8_t* buffer, std::vector<int>* hits) {
-  hits->clear();
-  for (const int i : foreground) {
-    const uint8_t* p = buffer + i;
-    if (*p && table[NeighbourhoodCode(p, stride)]) hits->push_back(i);
-  }
-  for (const int i : *hits) buffer[i] = 0;
-  return static_cast<int>(hits->size());
-}
-
-// Applies the elements in turn until a full sequence removes nothing; returns the number
-// of pixels removed.
-template <size_t N>
-int ThinUntilStable(const std::array<Table, N>& tables, int stride, std::vector<int>* foreground,
-                    uint8_t* buffer, std::vector<int>* hits) {
-  int total = 0;
-  while (true) {
-    int removed = 0;
-    for (const Table& table : tables) removed += ApplyElement(table, stride, *foreground, buffer, hits);
-    if (removed == 0) return total;
-    total += removed;
-    // Drop the removed pixels from the list so later passes skip them.
-    size_t kept = 0;
-    for (const int i : *foreground) {
-      if (buffer[i]) (*foreground)[kept++] = i;
+// The thinning state: a padded 0/1 image, every foreground pixel's neighbourhood code
+// (kept up to date as pixels are removed, so a hit test is one table lookup), and for
+// each family of elements the pixels whose code changed since that family was last
+// stable (only those can hit again).
+class Thinner {
+ public:
+  Thinner(const cv::Mat& edges) : stride_(edges.cols + 2) {
+    const size_t size = static_cast<size_t>(stride_) * (edges.rows + 2);
+    buffer_.assign(size, 0);
+    codes_.assign(size, 0);
+    for (int y = 0; y < edges.rows; ++y) {
+      const uint8_t* row = edges.ptr<uint8_t>(y);
+      uint8_t* out = buffer_.data() + (y + 1) * stride_ + 1;
+      for (int x = 0; x < edges.cols; ++x) {
+        if (row[x]) {
+          out[x] = 1;
+          foreground_.push_back((y + 1) * stride_ + x + 1);
+        }
+      }
     }
-    foreground->resize(kept);
+    const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+    const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
+    for (int d = 0; d < 8; ++d) offset_[d] = dy[d] * stride_ + dx[d];
+    for (const int i : foreground_) codes_[i] = NeighbourhoodCode(buffer_.data() + i, stride_);
+    for (auto& pending : pending_) pending = foreground_;
   }
-}
+
+  // Applies the family's elements in turn until a full sequence removes nothing, visiting
+  // only pixels whose code changed; returns the number of pixels removed.
+  template <size_t N>
+  int RunFamily(int family, const std::array<Table, N>& tables) {
+    std::vector<int> current;
+    current.swap(pending_[family]);
+    std::vector<int> next;
+    int total = 0;
+    while (!current.empty()) {
+      int removed = 0;
+      for (const Table& table : tables) {
+        hits_.clear();
+        for (const int i : current) {
+          if (buffer_[i] && table[codes_[i]]) hits_.push_back(i);
+        }
+        for (const int i : hits_) {
+          if (!buffer_[i]) continue;  // listed twice
+          ++removed;
+          buffer_[i] = 0;
+          for (int d = 0; d < 8; ++d) {
+            const int j = i + offset_[d];
+            // j sees i in the opposite direction.
+            codes_[j] &= static_cast<uint8_t>(~(1u << ((d + 4) & 7)));
+            if (!buffer_[j]) continue;
+            current.push_back(j);  // later elements of this sequence
+            next.push_back(j);     // earlier elements, in the next sequence
+            for (int f = 0; f < 2; ++f) {
+              if (f != family) pending_[f].push_back(j);
+            }
+          }
+        }
+      }
+      total += removed;
+      if (removed == 0) break;
+      current.swap(next);
+      next.clear();
+    }
+    return total;
+  }
+
+  cv::Mat Result(cv::Size size) const {
+    cv::Mat thinned(size, CV_8UC1, cv::Scalar(0));
+    for (const int i : foreground_) {
+      if (buffer_[i]) thinned.at<uint8_t>(i / stride_ - 1, i % stride_ - 1) = 255;
+    }
+    return thinned;
+  }
+
+ private:
+  const int stride_;
+  int offset_[8];
+  std::vector<uint8_t> buffer_;
+  std::vector<uint8_t> codes_;
+  std::vector<int> foreground_;
+  std::vector<int> pending_[2];  // per family: 0 = Golay L, 1 = staircase
+  std::vector<int> hits_;
+};
 
 }  // namespace
 
@@ -114,34 +166,15 @@ cv::Mat ThinEdges(const cv::Mat& edges, const ThinningOptions& options) {
   }();
 
   // Work on a copy with a one-pixel background frame, so every pixel has 8 neighbours.
-  const int stride = edges.cols + 2;
-  std::vector<uint8_t> buffer(static_cast<size_t>(stride) * (edges.rows + 2), 0);
-  std::vector<int> foreground;
-  for (int y = 0; y < edges.rows; ++y) {
-    const uint8_t* row = edges.ptr<uint8_t>(y);
-    uint8_t* out = buffer.data() + (y + 1) * stride + 1;
-    for (int x = 0; x < edges.cols; ++x) {
-      if (row[x]) {
-        out[x] = 1;
-        foreground.push_back((y + 1) * stride + x + 1);
-      }
-    }
-  }
-
-  std::vector<int> hits;
+  Thinner thinner(edges);
   for (int round = 0; round < options.max_rounds; ++round) {
-    ThinUntilStable(kGolayTables, stride, &foreground, buffer.data(), &hits);
+    thinner.RunFamily(0, kGolayTables);
     if (!options.remove_staircase) break;
     // Both families are stable when the staircase pass removes nothing (L was stable
     // just before it); otherwise its removals may have created new L hits.
-    if (ThinUntilStable(kStaircaseTables, stride, &foreground, buffer.data(), &hits) == 0) break;
+    if (thinner.RunFamily(1, kStaircaseTables) == 0) break;
   }
-
-  cv::Mat thinned(edges.size(), CV_8UC1, cv::Scalar(0));
-  for (const int i : foreground) {
-    if (buffer[i]) thinned.at<uint8_t>(i / stride - 1, i % stride - 1) = 255;
-  }
-  return thinned;
+  return thinner.Result(edges.size());
 }
 
 }  // namespace lineseg

@@ -52,9 +52,11 @@
 //     foreground neighbours at a right angle with the opposite three pixels empty, i.e.
 //     lines are 8-connected without 4-connected redundancy.
 //
-// Implementation: one 256-entry lookup table per element over the neighbourhood code; a
-// pass visits only the current foreground pixels (kept in a list), so the cost is
-// O(edge pixels x passes), not O(image pixels).
+// Implementation: one 256-entry lookup table per element over the neighbourhood code.
+// Every foreground pixel's code is computed once and updated when a neighbour is removed,
+// so a hit test is one lookup; after the first sequence of a family only the pixels whose
+// code changed since are visited again. The cost is O(edge pixels + removals), plus one
+// scan of the image to find the edge pixels.
 
 #include <array>
 #include <cstdint>
