@@ -104,6 +104,8 @@ std::vector<Field> Fields(PaperSegmenterOptions* o) {
       Number("fit", "merge_max_offset_px", &fit.merge_max_offset_px),
       Number("fit", "merge_max_gap_px", &fit.merge_max_gap_px),
       Number("fit", "merge_max_rms_px", &fit.merge_max_rms_px),
+      Number("fit", "merge_min_support", &fit.merge_min_support),
+      Number("fit", "min_length_px", &fit.min_length_px),
       Number("arrangement", "merge_distance_px", &ar.merge_distance_px),
       Number("arrangement", "snap_distance_px", &ar.snap_distance_px),
       Number("arrangement", "min_support_fraction", &ar.min_support_fraction),
