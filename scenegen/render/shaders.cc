@@ -138,15 +138,18 @@ float Specular(float lobe_scale, float s, vec3 n, vec3 l, vec3 to_eye, float n_d
   return lobe_scale * pow(max(dot(n, h), 0.0), s) * n_dot_l;
 }
 
-// Sun shadow lookup (one nearest-texel comparison, no PCF: hard-edged shadows). The
-// stored depth of a receiver's own plane at the nearest texel centre differs from the
-// receiver's depth by up to (sqrt(2)/2) texel * tan(theta) (theta = angle between normal
-// and sun), which would shadow the surface itself (acne). Moving the lookup point off the
-// surface along its normal by delta makes the receiver delta / cos(theta) nearer the sun
-// than its plane, which clears that error when delta > 0.71 texel * sin(theta); we use
-// delta = texel * (0.75 sin(theta) + 0.15) plus a tiny constant depth bias for float
-// rounding. The price is a light leak of about half a texel where a caster touches a
-// receiver (wall-ceiling corners): keep texels small (RendererOptions::shadow_map_size).
+// Sun shadow lookup: hard shadows (no PCF blending), the point is lit only when it is
+// nearer the sun than the stored depth at all four texels around it (textureGather of
+// comparisons, then the minimum). The four-texel test closes the light leak that a
+// single nearest-texel comparison has where a caster touches a receiver (the wall just
+// under the ceiling): one of the four caster depths is always at least as near the sun
+// as the caster at the point itself. Acne: the four stored depths of the receiver's own
+// plane differ from the receiver's depth by up to sqrt(2) texel * tan(theta) (theta =
+// angle between normal and sun); moving the lookup point off the surface along its normal
+// by delta makes it delta / cos(theta) nearer the sun, which clears that when
+// delta > 1.42 texel * sin(theta). We use delta = texel * (1.5 sin(theta) + 0.15) plus a
+// tiny constant depth bias for float rounding; shadow edges move outwards by about one
+// texel.
 uniform mat4 u_sun_clip_from_world;
 
 void main() {
@@ -178,12 +181,13 @@ void main() {
     float n_dot_l = max(dot(n, l), 0.0);
     if (n_dot_l > 0.0) {
       float sin_theta = sqrt(max(0.0, 1.0 - n_dot_l * n_dot_l));
-      float delta = u_sun_texel_m * (0.75 * sin_theta + 0.15);
+      float delta = u_sun_texel_m * (1.5 * sin_theta + 0.15);
       vec4 c = u_sun_clip_from_world * vec4(p + delta * n, 1.0);
       vec3 coord = 0.5 * (c.xyz / c.w) + 0.5;
       float visible = 1.0;
       if (all(greaterThanEqual(coord, vec3(0.0))) && all(lessThanEqual(coord, vec3(1.0)))) {
-        visible = texture(u_shadow_map, vec3(coord.xy, coord.z - u_sun_depth_bias));
+        vec4 lit = textureGather(u_shadow_map, coord.xy, coord.z - u_sun_depth_bias);
+        visible = min(min(lit.x, lit.y), min(lit.z, lit.w));
       }
       radiance += visible * u_sun_radiance *
                   (albedo * n_dot_l + Specular(lobe_scale, shininess, n, l, to_eye, n_dot_l));
