@@ -1,5 +1,5 @@
 // Google Benchmark of the baselines (issue 4), single thread: the ISSA-style line source
-// (Canny + orientation-selective Hough + supported extents), with cv::Canny alone as the
+// (Canny + orientation-selective Hough + supported extents), with its Canny alone as the
 // reference in the same run, and the two pixel-based region segmenters (labels + exact
 // outlines). Frames: the York Urban training photos resized to the paper's 384x288 when
 // LINESEG_YORK_DIR holds them, and a drawn corridor frame always.
@@ -72,10 +72,8 @@ void Register(const std::string& set, const std::vector<Frame>& frames) {
   if (frames.empty()) return;
   benchmark::RegisterBenchmark(("Canny/" + set).c_str(), [frames](benchmark::State& state) {
     const IssaLineOptions o;
-    cv::Mat edges;
     RunOverFrames(state, frames, [&](const Frame& f) {
-      cv::Canny(f.grey, edges, o.canny_low, o.canny_high);
-      benchmark::DoNotOptimize(edges.data);
+      benchmark::DoNotOptimize(DetectEdges(f.grey, o.edges).data);
     });
   })->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark(("IssaLines/" + set).c_str(), [frames](benchmark::State& state) {

@@ -57,9 +57,7 @@ std::vector<AngleBand> BandsFromJson(const Json& v, const std::string& where) {
 Json ToJson(const IssaLineOptions& o) {
   Json bands = Json::array();
   for (const AngleBand& b : o.bands) bands.push_back({b.min_deg, b.max_deg});
-  return {{"canny_low", o.canny_low},
-          {"canny_high", o.canny_high},
-          {"rho_step_px", o.rho_step_px},
+  return {{"rho_step_px", o.rho_step_px},
           {"theta_step_deg", o.theta_step_deg},
           {"min_votes", o.min_votes},
           {"bands", bands},
@@ -86,9 +84,7 @@ Json ToJson(const MeanShiftOptions& o) {
 
 void UpdateFromJson(const Json& j, const std::string& where, IssaLineOptions* o) {
   Apply(j, where,
-        {{"canny_low", Number(&o->canny_low)},
-         {"canny_high", Number(&o->canny_high)},
-         {"rho_step_px", Number(&o->rho_step_px)},
+        {{"rho_step_px", Number(&o->rho_step_px)},
          {"theta_step_deg", Number(&o->theta_step_deg)},
          {"min_votes", Integer(&o->min_votes)},
          {"bands", [o](const Json& v, const std::string& w) { o->bands = BandsFromJson(v, w); }},

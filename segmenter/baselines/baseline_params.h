@@ -6,6 +6,8 @@
 // UpdateFromJson overrides only the keys present in `j`, and throws Error naming
 // `where.key` for an unknown key or a value of the wrong type. Range checks are the
 // options' Check(), which the caller runs afterwards (so the message names the range).
+// IssaLineOptions::edges is not in the "issa" section: the ISSA method uses the paper's
+// stage-2 options (the "edges" section, segmenter/pipeline/options_io.h).
 
 #include <string>
 

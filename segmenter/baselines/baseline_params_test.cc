@@ -9,8 +9,6 @@ namespace {
 
 TEST(BaselineParams, RoundTripsEveryIssaOption) {
   IssaLineOptions changed;
-  changed.canny_low = 11;
-  changed.canny_high = 33;
   changed.rho_step_px = 2;
   changed.theta_step_deg = 0.5;
   changed.min_votes = 17;

@@ -34,8 +34,7 @@ IssaMethodResult SegmentIssa(const cv::Mat& grey, const cv::Mat& yuv,
     throw Error("issa: the YUV image must have the grey image's size");
   IssaMethodResult result;
   auto t0 = std::chrono::steady_clock::now();
-  cv::Mat edges;
-  cv::Canny(grey, edges, options.lines.canny_low, options.lines.canny_high, 3, false);
+  const cv::Mat edges = DetectEdges(grey, options.lines.edges);
   result.ms_edges = MsSince(t0);
   t0 = std::chrono::steady_clock::now();
   result.lines = DetectIssaLinesFromEdges(edges, options.lines);

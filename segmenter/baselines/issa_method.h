@@ -25,7 +25,7 @@ struct IssaMethodOptions {
 struct IssaMethodResult {
   std::vector<IssaLine> lines;  // strongest first; lines[i].segment enters the arrangement
   PolygonStagesResult polygons;
-  double ms_edges = 0.0;  // cv::Canny
+  double ms_edges = 0.0;  // stage 2 (DetectEdges with options.lines.edges)
   double ms_lines = 0.0;  // Hough over the bands, NMS, supported extents
 };
 

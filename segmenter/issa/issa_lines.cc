@@ -248,8 +248,8 @@ bool LiesInBands(double alpha_deg, const std::vector<AngleBand>& bands) {
 
 bool IssaLineOptions::Check(std::string* error) const {
   std::ostringstream e;
-  if (!(canny_low >= 0.0)) e << "canny_low = " << canny_low << " must be >= 0";
-  else if (!(canny_high >= canny_low)) e << "canny_high = " << canny_high << " must be >= canny_low = " << canny_low;
+  std::string edges_error;
+  if (!edges.Check(&edges_error)) e << "edges: " << edges_error;
   else if (!(rho_step_px > 0.0 && rho_step_px <= 10.0)) e << "rho_step_px = " << rho_step_px << " must be in (0, 10]";
   else if (!(theta_step_deg > 0.0 && theta_step_deg <= 10.0)) e << "theta_step_deg = " << theta_step_deg << " must be in (0, 10]";
   else if (min_votes < 2) e << "min_votes = " << min_votes << " must be >= 2";
@@ -324,10 +324,7 @@ std::vector<IssaLine> DetectIssaLinesDetailed(const cv::Mat& grey,
   CheckOrThrow(options);
   if (grey.empty() || grey.type() != CV_8UC1)
     throw Error("ISSA lines: the input must be a non-empty 8-bit grey image");
-  cv::Mat edges;
-  cv::Canny(grey, edges, options.canny_low, options.canny_high, /*apertureSize=*/3,
-            /*L2gradient=*/false);
-  return DetectIssaLinesFromEdges(edges, options);
+  return DetectIssaLinesFromEdges(DetectEdges(grey, options.edges), options);
 }
 
 std::vector<LineSegment> DetectIssaLines(const cv::Mat& grey, const IssaLineOptions& options) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "segmenter/edges/edges.h"
 
 namespace lineseg {
 
@@ -59,11 +60,10 @@ constexpr double kIssaBandToleranceDeg = 1e-9;
 bool LiesInBands(double alpha_deg, const std::vector<AngleBand>& bands);
 
 struct IssaLineOptions {
-  // Canny hysteresis thresholds on the Sobel (3x3, L1) gradient magnitude of the 8-bit
-  // grey image, in grey levels per pixel. Defaults suit indoor photos and renders at
-  // 384x288; the high threshold is 2.5x the low one as Canny recommends (2-3x).
-  double canny_low = 40.0;
-  double canny_high = 100.0;
+  // Canny edges: the paper pipeline's stage 2 and its options (segmenter/edges/edges.h),
+  // so that ISSA and the paper's method start from the same edge map. The methods layer
+  // (segmenter/baselines/methods.h) sets these to the paper's edges options.
+  EdgeOptions edges;
 
   // Accumulator resolution. rho in px, theta in degrees. 1 px and 1 deg are the classic
   // choice: a 1-deg step moves the end of a 384-px line by 3.4 px, which is the price of the
@@ -140,7 +140,8 @@ struct IssaLine {
 // Lines from an edge map (CV_8U, non-zero = edge pixel), strongest first.
 std::vector<IssaLine> DetectIssaLinesFromEdges(const cv::Mat& edges,
                                                const IssaLineOptions& options);
-// Canny on `grey` (CV_8U, 1 channel), then DetectIssaLinesFromEdges.
+// DetectEdges(grey, options.edges) on `grey` (CV_8U, 1 channel), then
+// DetectIssaLinesFromEdges.
 std::vector<IssaLine> DetectIssaLinesDetailed(const cv::Mat& grey,
                                               const IssaLineOptions& options);
 // The supported segments of DetectIssaLinesDetailed, strongest first. Throws Error when the

@@ -162,8 +162,8 @@ TEST(IssaLines, EveryLineLiesInItsBandsOnSeededClutter) {
   }
   IssaLineOptions options;
   options.bands = {{0.0, 3.0}, {40.0, 50.0}, {88.0, 92.0}, {130.0, 140.0}, {177.0, 180.0}};
-  options.canny_low = 20;
-  options.canny_high = 60;
+  options.edges.low_threshold = 20;
+  options.edges.high_threshold = 60;
   options.max_lines = 200;
   const std::vector<IssaLine> found = DetectIssaLinesDetailed(noise, options);
   EXPECT_GE(found.size(), 4u);
