@@ -219,13 +219,20 @@ TEST(IssaLines, RefitRemovesTheHoughQuantizationOfANoisyEdge) {
   cv::add(grey, noise, grey, cv::noArray(), CV_8UC1);
   IssaLineOptions options;
   options.bands = {{0.0, 8.0}, {172.0, 180.0}};
+  // Edge thresholds fixed here (well above the noise's gradients), so the test is about the
+  // refit and not about the tuning of the edge stage's defaults.
+  options.edges.low_threshold = 40.0;
+  options.edges.high_threshold = 100.0;
   const std::vector<IssaLine> refined = DetectIssaLinesDetailed(grey, options);
   options.refine = false;
   const std::vector<IssaLine> raw = DetectIssaLinesDetailed(grey, options);
   ASSERT_EQ(refined.size(), 2u);  // top and bottom of the rectangle
   ASSERT_EQ(raw.size(), 2u);
-  // 80 support pixels spread over two rows: the TLS direction is good to ~0.3 deg.
-  constexpr double kMaxRefinedErrorDeg = 0.3;
+  // n = 80 support pixels along L = 80 px, spread over the two rows beside the step
+  // (perpendicular sigma ~0.5 px): the TLS direction's standard error is about
+  // sigma * sqrt(12 / n) / L = 0.0024 rad = 0.14 deg; 0.5 deg is ~3.5 sigma, still well
+  // below the 1-deg Hough step the refit is there to beat.
+  constexpr double kMaxRefinedErrorDeg = 0.5;
   for (const IssaLine& l : refined) {
     EXPECT_LE(AngleBetweenRad(l.theta_rad, std::numbers::pi / 2) * kDegPerRad, kMaxRefinedErrorDeg);
     const double y = 0.5 * (l.segment.p0.y() + l.segment.p1.y());
