@@ -7,5 +7,6 @@ namespace lineseg::cli {
 
 int RunVersion(int argc, char** argv);
 int RunSegment(int argc, char** argv);
+int RunEval(int argc, char** argv);
 
 }  // namespace lineseg::cli

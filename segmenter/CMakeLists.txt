@@ -50,3 +50,6 @@ lineseg_add_test(segmenter pipeline
 add_subdirectory(issa)
 add_subdirectory(regions)
 add_subdirectory(baselines)
+
+# Line detectors a user would pick instead (issue 4): lsd, edlines, fld, houghp.
+add_subdirectory(linesources)
