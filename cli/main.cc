@@ -22,6 +22,8 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"version", "print the version and the libraries' versions", RunVersion},
       {"segment", "segment images into objects with the paper's method", RunSegment},
+      {"bench", "compare the speed of methods and line sources over the same frames",
+       RunBench},
       {"eval", "score methods against ground truth (eval lines: line detectors on a dataset)",
        RunEval},
   };

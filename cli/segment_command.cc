@@ -1,5 +1,6 @@
 // lineseg segment IMAGE... --out DIR [--params FILE.json] [--set section.option=value]...
-//                 [--stages]
+//                 [--stages] [--method paper|issa|felzenszwalb|meanshift]
+//                 [--lines paper|issa|lsd|edlines|fld|houghp] [--lines-only]
 // Runs the paper's pipeline on each image and writes DIR/<stem>.json
 // (lineseg.segmentation/1) and, with --stages, the Fig. 6 panels DIR/<stem>.<panel>.png.
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "segmenter/baselines/methods.h"
 #include "segmenter/pipeline/options_io.h"
 #include "segmenter/pipeline/panels.h"
 #include "segmenter/pipeline/pipeline.h"
@@ -38,15 +40,31 @@ int RunSegment(int argc, char** argv) {
       ->take_all();
   app.add_flag("--stages", stages, "also write the Fig. 6 panels as PNG");
   app.add_option("--seed", seed, "seed of the panels' random colours");
+  // Baselines (issue 4; segmenter/baselines/methods.h).
+  MethodOptions method_options;
+  app.add_option("--method", method_options.method,
+                 "paper (default), issa (ISSA-style Hough lines + the paper's stages 6-10), "
+                 "felzenszwalb or meanshift (pixel region segmenters)");
+  app.add_option("--lines", method_options.lines,
+                 "line source of the polygon pipeline: paper (default), issa, lsd, edlines, "
+                 "fld, houghp");
+  app.add_flag("--lines-only", method_options.lines_only,
+               "stop after the line stage: write the lines and their timing, no regions");
   CLI11_PARSE(app, argc, argv);
 
-  PaperSegmenterOptions options;
   if (!params_file.empty()) {
-    ApplyOptionsJson(ReadJsonFile(params_file), params_file, &options);
+    ApplyMethodOptionsJson(ReadJsonFile(params_file), params_file, &method_options);
   }
-  for (const std::string& a : assignments) ApplyOptionAssignment(a, &options);
+  for (const std::string& a : assignments) ApplyMethodOptionAssignment(a, &method_options);
   std::string error;
-  if (!options.Check(&error)) throw Error(error);
+  if (!method_options.Check(&error)) throw Error(error);
+  const PaperSegmenterOptions& options = method_options.paper;
+  const bool paper_method = method_options.OutputName() == "paper" && !method_options.lines_only;
+  if (stages && !paper_method) {
+    throw Error("--stages draws the panels of the paper's method; it is not available with "
+                "--method " + method_options.method + " --lines " + method_options.lines +
+                (method_options.lines_only ? " --lines-only" : ""));
+  }
   EnsureWritableDirectory(out_dir);
 
   // Two inputs with one stem would overwrite each other's output.
@@ -75,7 +93,8 @@ int RunSegment(int argc, char** argv) {
                      image_path.c_str(), megapixels, options.max_megapixels);
       }
       SegmentationDebug debug;
-      Segmentation s = SegmentImage(image, options, stages ? &debug : nullptr);
+      Segmentation s = paper_method ? SegmentImage(image, options, stages ? &debug : nullptr)
+                                    : SegmentImageWithMethod(image, method_options);
       s.image = std::filesystem::path(image_path).filename().string();
       const std::filesystem::path stem = std::filesystem::path(image_path).stem();
       if (stages) {

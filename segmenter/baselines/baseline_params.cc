@@ -39,6 +39,13 @@ std::function<void(const Json&, const std::string&)> Integer(int* field) {
   };
 }
 
+std::function<void(const Json&, const std::string&)> Boolean(bool* field) {
+  return [field](const Json& v, const std::string& where) {
+    if (!v.is_boolean()) throw Error(where + ": expected true or false, found " + v.dump());
+    *field = v.get<bool>();
+  };
+}
+
 std::vector<AngleBand> BandsFromJson(const Json& v, const std::string& where) {
   if (!v.is_array()) throw Error(where + ": expected an array of [min_deg, max_deg]");
   std::vector<AngleBand> bands;
@@ -111,6 +118,56 @@ void UpdateFromJson(const Json& j, const std::string& where, MeanShiftOptions* o
          {"max_iterations", Integer(&o->max_iterations)},
          {"join_distance", Number(&o->join_distance)},
          {"min_region_px", Integer(&o->min_region_px)}});
+}
+
+void UpdateFromJson(const Json& j, const std::string& where, const std::string& section,
+                    LineSourceOptions* o) {
+  if (section == "lsd") {
+    LsdSourceOptions& l = o->lsd;
+    Apply(j, where,
+          {{"refine", Integer(&l.refine)},
+           {"scale", Number(&l.scale)},
+           {"sigma_scale", Number(&l.sigma_scale)},
+           {"quant", Number(&l.quant)},
+           {"angle_tolerance_deg", Number(&l.angle_tolerance_deg)},
+           {"log_eps", Number(&l.log_eps)},
+           {"density_threshold", Number(&l.density_threshold)},
+           {"n_bins", Integer(&l.n_bins)}});
+  } else if (section == "edlines") {
+    EdLinesSourceOptions& e = o->edlines;
+    Apply(j, where,
+          {{"gradient_operator", Integer(&e.gradient_operator)},
+           {"gradient_threshold", Integer(&e.gradient_threshold)},
+           {"anchor_threshold", Integer(&e.anchor_threshold)},
+           {"scan_interval", Integer(&e.scan_interval)},
+           {"min_path_length", Integer(&e.min_path_length)},
+           {"sigma", Number(&e.sigma)},
+           {"nfa_validation", Boolean(&e.nfa_validation)},
+           {"min_line_length", Integer(&e.min_line_length)},
+           {"line_fit_error_threshold", Number(&e.line_fit_error_threshold)}});
+  } else if (section == "fld") {
+    FldSourceOptions& f = o->fld;
+    Apply(j, where,
+          {{"length_threshold", Integer(&f.length_threshold)},
+           {"distance_threshold", Number(&f.distance_threshold)},
+           {"canny_low", Number(&f.canny_low)},
+           {"canny_high", Number(&f.canny_high)},
+           {"canny_aperture", Integer(&f.canny_aperture)},
+           {"merge", Boolean(&f.merge)}});
+  } else if (section == "houghp") {
+    HoughPSourceOptions& h = o->houghp;
+    Apply(j, where,
+          {{"canny_low", Number(&h.canny_low)},
+           {"canny_high", Number(&h.canny_high)},
+           {"canny_aperture", Integer(&h.canny_aperture)},
+           {"rho_px", Number(&h.rho_px)},
+           {"theta_deg", Number(&h.theta_deg)},
+           {"votes", Integer(&h.votes)},
+           {"min_length_px", Number(&h.min_length_px)},
+           {"max_gap_px", Number(&h.max_gap_px)}});
+  } else {
+    throw Error(where + ": unknown line source section '" + section + "'");
+  }
 }
 
 }  // namespace lineseg

@@ -13,6 +13,7 @@
 
 #include "core/json_io.h"
 #include "segmenter/issa/issa_lines.h"
+#include "segmenter/linesources/line_sources.h"
 #include "segmenter/regions/felzenszwalb.h"
 #include "segmenter/regions/meanshift.h"
 
@@ -26,5 +27,9 @@ Json ToJson(const MeanShiftOptions& options);
 void UpdateFromJson(const Json& j, const std::string& where, IssaLineOptions* options);
 void UpdateFromJson(const Json& j, const std::string& where, FelzenszwalbOptions* options);
 void UpdateFromJson(const Json& j, const std::string& where, MeanShiftOptions* options);
+// One section of the OpenCV line sources (`section` is "lsd", "edlines", "fld" or
+// "houghp"; keys and types as ToJson(LineSourceOptions) of segmenter/linesources writes).
+void UpdateFromJson(const Json& j, const std::string& where, const std::string& section,
+                    LineSourceOptions* options);
 
 }  // namespace lineseg

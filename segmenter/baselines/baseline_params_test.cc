@@ -48,6 +48,33 @@ TEST(BaselineParams, RoundTripsRegionOptions) {
   EXPECT_EQ(ToJson(m_read), ToJson(m));
 }
 
+TEST(BaselineParams, RoundTripsEveryLineSourceOption) {
+  // ToJson of segmenter/linesources writes every field; reading each section back into
+  // defaults must give the same JSON, and the changed values must differ from defaults.
+  LineSourceOptions changed;
+  changed.lsd.refine = 2;
+  changed.lsd.scale = 0.5;
+  changed.lsd.sigma_scale = 0.7;
+  changed.lsd.quant = 3;
+  changed.lsd.angle_tolerance_deg = 20;
+  changed.lsd.log_eps = 1;
+  changed.lsd.density_threshold = 0.6;
+  changed.lsd.n_bins = 512;
+  changed.edlines = {1, 30, 2, 2, 12, 1.5, false, 20, 1.5};
+  changed.fld = {15, 2.0, 40, 60, 5, true};
+  changed.houghp = {40, 120, 5, 2, 2, 60, 30, 8};
+  const Json expected = ToJson(changed), defaults = ToJson(LineSourceOptions());
+  LineSourceOptions read;
+  for (const std::string section : {"lsd", "edlines", "fld", "houghp"}) {
+    UpdateFromJson(expected[section], "params." + section, section, &read);
+    for (const auto& [key, value] : defaults[section].items())
+      EXPECT_NE(value, expected[section][key]) << section << "." << key << " not exercised";
+  }
+  EXPECT_EQ(ToJson(read), expected);
+  EXPECT_THROW(UpdateFromJson(Json{{"votes", 1.5}}, "p.houghp", "houghp", &read), Error);
+  EXPECT_THROW(UpdateFromJson(Json{{"merge", 1}}, "p.fld", "fld", &read), Error);
+}
+
 TEST(BaselineParams, OverridesOnlyGivenKeys) {
   IssaLineOptions o;
   UpdateFromJson(Json{{"max_lines", 7}}, "params.issa", &o);

@@ -64,6 +64,40 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
   return s;
 }
 
+cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scale) {
+  // Processed image = input downscaled to at most max_megapixels. Pixel centres map as
+  // x_in + 0.5 = (x_proc + 0.5) / scale (the image rectangles correspond exactly).
+  *scale = 1.0;
+  const double pixels = static_cast<double>(input.cols) * input.rows;
+  if (pixels <= max_megapixels * 1e6) return input;
+  const double s = std::sqrt(max_megapixels * 1e6 / pixels);
+  cv::Mat image;
+  cv::resize(input, image,
+             cv::Size(std::max(1, static_cast<int>(std::lround(input.cols * s))),
+                      std::max(1, static_cast<int>(std::lround(input.rows * s)))),
+             0, 0, cv::INTER_AREA);
+  *scale = static_cast<double>(image.cols) / input.cols;
+  return image;
+}
+
+void ScaleToInput(double scale, int input_width, int input_height, Segmentation* s) {
+  s->width = input_width;
+  s->height = input_height;
+  if (scale == 1.0) return;
+  const double inv = 1.0 / scale;
+  for (LineSegment& l : s->lines) {
+    l.p0 = (l.p0 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
+    l.p1 = (l.p1 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
+  }
+  for (SegmentedRegion& r : s->regions) {
+    for (Polygon& p : r.polygons) {
+      ScaleRing(inv, &p.outer);
+      for (Ring& h : p.holes) ScaleRing(inv, &h);
+    }
+    r.area *= inv * inv;
+  }
+}
+
 Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& options,
                           SegmentationDebug* debug) {
   std::string error;
@@ -71,19 +105,8 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   if (input.empty()) throw Error("SegmentImage: empty image");
   const auto t_total = Clock::now();
 
-  // Processed image = input downscaled to at most max_megapixels. Pixel centres map as
-  // x_in + 0.5 = (x_proc + 0.5) / scale (the image rectangles correspond exactly).
-  cv::Mat image = input;
   double scale = 1.0;
-  const double pixels = static_cast<double>(input.cols) * input.rows;
-  if (pixels > options.max_megapixels * 1e6) {
-    scale = std::sqrt(options.max_megapixels * 1e6 / pixels);
-    cv::resize(input, image,
-               cv::Size(std::max(1, static_cast<int>(std::lround(input.cols * scale))),
-                        std::max(1, static_cast<int>(std::lround(input.rows * scale)))),
-               0, 0, cv::INTER_AREA);
-    scale = static_cast<double>(image.cols) / input.cols;
-  }
+  const cv::Mat image = LimitImageSize(input, options.max_megapixels, &scale);
 
   auto t = Clock::now();
   PreprocessOptions pre_options = options.lines.preprocess;
@@ -98,22 +121,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   s.timing_ms.edges = detection.ms_edges;
   s.timing_ms.lines = detection.ms_thinning + detection.ms_chains + detection.ms_fit;
 
-  s.width = input.cols;
-  s.height = input.rows;
-  if (scale != 1.0) {
-    const double inv = 1.0 / scale;
-    for (LineSegment& l : s.lines) {
-      l.p0 = (l.p0 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
-      l.p1 = (l.p1 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
-    }
-    for (SegmentedRegion& r : s.regions) {
-      for (Polygon& p : r.polygons) {
-        ScaleRing(inv, &p.outer);
-        for (Ring& h : p.holes) ScaleRing(inv, &h);
-      }
-      r.area *= inv * inv;
-    }
-  }
+  ScaleToInput(scale, input.cols, input.rows, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);

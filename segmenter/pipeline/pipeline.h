@@ -35,6 +35,9 @@ struct PaperSegmenterOptions {
 struct Timing {  // milliseconds, wall clock
   double preprocess = 0, edges = 0, lines = 0, intersections = 0, polygons = 0,
          homogeneity = 0, merge = 0, total = 0;
+  // Stages of other methods (the region baselines' "segment", "regions"), written after the
+  // standard keys in this order (segmenter/baselines/methods.h).
+  std::vector<std::pair<std::string, double>> extra;
 };
 
 // One region as written to lineseg.segmentation/1.
@@ -78,6 +81,13 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
                               const PreprocessedImage& preprocessed,
                               const PolygonStagesOptions& options,
                               PolygonStagesResult* debug = nullptr);
+
+// The image a method processes: `input` itself, or downscaled (cv::INTER_AREA) to at most
+// max_megapixels, with *scale = processed width / input width (1 when not downscaled).
+cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scale);
+// Maps a segmentation computed at `scale` back to input coordinates (pixel centres:
+// x_in + 0.5 = (x_proc + 0.5) / scale) and sets its width and height to the input's.
+void ScaleToInput(double scale, int input_width, int input_height, Segmentation* s);
 
 // Converts stage 10's regions into the output form.
 std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions);

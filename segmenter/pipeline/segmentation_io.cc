@@ -1,5 +1,8 @@
 #include "segmenter/pipeline/segmentation_io.h"
 
+#include <algorithm>
+#include <iterator>
+
 #include "core/error.h"
 #include "core/json_io.h"
 
@@ -66,6 +69,7 @@ Json SegmentationToJson(const Segmentation& s) {
                     {"homogeneity", RoundTo(t.homogeneity, 4)},
                     {"merge", RoundTo(t.merge, 4)},
                     {"total", RoundTo(t.total, 4)}};
+  for (const auto& [name, ms] : t.extra) j["timing_ms"][name] = RoundTo(ms, 4);
   return j;
 }
 
@@ -118,6 +122,14 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
                  Number(t, "lines", wt),         Number(t, "intersections", wt),
                  Number(t, "polygons", wt),      Number(t, "homogeneity", wt),
                  Number(t, "merge", wt),         Number(t, "total", wt)};
+  // Other methods' stages (Timing::extra), in key order.
+  for (const auto& [name, value] : t.items()) {
+    static const char* kStandard[] = {"preprocess", "edges", "lines", "intersections",
+                                      "polygons", "homogeneity", "merge", "total"};
+    if (std::find(std::begin(kStandard), std::end(kStandard), name) != std::end(kStandard))
+      continue;
+    s.timing_ms.extra.emplace_back(name, Number(t, name.c_str(), wt));
+  }
   return s;
 }
 
