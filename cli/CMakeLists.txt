@@ -29,3 +29,33 @@ if(LINESEG_BUILD_TESTS)
   set_tests_properties(cli/eval_lines_unknown_source PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "error: unknown line source 'sobel' \\(valid: edlines, fld, houghp, lsd\\)")
 endif()
+
+if(LINESEG_BUILD_TESTS)
+  # Baselines (issue 4): refused names are named; every method runs end to end on a photo.
+  add_test(NAME cli/segment_unknown_method
+           COMMAND lineseg segment x.png --out ${PROJECT_BINARY_DIR}/cli_out --method watershed)
+  set_tests_properties(cli/segment_unknown_method PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "error: method 'watershed' is not one of felzenszwalb\\|issa\\|meanshift\\|paper")
+  add_test(NAME cli/segment_issa_contradicting_lines
+           COMMAND lineseg segment x.png --out ${PROJECT_BINARY_DIR}/cli_out --method issa --lines lsd)
+  set_tests_properties(cli/segment_issa_contradicting_lines PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "error: method issa uses the ISSA lines; --lines lsd contradicts it")
+  add_test(NAME cli/bench_unknown_line_source
+           COMMAND lineseg bench x.png --lines lsd,sobel)
+  set_tests_properties(cli/bench_unknown_line_source PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "error: --lines: lines 'sobel' is not one of")
+  set(york_image "${LINESEG_YORK_DIR}/P1020825.jpg")
+  if(EXISTS "${york_image}")
+    foreach(method paper issa felzenszwalb meanshift)
+      add_test(NAME cli/segment_york_${method}
+               COMMAND lineseg segment ${york_image} --out ${PROJECT_BINARY_DIR}/cli_out/${method}
+                       --method ${method})
+      set_tests_properties(cli/segment_york_${method} PROPERTIES LABELS unit
+        PASS_REGULAR_EXPRESSION "P1020825.jpg: [0-9]+ lines, [1-9][0-9]* regions")
+    endforeach()
+    add_test(NAME cli/bench_york_one_frame
+             COMMAND lineseg bench ${york_image} --runs 1 --out ${PROJECT_BINARY_DIR}/cli_out/bench.json)
+    set_tests_properties(cli/bench_york_one_frame PROPERTIES LABELS unit
+      PASS_REGULAR_EXPRESSION "meanshift.*\n.*lines.*paper.*issa.*lsd.*edlines.*fld.*houghp.*canny")
+  endif()
+endif()
