@@ -21,6 +21,7 @@ const std::vector<Command>& Commands() {
   using namespace lineseg::cli;
   static const std::vector<Command> commands = {
       {"version", "print the version and the libraries' versions", RunVersion},
+      {"render", "render corridor scenes with exact ground truth (polygons, lines)", RunRender},
       {"segment", "segment images into objects with the paper's method", RunSegment},
       {"bench", "compare the speed of methods and line sources over the same frames",
        RunBench},

@@ -12,3 +12,12 @@ lineseg_add_test(scenegen groundtruth SOURCES groundtruth/groundtruth_test.cc
   DEPS lineseg_scenegen_groundtruth lineseg_scenegen_scene)
 
 add_subdirectory(render)
+
+# One view = render + ground truth + files (what `lineseg render` runs per scene).
+lineseg_add_library(scenegen_views SOURCES views/views.cc
+  DEPS lineseg_render lineseg_scenegen_scene lineseg_scenegen_groundtruth)
+lineseg_add_test(scenegen views SOURCES views/views_test.cc DEPS lineseg_scenegen_views
+  LABELS render TIMEOUT 300)
+if(LINESEG_BUILD_TESTS)
+  target_compile_definitions(test_scenegen_views PRIVATE LINESEG_EXE="$<TARGET_FILE:lineseg>")
+endif()
