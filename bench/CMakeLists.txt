@@ -14,3 +14,8 @@ target_link_libraries(render_bench PRIVATE lineseg_render_test_worlds benchmark:
 add_executable(lines_bench lines_bench.cc)
 target_link_libraries(lines_bench PRIVATE lineseg_segmenter_lines benchmark::benchmark)
 target_compile_definitions(lines_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")
+
+# scenegen (issue 2): render + analytic ground truth over the default suite, and the ground
+# truth alone, at 384x288 in one GL context.
+add_executable(scenegen_bench scenegen_bench.cc)
+target_link_libraries(scenegen_bench PRIVATE lineseg_scenegen_views benchmark::benchmark)

@@ -248,3 +248,23 @@ TEST(RenderCommand, ListFieldsPrintsTheRegistry) {
 
 }  // namespace
 }  // namespace lineseg::scenegen
+
+namespace lineseg::scenegen {
+namespace {
+
+// The same scene (and seed) gives byte-identical images and ids, and the same ground truth.
+TEST(Determinism, SameSceneSameBytes) {
+  for (const LoadedScene& s : {LoadSceneFile(fs::path(LINESEG_SOURCE_DIR) / "scenes" / "sunlight.json", {}),
+                               LoadRandomScene(99, 2, {})}) {
+    const SceneView a = RenderSceneView(SharedRenderer(), s.scene);
+    const SceneView b = RenderSceneView(SharedRenderer(), LoadRandomScene(99, 2, {}).scene.name == s.scene.name
+                                                              ? LoadRandomScene(99, 2, {}).scene
+                                                              : s.scene);
+    EXPECT_EQ(cv::norm(a.rendered.image, b.rendered.image, cv::NORM_INF), 0.0) << s.scene.name;
+    EXPECT_EQ(cv::norm(a.rendered.ids, b.rendered.ids, cv::NORM_INF), 0.0) << s.scene.name;
+    EXPECT_EQ(GroundTruthToJson(a.gt).dump(), GroundTruthToJson(b.gt).dump()) << s.scene.name;
+  }
+}
+
+}  // namespace
+}  // namespace lineseg::scenegen
