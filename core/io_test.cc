@@ -12,18 +12,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("lineseg_core_" + name + "_" +
-                                            std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A fresh folder under the system temp dir, removed again when the test ends.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() /
+              ("lineseg_core_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
 
 TEST(FileIo, AtomicWriteLeavesNoTemporaryFiles) {
-  const fs::path d = TempDir("atomic");
-  WriteFileAtomic(d / "sub" / "a.txt", "hello");
-  EXPECT_EQ(ReadFile(d / "sub" / "a.txt"), "hello");
+  const TempDir d("atomic");
+  WriteFileAtomic(d / "sub/a.txt", "hello");
+  EXPECT_EQ(ReadFile(d / "sub/a.txt"), "hello");
   int files = 0;
   for (const auto& e : fs::directory_iterator(d / "sub")) files += e.is_regular_file();
   EXPECT_EQ(files, 1);
@@ -49,7 +60,7 @@ TEST(JsonIo, MultiPolygonRoundTripsAndRingsAreWrittenClosed) {
 }
 
 TEST(JsonIo, MalformedJsonAndWrongSchemaAreReported) {
-  const fs::path d = TempDir("json");
+  const TempDir d("json");
   WriteFileAtomic(d / "bad.json", "{ \"a\": ");
   EXPECT_THROW(ReadJsonFile(d / "bad.json"), Error);
   const Json j = {{"schema", "other/2"}};
@@ -62,7 +73,7 @@ TEST(JsonIo, MalformedJsonAndWrongSchemaAreReported) {
 }
 
 TEST(ImageIo, SixteenBitPngRoundTrips) {
-  const fs::path d = TempDir("image");
+  const TempDir d("image");
   cv::Mat ids(5, 7, CV_16U);
   for (int y = 0; y < ids.rows; ++y)
     for (int x = 0; x < ids.cols; ++x) ids.at<uint16_t>(y, x) = static_cast<uint16_t>(1000 * y + x);
@@ -73,7 +84,7 @@ TEST(ImageIo, SixteenBitPngRoundTrips) {
 }
 
 TEST(ImageIo, ColourChannelOrderIsBgrInMemory) {
-  const fs::path d = TempDir("colour");
+  const TempDir d("colour");
   cv::Mat img(4, 4, CV_8UC3, cv::Scalar(255, 0, 0));  // pure blue in BGR
   WriteImage(d / "blue.png", img);
   const cv::Mat back = ReadImage(d / "blue.png");
@@ -82,7 +93,7 @@ TEST(ImageIo, ColourChannelOrderIsBgrInMemory) {
 }
 
 TEST(ImageIo, NotAnImageIsAnError) {
-  const fs::path d = TempDir("notimage");
+  const TempDir d("notimage");
   WriteFileAtomic(d / "x.png", "this is not a png");
   EXPECT_THROW(ReadImage(d / "x.png"), Error);
 }

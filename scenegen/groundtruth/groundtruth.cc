@@ -118,9 +118,11 @@ GroundTruth ComputeGroundTruth(const World& world, const Camera& cam) {
     if (glm::length(n) < 1e-15) continue;
     n = glm::normalize(n);
     const double offset = glm::dot(n, v[0]);
-    // Faces are two-sided (world.h), like the GL renderer's (no culling). A face whose
-    // plane passes through the camera centre is seen edge-on and has no area.
-    if (std::abs(offset) < 1e-12) continue;
+    // Faces are one-sided (world.h), as in the GL renderer, which culls back faces. The
+    // camera (the origin here) sees the front iff it lies on the normal's side of the
+    // plane: n . (0 - v0) > 0, i.e. offset = n . v0 < 0. A face whose plane passes through
+    // the camera centre is seen edge-on and has no area.
+    if (offset > -1e-12) continue;
     const std::vector<dvec3> clipped = ClipPolygonToNearPlane(v, cam.near_m);
     if (clipped.size() < 3) continue;
     Ring ring;

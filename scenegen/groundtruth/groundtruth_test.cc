@@ -140,17 +140,18 @@ TEST(GroundTruth, DoorLeafInFrontOfAWallCutsAHole) {
   }
 }
 
-// Faces are two-sided like in the renderer: a face seen from behind is visible and occludes.
-TEST(GroundTruth, BackFacesAreVisibleAndOcclude) {
+// Faces are one-sided like in the renderer (back faces culled): a face seen from behind is
+// neither visible nor an occluder.
+TEST(GroundTruth, BackFacesAreInvisibleAndDoNotOcclude) {
   World w;
   w.objects = {{1, ObjectClass::kWall, "wall"}, {2, ObjectClass::kOther, "back"}};
   WorldFace back = FacingQuad(5, -1, 1, -1, 1, 2);
   std::reverse(back.vertices.begin(), back.vertices.end());
   w.faces = {FacingQuad(10, -20, 20, -20, 20, 1), back};
   const GroundTruth gt = ComputeGroundTruth(w, ForwardCamera());
-  ASSERT_EQ(gt.objects.size(), 2u);
-  EXPECT_NEAR(gt.objects[1].area, 80.0 * 80.0, kAreaTolPx2);  // 200 * 2 / 5 = 80 px
-  EXPECT_NEAR(gt.objects[0].area, 384.0 * 288.0 - 80.0 * 80.0, kAreaTolPx2);
+  ASSERT_EQ(gt.objects.size(), 1u);
+  EXPECT_EQ(gt.objects[0].id, 1);
+  EXPECT_NEAR(gt.objects[0].area, 384.0 * 288.0, kAreaTolPx2);
 }
 
 TEST(GroundTruth, EdgeBehindAnOccluderIsSplit) {

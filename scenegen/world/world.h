@@ -8,11 +8,11 @@
 //    looking down +x).
 //  * Every surface is a planar convex polygon (`WorldFace`), listed counter-clockwise as
 //    seen from its front side, so its normal (right-hand rule) points towards the viewer
-//    who sees the front (the shading normal). Visibility is TWO-SIDED: the renderer does
-//    not cull back faces and the ground truth does not either, so both agree whatever a
-//    face's winding. scene/ still builds closed surfaces (no surface is seen from behind
-//    from inside the corridor) and gives double-sided things (an open door leaf) two faces
-//    with opposite windings so that each side is shaded with its own normal. Objects with holes (a wall with a door opening) are several faces
+//    who sees the front (the shading normal). Faces are ONE-SIDED: the renderer culls back
+//    faces and the ground truth drops them too, so both agree. scene/ builds closed
+//    surfaces facing the inside of the corridor and gives double-sided things (an open door
+//    leaf) two faces with opposite windings, each shaded with its own normal.
+//  * Objects with holes (a wall with a door opening) are several faces
 //    sharing one object id; non-convex outlines are split into convex faces by scene/.
 //  * Camera frame (OpenCV): x right, y down, z forward. A world point X maps to
 //        X_cam = R * X + t          (cam_from_world = [R | t])
