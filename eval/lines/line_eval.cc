@@ -9,6 +9,8 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
+#include "segmenter/baselines/baseline_params.h"
+#include "segmenter/pipeline/options_io.h"
 
 namespace lineseg {
 namespace {
@@ -132,6 +134,14 @@ Json LineEvalToJson(const LineEvalResult& result, const LineEvalOptions& options
   j["repeats"] = options.repeats;
   j["source_options"] = ToJson(options.source_options);
   j["source_options"].erase("source");
+  // The paper's stages 1-5 and ISSA, in the JSON of `lineseg segment --params`.
+  PaperSegmenterOptions paper;
+  paper.lines = options.source_options.paper;
+  const Json paper_json = OptionsToJson(paper);
+  for (const char* stage : {"preprocess", "edges", "thinning", "chains", "fit"}) {
+    j["source_options"]["paper"][stage] = paper_json.at(stage);
+  }
+  j["source_options"]["issa"] = ToJson(options.source_options.issa);
   Json sources = Json::array();
   for (const LineEvalSource& s : result.sources) {
     Json e = ScoresToJson(s.total);

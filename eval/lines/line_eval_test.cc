@@ -63,7 +63,8 @@ TEST(LineEval, RecoversDrawnRectanglesWithEverySource) {
   EXPECT_EQ(j["per_image"].size(), r.images.size());
   EXPECT_EQ(j["source_options"]["houghp"]["min_length_px"], 20.0);
   const std::string csv = LineEvalToCsv(r);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 8 + 4);  // header, rows, ALL rows
+  const long n = static_cast<long>(options.sources.size());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * n + n);  // header, rows, ALL
   EXPECT_NE(FormatLineEvalTable(r).find("edlines"), std::string::npos);
 }
 

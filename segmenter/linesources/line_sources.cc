@@ -118,7 +118,8 @@ bool HoughPSourceOptions::Check(std::string* error) const {
 }
 
 const std::vector<std::string>& LineSourceNames() {
-  static const std::vector<std::string> names = {"edlines", "fld", "houghp", "lsd"};
+  static const std::vector<std::string> names = {"edlines", "fld", "houghp", "issa", "lsd",
+                                                  "paper"};
   return names;
 }
 
@@ -127,6 +128,8 @@ bool LineSourceOptions::Check(std::string* error) const {
   if (source == "edlines") return edlines.Check(error);
   if (source == "fld") return fld.Check(error);
   if (source == "houghp") return houghp.Check(error);
+  if (source == "paper") return paper.Check(error);
+  if (source == "issa") return issa.Check(error);
   if (error) {
     std::string names;
     for (const std::string& n : LineSourceNames()) names += (names.empty() ? "" : ", ") + n;
@@ -178,7 +181,10 @@ std::vector<LineSegment> DetectLines(const cv::Mat& grey, const LineSourceOption
   if (options.source == "lsd") return DetectLinesLsd(grey, options.lsd);
   if (options.source == "edlines") return DetectLinesEdLines(grey, options.edlines);
   if (options.source == "fld") return DetectLinesFld(grey, options.fld);
-  return DetectLinesHoughP(grey, options.houghp);
+  if (options.source == "houghp") return DetectLinesHoughP(grey, options.houghp);
+  RequireGrey(grey, options.source.c_str());
+  if (options.source == "paper") return DetectPaperLinesInImage(grey, options.paper).segments;
+  return DetectIssaLines(grey, options.issa);
 }
 
 std::vector<LineSegment> DetectLinesLsd(const cv::Mat& grey, const LsdSourceOptions& options) {

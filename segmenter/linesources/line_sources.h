@@ -1,7 +1,11 @@
 #pragma once
-// Line segment detectors a user would pick instead of the paper's chains (issue 4), behind
-// one pure function that dispatches on a source name:
+// Every line source of lineseg behind one pure function that dispatches on a source name:
+// the paper's detector, the ISSA-style Hough baseline, and the detectors a user would pick
+// instead (issue 4):
 //
+//   "paper"   stages 1-5 of the paper (segmenter/lines/paper_lines.h), including its
+//             stage-1 smoothing: DetectPaperLinesInImage.
+//   "issa"    the ISSA-style orientation-selective Hough (segmenter/issa/issa_lines.h).
 //   "lsd"     R. Grompone von Gioi, J. Jakubowicz, J.-M. Morel, G. Randall, "LSD: a Fast
 //             Line Segment Detector with a False Detection Control", PAMI 32(4), 2010
 //             (OpenCV imgproc, cv::createLineSegmentDetector).
@@ -31,6 +35,8 @@
 
 #include "core/geometry.h"
 #include "core/json_io.h"
+#include "segmenter/issa/issa_lines.h"
+#include "segmenter/lines/paper_lines.h"
 
 namespace lineseg {
 
@@ -131,6 +137,8 @@ struct LineSourceOptions {
   EdLinesSourceOptions edlines;
   FldSourceOptions fld;
   HoughPSourceOptions houghp;
+  PaperLineOptions paper;  // documented in segmenter/lines/paper_lines.h and its stages
+  IssaLineOptions issa;    // documented in segmenter/issa/issa_lines.h
 
   // Checks the source name and that source's options.
   bool Check(std::string* error) const;
@@ -144,8 +152,10 @@ const std::vector<std::string>& LineSourceNames();
 // options that fail Check().
 std::vector<LineSegment> DetectLines(const cv::Mat& grey, const LineSourceOptions& options);
 
-// Every option in effect, as {"source": ..., "lsd": {...}, "edlines": {...}, ...} with the
-// field names of the structs above.
+// The options of the OpenCV sources in effect, as {"source": ..., "lsd": {...},
+// "edlines": {...}, "fld": {...}, "houghp": {...}} with the field names of the structs
+// above. (The paper's and ISSA's options have their own JSON in segmenter/pipeline and
+// segmenter/baselines.)
 Json ToJson(const LineSourceOptions& options);
 
 // The individual detectors (same contract).

@@ -83,11 +83,12 @@ TEST_P(EachSource, FindsTheFourSidesOfADrawnRectangle) {
 }
 
 TEST_P(EachSource, FindsARotatedRectangle) {
-  // A rectangle rotated by 20 deg, drawn with 1/256 px vertex precision and anti-aliased
+  // A rectangle rotated by 30 deg (directions 30 and 120 deg, inside ISSA's oblique
+  // bands), drawn with 1/256 px vertex precision and anti-aliased
   // edges; cv::fillConvexPoly puts integer coordinates at pixel centres, as we do.
   cv::Mat image(240, 320, CV_8U, cv::Scalar(40));
   const Vec2 c(160.3, 121.7);
-  const double a = 20.0 * std::numbers::pi / 180.0;
+  const double a = 30.0 * std::numbers::pi / 180.0;
   const Vec2 u(std::cos(a), std::sin(a)), v(-std::sin(a), std::cos(a));
   std::vector<Vec2> corners{c - 70 * u - 45 * v, c + 70 * u - 45 * v, c + 70 * u + 45 * v,
                             c - 70 * u + 45 * v};
