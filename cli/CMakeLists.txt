@@ -28,7 +28,7 @@ if(LINESEG_BUILD_TESTS)
   add_test(NAME cli/eval_lines_unknown_source
            COMMAND lineseg eval lines --dataset ${PROJECT_BINARY_DIR} --lines lsd,sobel)
   set_tests_properties(cli/eval_lines_unknown_source PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "error: unknown line source 'sobel' \\(valid: edlines, fld, houghp, lsd\\)")
+    PASS_REGULAR_EXPRESSION "error: unknown line source 'sobel' \\(valid: edlines, fld, houghp, issa, lsd, paper\\)")
 endif()
 
 if(LINESEG_BUILD_TESTS)

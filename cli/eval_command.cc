@@ -74,7 +74,7 @@ int RunEval(int argc, char** argv) {
       "Score line detection on a folder of NAME.jpg + NAME.lines (York Urban style): "
       "recall, precision and F by length-based coverage, and ms per image, for each line "
       "source in one run, single thread.");
-  std::string dataset_dir, sources = "lsd,edlines,fld,houghp", out_dir;
+  std::string dataset_dir, sources = "paper,lsd,edlines,fld,houghp", out_dir;
   LineEvalOptions options;
   bool quiet = false;
   std::string valid;
