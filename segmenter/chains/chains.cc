@@ -32,6 +32,15 @@ constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr double kUnitX[8] = {1, kInvSqrt2, 0, -kInvSqrt2, -1, -kInvSqrt2, 0, kInvSqrt2};
 constexpr double kUnitY[8] = {0, kInvSqrt2, 1, kInvSqrt2, 0, -kInvSqrt2, -1, -kInvSqrt2};
 
+// The string height squared (no square root on the hot path).
+double SquaredStringHeight(const cv::Point* points, int count) {
+  double worst = 0.0;
+  for (int i = 1; i + 1 < count; ++i) {
+    worst = std::max(worst, SquaredDistanceToSegment(points[i], points[0], points[count - 1]));
+  }
+  return worst;
+}
+
 // Follows and removes the chains of a padded 0/1 buffer.
 class ChainFollower {
  public:
@@ -140,7 +149,7 @@ class ChainFollower {
           window[k] = at_back ? FromBack(span - 2 - k) : FromFront(span - 2 - k);
         }
         window[span - 1] = c;
-        if (StringHeight(window, span) > options_.max_string_height_px) {
+        if (SquaredStringHeight(window, span) > max_h2_) {
           pending_.push_back(c);
           return;
         }
@@ -151,6 +160,7 @@ class ChainFollower {
   }
 
   const ChainOptions options_;
+  const double max_h2_ = options_.max_string_height_px * options_.max_string_height_px;
   const int stride_;
   int offset_[8];
   std::vector<uint8_t> buffer_;
@@ -179,12 +189,7 @@ bool ChainOptions::Check(std::string* error) const {
 }
 
 double StringHeight(const cv::Point* points, int count) {
-  if (count <= 2) return 0.0;
-  double worst = 0.0;
-  for (int i = 1; i + 1 < count; ++i) {
-    worst = std::max(worst, SquaredDistanceToSegment(points[i], points[0], points[count - 1]));
-  }
-  return std::sqrt(worst);
+  return count <= 2 ? 0.0 : std::sqrt(SquaredStringHeight(points, count));
 }
 
 std::vector<PointChain> FindPointChains(const cv::Mat& thinned, const ChainOptions& options) {

@@ -306,14 +306,64 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
   std::vector<std::vector<int>> grid(keys);
   std::vector<size_t> used_keys;
   std::vector<int> seen(n, -1);
-  std::vector<char> grew(n, 1), grew_now(n, 0);  // pass 1 tests every pair
+  std::vector<char> grew(n, 0), grew_now(n, 0);
+  auto file = [&](int i) {
+    int c0, c1, r0, r1;
+    cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
+    const int b = bin_of(segments[i]);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const size_t key = static_cast<size_t>(r * cols + c) * bins + b;
+        if (grid[key].empty()) used_keys.push_back(key);
+        grid[key].push_back(i);
+      }
+    }
+  };
   bool changed = true;
+  bool first_pass = true;
   while (changed) {
     changed = false;
     std::fill(grew_now.begin(), grew_now.end(), 0);
     for (const size_t key : used_keys) grid[key].clear();
     used_keys.clear();
     std::fill(seen.begin(), seen.end(), -1);
+    if (!first_pass) {
+      // Later passes: only pairs with a segment g that grew in the previous pass. File
+      // every live segment, then query around each g; the longer of a pair absorbs the
+      // shorter, as in the first pass.
+      for (int i = 0; i < n; ++i) {
+        if (alive[i]) file(i);
+      }
+      for (int g = 0; g < n; ++g) {
+        if (!alive[g] || !grew[g]) continue;
+        int c0, c1, r0, r1;
+        cells_of(segments[g].segment, &c0, &c1, &r0, &r1);
+        const int bin_g = bin_of(segments[g]);
+        for (int r = r0; r <= r1 && alive[g]; ++r) {
+          for (int c = c0; c <= c1 && alive[g]; ++c) {
+            for (const int db : {bins - 1, 0, 1}) {
+              if (!alive[g]) break;
+              const size_t key =
+                  static_cast<size_t>(r * cols + c) * bins + (bin_g + db) % bins;
+              for (const int h : grid[key]) {
+                if (h == g || !alive[h] || seen[h] == g) continue;
+                seen[h] = g;
+                const int longer = std::min(g, h), shorter = std::max(g, h);
+                if (try_merge(&segments[longer], segments[shorter])) {
+                  alive[shorter] = 0;
+                  grew_now[longer] = 1;
+                  changed = true;
+                  if (shorter == g) break;
+                }
+              }
+            }
+          }
+        }
+      }
+      grew.swap(grew_now);
+      continue;
+    }
+    first_pass = false;
     for (int i = n - 1; i >= 0; --i) {
       if (!alive[i]) continue;
       int c0, c1, r0, r1;
@@ -327,7 +377,6 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
               // Only segments after i (shorter) are filed: i absorbs them.
               if (!alive[j] || seen[j] == i) continue;
               seen[j] = i;
-              if (!grew[i] && !grew[j] && !grew_now[i]) continue;  // tested before
               if (try_merge(&segments[i], segments[j])) {
                 alive[j] = 0;
                 grew_now[i] = 1;
@@ -338,15 +387,7 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
         }
       }
       // File i (with its box after any merges) for the longer segments still to come.
-      cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
-      const int bin_after = bin_of(segments[i]);
-      for (int r = r0; r <= r1; ++r) {
-        for (int c = c0; c <= c1; ++c) {
-          const size_t key = static_cast<size_t>(r * cols + c) * bins + bin_after;
-          if (grid[key].empty()) used_keys.push_back(key);
-          grid[key].push_back(i);
-        }
-      }
+      file(i);
     }
     grew.swap(grew_now);
   }

@@ -44,7 +44,21 @@ class Thinner {
     const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
     for (int d = 0; d < 8; ++d) offset_[d] = dy[d] * stride_ + dx[d];
     for (const int i : foreground_) codes_[i] = NeighbourhoodCode(buffer_.data() + i, stride_);
-    for (auto& pending : pending_) pending = foreground_;
+  }
+
+  // Starts a family's candidates: the pixels that some element of the family hits now.
+  // A pixel no element hits can only become a hit when its code changes, and then the
+  // removal that changed it lists it again.
+  template <size_t N>
+  void Seed(int family, const std::array<Table, N>& tables) {
+    Table any{};
+    for (const Table& t : tables) {
+      for (int code = 0; code < 256; ++code) any[code] = any[code] || t[code];
+    }
+    pending_[family].clear();
+    for (const int i : foreground_) {
+      if (any[codes_[i]]) pending_[family].push_back(i);
+    }
   }
 
   // Applies the family's elements in turn until a full sequence removes nothing, visiting
@@ -167,6 +181,8 @@ cv::Mat ThinEdges(const cv::Mat& edges, const ThinningOptions& options) {
 
   // Work on a copy with a one-pixel background frame, so every pixel has 8 neighbours.
   Thinner thinner(edges);
+  thinner.Seed(0, kGolayTables);
+  thinner.Seed(1, kStaircaseTables);
   for (int round = 0; round < options.max_rounds; ++round) {
     thinner.RunFamily(0, kGolayTables);
     if (!options.remove_staircase) break;

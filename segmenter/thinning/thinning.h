@@ -54,8 +54,8 @@
 //
 // Implementation: one 256-entry lookup table per element over the neighbourhood code.
 // Every foreground pixel's code is computed once and updated when a neighbour is removed,
-// so a hit test is one lookup; after the first sequence of a family only the pixels whose
-// code changed since are visited again. The cost is O(edge pixels + removals), plus one
+// so a hit test is one lookup; a family first visits only the pixels one of its elements
+// hits, and afterwards only the pixels whose code changed since. The cost is O(edge pixels + removals), plus one
 // scan of the image to find the edge pixels.
 
 #include <array>
