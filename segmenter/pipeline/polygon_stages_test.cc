@@ -12,7 +12,7 @@ namespace {
 constexpr int kWidth = 160;
 constexpr int kHeight = 120;
 // Seeded Gaussian sensor noise of 3 levels: realistic for an indoor camera and well inside
-// the homogeneity threshold (sigma_0 = 8).
+// the homogeneity threshold (sigma_w <= 12).
 constexpr double kNoiseSigma = 3.0;
 constexpr uint64_t kNoiseSeed = 77;
 
