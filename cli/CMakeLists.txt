@@ -60,3 +60,9 @@ if(LINESEG_BUILD_TESTS)
       PASS_REGULAR_EXPRESSION "meanshift.*\n.*lines.*paper.*issa.*lsd.*edlines.*fld.*houghp.*canny")
   endif()
 endif()
+
+# `lineseg segment` end to end (runs the executable built above).
+lineseg_add_test(cli segment SOURCES segment_command_test.cc DEPS lineseg_segmenter_pipeline)
+if(LINESEG_BUILD_TESTS)
+  add_dependencies(test_cli_segment lineseg)
+endif()

@@ -1,0 +1,120 @@
+// End-to-end tests of `lineseg segment`: runs the built executable on files written here.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <string>
+
+#include "core/file_io.h"
+#include "core/image_io.h"
+#include "segmenter/pipeline/segmentation_io.h"
+
+namespace lineseg {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kLineseg = fs::path(LINESEG_BINARY_DIR) / "lineseg";
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::path(LINESEG_BINARY_DIR) / "test_tmp" / "cli_segment" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs lineseg with `args`; returns the exit status and fills *stderr_text.
+int RunLineseg(const std::string& args, const fs::path& dir, std::string* stderr_text) {
+  const fs::path err = dir / "stderr.txt";
+  const std::string cmd = kLineseg.string() + " segment " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  *stderr_text = fs::exists(err) ? ReadFile(err) : "";
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A wall (BGR) with a door touching the floor, and sensor noise.
+cv::Mat DoorImage() {
+  cv::Mat bgr(120, 160, CV_8UC3, cv::Scalar(160, 175, 190));
+  bgr(cv::Rect(60, 30, 40, 90)).setTo(cv::Scalar(50, 60, 120));
+  cv::Mat noise(bgr.size(), CV_16SC3);
+  cv::RNG rng(8);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 2.0);
+  cv::Mat out;
+  cv::add(bgr, noise, out, cv::noArray(), CV_8UC3);
+  return out;
+}
+
+TEST(SegmentCommand, WritesJsonAndPanelsForColourAndSixteenBitGreyImages) {
+  const fs::path dir = TempDir("good");
+  WriteImage(dir / "door.png", DoorImage());
+  cv::Mat grey16;
+  cv::cvtColor(DoorImage(), grey16, cv::COLOR_BGR2GRAY);
+  grey16.convertTo(grey16, CV_16U, 257.0);
+  WriteImage(dir / "door16.tif", grey16);
+  std::string err;
+  ASSERT_EQ(RunLineseg((dir / "door.png").string() + " " + (dir / "door16.tif").string() + " --out " +
+                    (dir / "out").string() + " --stages",
+                dir, &err),
+            0)
+      << err;
+  for (const char* stem : {"door", "door16"}) {
+    const Segmentation s = ReadSegmentation(dir / "out" / (std::string(stem) + ".json"));
+    EXPECT_EQ(s.width, 160);
+    EXPECT_EQ(s.height, 120);
+    EXPECT_GE(s.regions.size(), 2u) << stem;  // at least the wall and the door
+    EXPECT_GE(s.lines.size(), 3u) << stem;    // the door's three sides
+    EXPECT_TRUE(s.params.contains("homogeneity"));
+  }
+  for (const char* panel : {"edges", "chains", "lines", "intersections", "faces", "objects"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / (std::string("door.") + panel + ".png"))) << panel;
+  }
+}
+
+TEST(SegmentCommand, BatchKeepsGoingPastBadFilesAndFails) {
+  const fs::path dir = TempDir("batch");
+  WriteImage(dir / "good.png", DoorImage());
+  WriteFileAtomic(dir / "text.png", "this is not an image\n");
+  WriteFileAtomic(dir / "empty.jpg", "");
+  std::string err;
+  const int status = RunLineseg((dir / "missing.png").string() + " " + (dir / "text.png").string() +
+                             " " + (dir / "empty.jpg").string() + " " +
+                             (dir / "good.png").string() + " --out " + (dir / "out").string(),
+                         dir, &err);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(err.find("missing.png"), std::string::npos) << err;
+  EXPECT_NE(err.find("text.png"), std::string::npos) << err;
+  EXPECT_NE(err.find("empty.jpg"), std::string::npos) << err;
+  EXPECT_NE(err.find("3 of 4 images failed"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "good.json"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "text.json"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "missing.json"));
+}
+
+TEST(SegmentCommand, RefusesBadOptionsAndUnwritableOutputByName) {
+  const fs::path dir = TempDir("options");
+  WriteImage(dir / "good.png", DoorImage());
+  const std::string image = (dir / "good.png").string();
+  std::string err;
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "o1").string() + " --set merge.max_color_distance=3",
+                dir, &err),
+            0);
+  EXPECT_NE(err.find("merge.max_color_distance"), std::string::npos) << err;
+
+  WriteFileAtomic(dir / "params.json", R"({"homogeneity": {"min_pixels": 0}})");
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "o2").string() + " --params " +
+                    (dir / "params.json").string(),
+                dir, &err),
+            0);
+  EXPECT_NE(err.find("homogeneity.min_pixels"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "o2" / "good.json"));
+
+  // The output folder below a regular file cannot be created.
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "good.png" / "sub").string(), dir, &err), 0);
+  EXPECT_NE(err.find("sub"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace lineseg
