@@ -10,5 +10,6 @@ int RunSegment(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunRender(int argc, char** argv);
+int RunGolden(int argc, char** argv);
 
 }  // namespace lineseg::cli
