@@ -129,7 +129,7 @@ int RunUpdate(const GoldenArgs& args) {
 }
 
 // Renders (or reuses) the suites' frames only: the ctest fixture that the check tests share.
-int RunRender(const GoldenArgs& args) {
+int RunGoldenRender(const GoldenArgs& args) {
   if (args.frames_dir.empty()) throw Error("golden render: --frames is required");
   for (const std::string& suite_name : Split(args.suites)) {
     const eval::GoldenSuite& suite = eval::FindGoldenSuite(suite_name);
@@ -172,7 +172,7 @@ int RunGolden(int argc, char** argv) {
   }
   CLI11_PARSE(app, argc, argv);
   if (app.got_subcommand("check")) return RunCheck(args);
-  if (app.got_subcommand("render")) return RunRender(args);
+  if (app.got_subcommand("render")) return RunGoldenRender(args);
   return RunUpdate(args);
 }
 
