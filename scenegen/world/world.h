@@ -8,12 +8,11 @@
 //    looking down +x).
 //  * Every surface is a planar convex polygon (`WorldFace`), listed counter-clockwise as
 //    seen from its front side, so its normal (right-hand rule) points towards the viewer
-//    who sees the front. Faces are ONE-SIDED: seen from behind they are invisible (the
-//    renderer culls back faces in the colour and id passes; the ground truth ignores them).
-//    scene/ builds closed surfaces (every back face is hidden behind a front face from
-//    anywhere inside the corridor) and gives double-sided things (an open door leaf) two
-//    faces with opposite windings. For shadows every face with casts_shadow blocks light
-//    from both sides (the sun reaches the walls' back sides). Objects with holes (a wall with a door opening) are several faces
+//    who sees the front (the shading normal). Visibility is TWO-SIDED: the renderer does
+//    not cull back faces and the ground truth does not either, so both agree whatever a
+//    face's winding. scene/ still builds closed surfaces (no surface is seen from behind
+//    from inside the corridor) and gives double-sided things (an open door leaf) two faces
+//    with opposite windings so that each side is shaded with its own normal. Objects with holes (a wall with a door opening) are several faces
 //    sharing one object id; non-convex outlines are split into convex faces by scene/.
 //  * Camera frame (OpenCV): x right, y down, z forward. A world point X maps to
 //        X_cam = R * X + t          (cam_from_world = [R | t])
