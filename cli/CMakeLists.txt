@@ -3,12 +3,14 @@ add_executable(lineseg
   main.cc
   bench_command.cc
   eval_command.cc
+  golden_command.cc
   segment_command.cc
   version_command.cc)
 target_include_directories(lineseg PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_lines
-  lineseg_segmenter_baselines lineseg_eval_bench CLI11::CLI11)
+  lineseg_segmenter_baselines lineseg_eval_bench lineseg_eval_suite lineseg_eval_golden
+  CLI11::CLI11)
 set_target_properties(lineseg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(LINESEG_BUILD_TESTS)

@@ -9,5 +9,6 @@ int RunVersion(int argc, char** argv);
 int RunSegment(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunEval(int argc, char** argv);
+int RunGolden(int argc, char** argv);
 
 }  // namespace lineseg::cli

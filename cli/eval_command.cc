@@ -1,4 +1,8 @@
 // lineseg eval: scores methods against ground truth.
+//   lineseg eval --suite scenes/ [--random N --seed S] --methods paper,issa --out DIR
+//                [--repeats R] [--set key=value]... [--param method:key=value]...
+//                [--sweep AXIS [--quick]] [--frames DIR]
+//   lineseg eval frame --gt gt.json --segmentation seg.json [--lines]
 //   lineseg eval lines --dataset DIR --lines lsd,edlines,fld,houghp [--out DIR]
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
@@ -15,6 +19,8 @@
 #include "core/json_io.h"
 #include "eval/datasets/line_dataset.h"
 #include "eval/lines/line_eval.h"
+#include "eval/suite/suite_eval.h"
+#include "segmenter/pipeline/segmentation_io.h"
 
 namespace lineseg::cli {
 namespace {
@@ -62,12 +68,126 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
   return 0;
 }
 
+struct SuiteArgs {
+  std::string scenes_dir, out_dir, frames_dir, methods = "paper,issa", sweep;
+  int random_count = 0;
+  uint64_t seed = 1;
+  std::vector<std::string> overrides, params;
+  bool quick = false, quiet = false, no_segmentations = false;
+  eval::EvalOptions options;
+};
+
+int RunEvalSuite(SuiteArgs args) {
+  eval::EvalOptions options = args.options;
+  options.methods = SplitCommas(args.methods);
+  for (const std::string& p : args.params) eval::AddMethodParam(p, &options.params);
+  options.write_segmentations = !args.no_segmentations;
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (args.out_dir.empty()) throw Error("--out is required");
+  eval::SuiteSpec suite;
+  suite.scenes_dir = args.scenes_dir;
+  suite.random_count = args.random_count;
+  suite.random_seed = args.seed;
+  suite.overrides = args.overrides;
+  std::vector<eval::FrameSpec> frames = eval::SuiteFrames(suite);
+  if (!args.sweep.empty()) {
+    const std::vector<eval::Sweep> sweeps = eval::DefaultSweeps(args.quick);
+    std::vector<eval::FrameSpec> swept;
+    bool found = false;
+    for (const eval::Sweep& s : sweeps) {
+      if (args.sweep != "all" && s.axis != args.sweep) continue;
+      found = true;
+      for (eval::FrameSpec& f : eval::ExpandSweep(frames, s)) swept.push_back(std::move(f));
+    }
+    if (!found) eval::SweepOverrides(args.sweep, 0, frames.front().scene_json);  // names the axes
+    frames = std::move(swept);
+  }
+  EnsureWritableDirectory(args.out_dir);
+  const fs::path frames_dir =
+      args.frames_dir.empty() ? fs::path(args.out_dir) / "frames" : fs::path(args.frames_dir);
+  cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
+  const bool show_progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
+  eval::SuiteResult result =
+      eval::EvaluateFrames(frames, frames_dir, args.out_dir, options, [&](int done, int total) {
+        if (show_progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
+        if (show_progress && done == total) std::fprintf(stderr, "\n");
+      });
+  result.suite = args.scenes_dir.empty() ? "random" : args.scenes_dir;
+  if (args.random_count > 0)
+    result.suite += " + random " + std::to_string(args.random_count) + " seed " +
+                    std::to_string(args.seed);
+  result.software["lineseg"] = LINESEG_VERSION;
+  WriteJsonFile(fs::path(args.out_dir) / "results.json", eval::ResultsToJson(result));
+  WriteFileAtomic(fs::path(args.out_dir) / "results.csv", eval::ResultsToCsv(result));
+  std::printf("%s", eval::FormatSummaryTable(result).c_str());
+  std::printf("wrote %s and %s\n", (fs::path(args.out_dir) / "results.json").c_str(),
+              (fs::path(args.out_dir) / "results.csv").c_str());
+  return 0;
+}
+
+// Scores one segmentation file against one gt.json and prints the rows.
+int RunEvalFrame(const std::string& gt_file, const std::string& segmentation_file,
+                 const eval::EvalOptions& options) {
+  const scenegen::GroundTruth gt = scenegen::ReadGroundTruth(gt_file);
+  const Segmentation s = ReadSegmentation(segmentation_file);
+  if (s.width != gt.width || s.height != gt.height)
+    throw Error(segmentation_file + ": size " + std::to_string(s.width) + "x" +
+                std::to_string(s.height) + " differs from " + gt_file + "'s " +
+                std::to_string(gt.width) + "x" + std::to_string(gt.height));
+  const eval::MethodFrameResult r =
+      eval::ScoreSegmentation(gt, s, eval::MethodHasLines(s.method), options);
+  std::printf("%-8s %9s %10s %8s %9s %8s\n", "class", "n_objects", "n_excluded", "mean_iou",
+              "recall_50", "covering");
+  for (const std::string& c : eval::kResultClasses) {
+    const eval::ClassMetrics& m = r.classes.at(c);
+    std::printf("%-8s %9d %10d %8.4f %9.4f %8.4f\n", c.c_str(), m.n_objects, m.n_excluded,
+                m.mean_iou, m.recall_50, m.covering);
+  }
+  if (r.has_lines)
+    std::printf("lines: recall %.4f precision %.4f F %.4f\n", r.lines.Recall(),
+                r.lines.Precision(), r.lines.F());
+  return 0;
+}
+
 }  // namespace
 
 int RunEval(int argc, char** argv) {
   CLI::App app{"Score methods against ground truth."};
   app.name("lineseg eval");
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  SuiteArgs suite;
+  app.add_option("--suite", suite.scenes_dir, "folder of scene JSON files (e.g. scenes/)");
+  app.add_option("--random", suite.random_count, "also N procedural corridors");
+  app.add_option("--seed", suite.seed, "seed of the procedural corridors")->capture_default_str();
+  app.add_option("--methods", suite.methods,
+                 "comma-separated: paper, issa, felzenszwalb, meanshift, lines:<source>")
+      ->capture_default_str();
+  app.add_option("--out", suite.out_dir, "write results.json, results.csv (and segmentations/)");
+  app.add_option("--frames", suite.frames_dir,
+                 "render into / reuse frames from this folder (default OUT/frames)");
+  app.add_option("--repeats", suite.options.repeats, "runs per frame and method (median ms)")
+      ->capture_default_str();
+  app.add_option("--set", suite.overrides, "scene override key=value (lineseg render --set keys)");
+  app.add_option("--param", suite.params, "method parameter method:key=value");
+  app.add_option("--sweep", suite.sweep,
+                 "vary one lighting axis (exposure, color_temperature, lamps, lamp_intensity, "
+                 "sun, sun_intensity, floor_gloss, noise, or all)");
+  app.add_flag("--quick", suite.quick, "3 values per sweep axis");
+  app.add_option("--min-area", suite.options.regions.min_object_area_px2,
+                 "objects below this visible area (px^2) are excluded and counted")
+      ->capture_default_str();
+  app.add_flag("--no-segmentations", suite.no_segmentations,
+               "do not write the segmentation files");
+  app.add_flag("--quiet", suite.quiet, "no progress on the terminal");
+
+  CLI::App* frame = app.add_subcommand(
+      "frame", "Score one segmentation file (lineseg.segmentation/1) against one gt.json.");
+  std::string gt_file, segmentation_file;
+  eval::EvalOptions frame_options;
+  frame->add_option("--gt", gt_file, "ground truth (lineseg.gt/1)")->required();
+  frame->add_option("--segmentation", segmentation_file, "segmentation (lineseg.segmentation/1)")
+      ->required();
 
   CLI::App* lines = app.add_subcommand(
       "lines",
@@ -96,7 +216,12 @@ int RunEval(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (lines->parsed()) return RunEvalLines(dataset_dir, sources, out_dir, options, quiet);
-  return 2;
+  if (frame->parsed()) return RunEvalFrame(gt_file, segmentation_file, frame_options);
+  if (suite.scenes_dir.empty() && suite.random_count == 0) {
+    std::fprintf(stderr, "%s", app.help().c_str());
+    return 2;
+  }
+  return RunEvalSuite(suite);
 }
 
 }  // namespace lineseg::cli

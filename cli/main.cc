@@ -26,6 +26,7 @@ const std::vector<Command>& Commands() {
        RunBench},
       {"eval", "score methods against ground truth (eval lines: line detectors on a dataset)",
        RunEval},
+      {"golden", "check or update the accuracy goldens of golden/", RunGolden},
   };
   return commands;
 }

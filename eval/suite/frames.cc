@@ -1,0 +1,226 @@
+#include "eval/suite/frames.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "scenegen/groundtruth/groundtruth.h"
+#include "scenegen/render/renderer.h"
+#include "scenegen/scene/scene.h"
+
+namespace lineseg::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::string FormatValue(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.4f", v);
+  std::string s = buf;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+// Applies the overrides in order and normalizes again; checks the geometry by converting.
+Json WithOverrides(Json normalized, const std::vector<std::string>& overrides,
+                   const std::string& name, const std::string& where) {
+  for (const std::string& o : overrides) {
+    scenegen::ApplyOverride(&normalized, o);
+    normalized = scenegen::NormalizeSceneJson(normalized, where);
+  }
+  scenegen::SceneFromJson(normalized, name, where);  // throws on impossible geometry
+  return normalized;
+}
+
+}  // namespace
+
+bool SuiteSpec::Check(std::string* error) const {
+  if (random_count < 0) {
+    if (error) *error = "random scene count must be >= 0, got " + std::to_string(random_count);
+    return false;
+  }
+  if (scenes_dir.empty() && random_count == 0) {
+    if (error) *error = "empty suite: give a scenes folder or a number of random scenes";
+    return false;
+  }
+  return true;
+}
+
+std::vector<FrameSpec> SuiteFrames(const SuiteSpec& suite) {
+  std::string error;
+  if (!suite.Check(&error)) throw Error(error);
+  std::vector<FrameSpec> frames;
+  if (!suite.scenes_dir.empty()) {
+    if (!fs::is_directory(suite.scenes_dir))
+      throw Error(suite.scenes_dir.string() + ": not a folder of scene JSON files");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(suite.scenes_dir))
+      if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty() && suite.random_count == 0)
+      throw Error(suite.scenes_dir.string() + ": no *.json scene files");
+    for (const fs::path& f : files) {
+      FrameSpec frame;
+      frame.scene = f.stem().string();
+      const Json normalized = scenegen::NormalizeSceneJson(ReadJsonFile(f), f.string());
+      frame.scene_json = WithOverrides(normalized, suite.overrides, frame.scene, f.string());
+      frames.push_back(std::move(frame));
+    }
+  }
+  for (int i = 0; i < suite.random_count; ++i) {
+    FrameSpec frame;
+    frame.scene = "random_" + std::to_string(suite.random_seed) + "_" + std::to_string(i);
+    const Json normalized =
+        scenegen::NormalizeSceneJson(scenegen::RandomSceneJson(suite.random_seed, i), frame.scene);
+    frame.scene_json = WithOverrides(normalized, suite.overrides, frame.scene, frame.scene);
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+std::string FrameDirName(const FrameSpec& frame) {
+  if (frame.sweep == "none") return frame.scene;
+  return frame.sweep + "_" + FormatValue(frame.sweep_value) + "/" + frame.scene;
+}
+
+const std::vector<std::string>& SweepAxes() {
+  static const std::vector<std::string> axes = {"exposure", "color_temperature", "lamps",
+                                                "lamp_intensity", "sun", "sun_intensity",
+                                                "floor_gloss", "noise"};
+  return axes;
+}
+
+std::vector<Sweep> DefaultSweeps(bool quick) {
+  std::vector<double> exposure;
+  const int n = quick ? 3 : 7;
+  // Log-spaced from 0.1 to 4: 0.1 * 40^(i / (n - 1)).
+  for (int i = 0; i < n; ++i) exposure.push_back(0.1 * std::pow(40.0, double(i) / (n - 1)));
+  if (quick) {
+    return {{"exposure", exposure},         {"color_temperature", {2500, 5000, 9000}},
+            {"lamps", {0, 3, 8}},           {"lamp_intensity", {0.25, 1, 4}},
+            {"sun", {0, 1}},                {"sun_intensity", {0.25, 1, 4}},
+            {"floor_gloss", {0, 0.5, 1}},   {"noise", {0, 0.03, 0.08}}};
+  }
+  return {{"exposure", exposure},
+          {"color_temperature", {2500, 3500, 4500, 5500, 6500, 7500, 9000}},
+          {"lamps", {0, 1, 2, 4, 6, 8}},
+          {"lamp_intensity", {0.25, 0.5, 1, 2, 4}},
+          {"sun", {0, 1}},
+          {"sun_intensity", {0.25, 0.5, 1, 2, 4}},
+          {"floor_gloss", {0, 0.25, 0.5, 0.75, 1}},
+          {"noise", {0, 0.01, 0.02, 0.04, 0.08}}};
+}
+
+std::vector<std::string> SweepOverrides(const std::string& axis, double value,
+                                        const Json& scene) {
+  auto set = [](const std::string& key, const Json& v) { return key + "=" + v.dump(); };
+  if (axis == "exposure")
+    return {set("lighting.exposure", scene["lighting"]["exposure"].get<double>() * value)};
+  if (axis == "color_temperature") return {set("lighting.color_temperature_k", value)};
+  if (axis == "lamps") {
+    if (value < 0 || value != std::floor(value))
+      throw Error("sweep lamps: the lamp count must be a whole number >= 0, got " +
+                  FormatValue(value));
+    if (value == 0) return {set("geometry.lamps.enabled", false)};
+    const double spacing = scene["geometry"]["length_m"].get<double>() / value;
+    return {set("geometry.lamps.enabled", true), set("geometry.lamps.spacing_m", spacing),
+            set("geometry.lamps.first_m", spacing / 2)};
+  }
+  if (axis == "lamp_intensity")
+    return {set("lighting.lamp_intensity",
+                scene["lighting"]["lamp_intensity"].get<double>() * value)};
+  if (axis == "sun") return {set("lighting.sun.enabled", value != 0)};
+  if (axis == "sun_intensity")
+    return {set("lighting.sun.enabled", true), set("lighting.sun.intensity", 3.0 * value)};
+  if (axis == "floor_gloss") return {set("materials.floor.gloss", value)};
+  if (axis == "noise") return {set("effects.shot_noise", value)};
+  std::string valid;
+  for (const std::string& a : SweepAxes()) valid += (valid.empty() ? "" : ", ") + a;
+  throw Error("unknown sweep axis '" + axis + "' (valid: " + valid + ")");
+}
+
+std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Sweep& sweep) {
+  std::vector<FrameSpec> out;
+  for (double v : sweep.values) {
+    for (const FrameSpec& b : base) {
+      if (b.sweep != "none") throw Error("ExpandSweep: frame " + b.scene + " is already swept");
+      FrameSpec f = b;
+      f.sweep = sweep.axis;
+      f.sweep_value = v;
+      const std::string where = b.scene + " (sweep " + sweep.axis + "=" + FormatValue(v) + ")";
+      f.scene_json = WithOverrides(b.scene_json, SweepOverrides(sweep.axis, v, b.scene_json),
+                                   b.scene, where);
+      out.push_back(std::move(f));
+    }
+  }
+  return out;
+}
+
+FramePreparer::FramePreparer(fs::path frames_dir) : frames_dir_(std::move(frames_dir)) {}
+FramePreparer::~FramePreparer() = default;
+
+std::string FramePreparer::GlRenderer() const {
+  return renderer_ ? renderer_->GlRenderer() : std::string();
+}
+
+PreparedFrame ReadFrameFolder(const FrameSpec& frame, const fs::path& dir) {
+  PreparedFrame p;
+  p.spec = frame;
+  p.dir = dir;
+  const fs::path image = dir / "image.png";
+  if (!fs::exists(image)) throw Error(image.string() + ": missing (delete the folder to re-render)");
+  p.image = ToBgr8(ReadImage(image));
+  p.gt = scenegen::ReadGroundTruth(dir / "gt.json");
+  if (p.gt.width != p.image.cols || p.gt.height != p.image.rows)
+    throw Error((dir / "gt.json").string() + ": size " + std::to_string(p.gt.width) + "x" +
+                std::to_string(p.gt.height) + " differs from image.png's " +
+                std::to_string(p.image.cols) + "x" + std::to_string(p.image.rows));
+  p.reused = true;
+  return p;
+}
+
+PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
+  const fs::path dir = frames_dir_ / FrameDirName(frame);
+  const fs::path scene_file = dir / "scene.json";
+  if (fs::exists(scene_file)) {
+    Json stored;
+    bool same = false;
+    try {
+      stored = Json::parse(ReadFile(scene_file));
+      same = stored == frame.scene_json;
+    } catch (const Json::exception&) {
+      same = false;  // unreadable: render again
+    }
+    if (same) return ReadFrameFolder(frame, dir);
+  }
+  if (!renderer_) renderer_ = std::make_unique<scenegen::Renderer>();
+  const scenegen::Scene scene =
+      scenegen::SceneFromJson(frame.scene_json, frame.scene, frame.scene);
+  const scenegen::World world = scenegen::BuildWorld(scene);
+  const scenegen::Camera camera = scenegen::MakeCamera(scene);
+  const scenegen::RenderedView view =
+      renderer_->Render(world, camera, scenegen::MakeEffects(scene));
+  scenegen::GroundTruth gt = scenegen::ComputeGroundTruth(world, camera);
+  gt.lighting = scenegen::EffectiveLighting(scene);
+  fs::create_directories(dir);
+  // scene.json last: a folder is only reused once all its files are complete.
+  fs::remove(scene_file);
+  WriteImage(dir / "image.png", view.image);
+  WriteImage(dir / "ids.png", view.ids);
+  scenegen::WriteGroundTruth(dir / "gt.json", gt);
+  WriteJsonFile(scene_file, frame.scene_json);
+  PreparedFrame p;
+  p.spec = frame;
+  p.dir = dir;
+  p.image = view.image;
+  p.gt = std::move(gt);
+  return p;
+}
+
+}  // namespace lineseg::eval

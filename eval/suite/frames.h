@@ -1,0 +1,119 @@
+#pragma once
+// The frames of an evaluation suite: which views, with which scene overrides and sweep
+// values, and their rendered files.
+//
+// A suite is a folder of scene JSON files (scenes/*.json, sorted by name) plus optionally
+// `random_count` procedural corridors (scenegen RandomSceneJson(seed, index), named
+// `random_<seed>_<index>` as in eval/RESULTS_SCHEMA.md). Every frame's scene is the
+// NORMALIZED scene JSON (every default filled in) after the suite's --set overrides and
+// the frame's sweep overrides.
+//
+// Rendered files of a frame, in FRAMES_DIR/<FrameDirName(frame)>/:
+//   image.png  what the camera delivers (CV_8UC3)
+//   ids.png    16-bit instance ids (0 = nothing), for overlays
+//   gt.json    lineseg.gt/1 with the effective lighting (scenegen/groundtruth/gt_io.h)
+//   scene.json the normalized scene JSON the files were rendered from
+// Reuse rule: a frame folder is reused (not rendered again) exactly when its scene.json
+// parses and equals the frame's normalized scene JSON; its image.png and gt.json must then
+// be readable, else Error naming the file (delete the folder to re-render). A folder whose
+// scene.json differs or is absent is rendered again and overwritten (each file atomically).
+// So an edited scene file, a new --set or a new sweep value never reuses stale pixels.
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "scenegen/groundtruth/gt_io.h"
+
+namespace lineseg::scenegen {
+class Renderer;
+}
+
+namespace lineseg::eval {
+
+struct FrameSpec {
+  std::string scene;            // scene name (file stem or random_<seed>_<index>)
+  std::string sweep = "none";   // sweep axis (RESULTS_SCHEMA.md), "none" for a plain run
+  double sweep_value = 0.0;     // the axis value (0 for "none")
+  nlohmann::json scene_json;    // normalized, overrides applied
+};
+
+struct SuiteSpec {
+  std::filesystem::path scenes_dir;   // folder of *.json scenes; empty: none
+  int random_count = 0;               // procedural scenes RandomSceneJson(seed, 0..count-1)
+  uint64_t random_seed = 1;
+  std::vector<std::string> overrides;  // "key=value" (lineseg render --set keys), in order
+  bool Check(std::string* error) const;
+};
+
+// The plain frames of a suite (sweep "none"), scene files first (sorted by name), then the
+// random ones by index. Throws Error naming the file and field of a bad scene, or an empty
+// suite.
+std::vector<FrameSpec> SuiteFrames(const SuiteSpec& suite);
+
+// "plain" for sweep none, else "<sweep>_<value>/<scene>" (value with up to 4 decimals).
+std::string FrameDirName(const FrameSpec& frame);
+
+// ---- Illumination sweeps (issue 6): one lighting axis at a time --------------------------
+
+// Axis names as in RESULTS_SCHEMA.md: exposure, color_temperature, lamps, lamp_intensity,
+// sun, sun_intensity, floor_gloss, noise. Their mapping onto scene fields:
+//   exposure          lighting.exposure = scene's exposure * value        (0.1 .. 4, log)
+//   color_temperature lighting.color_temperature_k = value (K)            (2500 .. 9000)
+//   lamps             value 0: geometry.lamps.enabled=false; else enabled,
+//                     geometry.lamps.spacing_m = length_m / value, first_m = spacing / 2
+//   lamp_intensity    lighting.lamp_intensity = scene's * value
+//   sun               lighting.sun.enabled = value != 0
+//   sun_intensity     lighting.sun.enabled = true, lighting.sun.intensity = 3 * value
+//                     (3 = the field's default sun)
+//   floor_gloss       materials.floor.gloss = value                        (0 .. 1)
+//   noise             effects.shot_noise = value
+struct Sweep {
+  std::string axis;
+  std::vector<double> values;
+};
+const std::vector<std::string>& SweepAxes();
+// The issue's sweeps: exposure 0.1..4 (7 log steps), colour temperature 2500..9000 K,
+// lamps 0..8, lamp strength 0.25..4, sun off/on, sun strength 0.25..4, floor gloss 0..1,
+// noise 0..0.08. `quick`: 3 values per axis.
+std::vector<Sweep> DefaultSweeps(bool quick);
+// The --set assignments that put `value` of `axis` on a normalized scene. Throws Error for an
+// unknown axis (listing the valid ones) or a value the scene field cannot take.
+std::vector<std::string> SweepOverrides(const std::string& axis, double value,
+                                        const nlohmann::json& normalized_scene);
+// Each base frame at each value of the sweep (base frames' sweep must be "none").
+std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Sweep& sweep);
+
+// ---- Rendered frames ----------------------------------------------------------------------
+
+struct PreparedFrame {
+  FrameSpec spec;
+  std::filesystem::path dir;  // the frame's folder
+  cv::Mat image;              // CV_8UC3 BGR
+  scenegen::GroundTruth gt;
+  bool reused = false;
+};
+
+// Renders each frame once or reuses its folder (rule above). `renderer` is created on the
+// first frame that needs rendering (an OSMesa context costs ~50 ms), so a fully rendered
+// folder runs without GL.
+class FramePreparer {
+ public:
+  explicit FramePreparer(std::filesystem::path frames_dir);
+  ~FramePreparer();
+  PreparedFrame Prepare(const FrameSpec& frame);
+  // GL_RENDERER when a frame was rendered in this run, else "" (all reused).
+  std::string GlRenderer() const;
+
+ private:
+  std::filesystem::path frames_dir_;
+  std::unique_ptr<scenegen::Renderer> renderer_;
+};
+
+// Reads a frame folder's image.png and gt.json; throws Error naming the file.
+PreparedFrame ReadFrameFolder(const FrameSpec& frame, const std::filesystem::path& dir);
+
+}  // namespace lineseg::eval

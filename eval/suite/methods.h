@@ -1,0 +1,49 @@
+#pragma once
+// The methods `lineseg eval` compares, behind one call that turns a frame into a
+// lineseg.segmentation/1 result (segmenter/pipeline/pipeline.h Segmentation):
+//   paper          the paper's pipeline (SegmentImage)
+//   issa           ISSA lines + the same stages 6-10 (segmenter/baselines/issa_method.h)
+//   felzenszwalb   graph-based pixel regions (segmenter/baselines/region_methods.h)
+//   meanshift      mean-shift pixel regions
+//   lines:<source> an OpenCV line detector (segmenter/linesources: lsd, edlines, fld,
+//                  houghp) + the paper's stages 6-10
+// Every method sees the paper's stage-1 preprocessing (same grey and YUV images), so the
+// comparison is between the methods proper. Region methods produce no lines (their line
+// metrics are left out) and fill only timing_ms.total and preprocess.
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "segmenter/pipeline/pipeline.h"
+
+namespace lineseg::eval {
+
+// "paper", "issa", "felzenszwalb", "meanshift", then "lines:<source>" per line source.
+std::vector<std::string> MethodNames();
+bool IsMethodName(const std::string& name);
+// Region methods produce no line segments.
+bool MethodHasLines(const std::string& name);
+
+// Parameter overrides per method, "section.key=value" as `lineseg segment --set` takes them
+// (paper and lines:*: segmenter/pipeline/options_io.h keys; issa: "lines.<key>" for the
+// ISSA line options and the paper keys for stages 6-10; felzenszwalb / meanshift: the
+// option's key).
+struct MethodParams {
+  std::map<std::string, std::vector<std::string>> overrides;  // method -> assignments
+};
+
+// Parses "method:key=value" (e.g. "paper:edges.high_threshold=400") into `params`. Throws
+// Error naming the argument when the method is unknown or the form is wrong.
+void AddMethodParam(const std::string& argument, MethodParams* params);
+
+// Every option in effect for `method` after the overrides, as JSON (for results.json and
+// goldens). Throws Error naming the key on an unknown or out-of-range option.
+nlohmann::json MethodParamsJson(const std::string& method, const MethodParams& params);
+
+// Runs `method` on a BGR frame. Throws Error on an unknown method or bad parameters.
+Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params);
+
+}  // namespace lineseg::eval

@@ -1,0 +1,356 @@
+#include "eval/suite/suite_eval.h"
+
+#include <opencv2/core/version.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/json_io.h"
+#include "eval/metrics/timing.h"
+#include "segmenter/pipeline/segmentation_io.h"
+
+namespace lineseg::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The stages of Segmentation::timing_ms, in pipeline order, as named in the schema.
+const std::vector<std::string> kStages = {"preprocess", "edges", "lines", "intersections",
+                                          "polygons", "homogeneity", "merge"};
+
+std::map<std::string, double> TimingMap(const Timing& t) {
+  return {{"preprocess", t.preprocess}, {"edges", t.edges},
+          {"lines", t.lines},           {"intersections", t.intersections},
+          {"polygons", t.polygons},     {"homogeneity", t.homogeneity},
+          {"merge", t.merge},           {"total", t.total}};
+}
+
+std::string RelativeTo(const fs::path& p, const fs::path& base) {
+  std::error_code ec;
+  const fs::path r = fs::relative(fs::absolute(p), fs::absolute(base), ec);
+  return ec || r.empty() ? fs::absolute(p).string() : r.string();
+}
+
+Json Number(double v) { return std::isfinite(v) ? Json(RoundTo(v, 6)) : Json(nullptr); }
+
+Json ClassJson(const ClassMetrics& c) {
+  return {{"n_objects", c.n_objects}, {"n_excluded", c.n_excluded},
+          {"mean_iou", Number(c.mean_iou)}, {"covering", Number(c.covering)},
+          {"recall_50", Number(c.recall_50)}, {"over_seg", Number(c.over_seg)},
+          {"under_seg", Number(c.under_seg)}};
+}
+
+std::string Csv(double v, int decimals = 6) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
+
+double LightingValue(const Json& lighting, const std::vector<std::string>& path) {
+  const Json* j = &lighting;
+  for (const std::string& k : path) {
+    if (!j->is_object() || !j->contains(k)) return kNaN;
+    j = &(*j)[k];
+  }
+  if (j->is_boolean()) return j->get<bool>() ? 1.0 : 0.0;
+  return j->is_number() ? j->get<double>() : kNaN;
+}
+
+// gt.json's effective lighting plus the values the results rows carry that are scene
+// fields rather than lighting: the lamp count (build_world.cc places lamps at
+// x = first_m + k spacing_m while x + length_m / 2 <= corridor length - 0.1 m), the floor's
+// gloss and the sensor noise.
+Json FrameLighting(const PreparedFrame& frame) {
+  Json l = frame.gt.lighting;
+  const Json& s = frame.spec.scene_json;
+  const Json& lamps = s["geometry"]["lamps"];
+  int count = 0;
+  if (lamps["enabled"].get<bool>()) {
+    const double length = s["geometry"]["length_m"].get<double>();
+    const double half = lamps["length_m"].get<double>() / 2;
+    for (double x = lamps["first_m"].get<double>(); x + half <= length - 0.1;
+         x += lamps["spacing_m"].get<double>())
+      ++count;
+  }
+  l["lamp_count"] = count;
+  l["floor_gloss"] = s["materials"]["floor"]["gloss"];
+  l["shot_noise"] = s["effects"]["shot_noise"];
+  l["read_noise"] = s["effects"]["read_noise"];
+  return l;
+}
+
+}  // namespace
+
+bool EvalOptions::Check(std::string* error) const {
+  auto fail = [&](const std::string& e) {
+    if (error) *error = e;
+    return false;
+  };
+  if (methods.empty()) return fail("no methods to evaluate");
+  for (const std::string& m : methods) {
+    if (!IsMethodName(m)) {
+      std::string valid;
+      for (const std::string& n : MethodNames()) valid += (valid.empty() ? "" : ", ") + n;
+      return fail("unknown method '" + m + "' (valid: " + valid + ")");
+    }
+  }
+  if (repeats < 1) return fail("--repeats must be >= 1, got " + std::to_string(repeats));
+  std::string e;
+  if (!regions.Check(&e)) return fail(e);
+  if (!lines.Check(&e)) return fail(e);
+  return true;
+}
+
+MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
+                                    bool has_lines, const EvalOptions& options) {
+  std::vector<GroundTruthObject> objects;
+  for (const scenegen::GtObject& o : gt.objects)
+    objects.push_back({o.id, scenegen::ObjectClassName(o.object_class), o.polygons});
+  std::vector<PredictedRegion> regions;
+  for (const SegmentedRegion& r : s.regions) regions.push_back({r.id, r.polygons});
+  MethodFrameResult out;
+  out.regions = ScoreRegions(objects, regions, options.regions);
+  const RegionScores& rs = out.regions;
+
+  // Under-segmentation per class: over the regions matched to an object of that class.
+  std::map<int, std::string> class_of;
+  for (const ObjectScore& o : rs.objects) class_of[o.id] = o.class_name;
+  std::map<std::string, std::pair<double, int>> under;  // class -> (sum, count)
+  for (const RegionScore& r : rs.regions) {
+    if (r.matched_object_id < 0) continue;
+    auto& u = under[class_of[r.matched_object_id]];
+    u.first += r.under_segmentation;
+    ++u.second;
+  }
+  for (const std::string& c : kResultClasses) {
+    ClassMetrics m;
+    if (c == "all") {
+      m.n_objects = rs.scored_objects;
+      m.n_excluded = rs.excluded_small_objects;
+      m.mean_iou = rs.mean_iou;
+      m.covering = rs.covering;
+      m.recall_50 = rs.recall;
+      m.over_seg = rs.mean_over_segmentation;
+      m.under_seg = rs.mean_under_segmentation;
+    } else {
+      const auto it = rs.classes.find(c);
+      if (it != rs.classes.end()) {
+        const ClassScore& cs = it->second;
+        m.n_objects = cs.objects;
+        m.n_excluded = cs.excluded_small;
+        m.mean_iou = cs.mean_iou;
+        m.covering = cs.covering;
+        m.recall_50 = cs.recall;
+        m.over_seg = cs.mean_over_segmentation;
+      }
+      const auto u = under.find(c);
+      m.under_seg = u == under.end() ? kNaN : u->second.first / u->second.second;
+    }
+    if (m.n_objects == 0) m.mean_iou = m.covering = m.recall_50 = m.over_seg = m.under_seg = kNaN;
+    out.classes[c] = m;
+  }
+  out.has_lines = has_lines;
+  if (has_lines) {
+    std::vector<LineSegment> truth;
+    for (const scenegen::GtLine& l : gt.lines) truth.push_back(l.segment);
+    out.lines = ScoreLines(truth, s.lines, options.lines);
+  }
+  out.n_regions = static_cast<int>(s.regions.size());
+  out.n_lines = static_cast<int>(s.lines.size());
+  out.timing_ms = TimingMap(s.timing_ms);
+  return out;
+}
+
+SuiteResult EvaluateFrames(const std::vector<FrameSpec>& frames, const fs::path& frames_dir,
+                           const fs::path& out_dir, const EvalOptions& options,
+                           const std::function<void(int, int)>& progress) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (frames.empty()) throw Error("no frames to evaluate");
+  SuiteResult result;
+  result.methods = options.methods;
+  for (const std::string& m : options.methods)
+    result.params[m] = MethodParamsJson(m, options.params);  // bad parameters fail first
+  FramePreparer preparer(frames_dir);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const PreparedFrame frame = preparer.Prepare(frames[i]);
+    FrameResult fr;
+    fr.spec = frame.spec;
+    fr.image = RelativeTo(frame.dir / "image.png", out_dir);
+    fr.gt = RelativeTo(frame.dir / "gt.json", out_dir);
+    fr.lighting = FrameLighting(frame);
+    for (const std::string& m : options.methods) {
+      std::vector<std::map<std::string, double>> runs;
+      Segmentation s;
+      for (int r = 0; r < options.repeats; ++r) {
+        s = RunMethod(m, frame.image, options.params);
+        runs.push_back(TimingMap(s.timing_ms));
+      }
+      MethodFrameResult mr = ScoreSegmentation(frame.gt, s, MethodHasLines(m), options);
+      for (auto& [stage, ms] : mr.timing_ms) {
+        std::vector<double> samples;
+        for (const auto& run : runs) samples.push_back(run.at(stage));
+        ms = Median(samples);
+      }
+      if (options.write_segmentations) {
+        std::string file_name = m;
+        for (char& c : file_name)
+          if (c == ':') c = '_';
+        const fs::path file =
+            out_dir / "segmentations" / FrameDirName(frame.spec) / (file_name + ".json");
+        fs::create_directories(file.parent_path());
+        s.image = fs::absolute(frame.dir / "image.png").string();
+        WriteSegmentation(file, s);
+        mr.segmentation_file = RelativeTo(file, out_dir);
+      }
+      fr.methods[m] = std::move(mr);
+    }
+    result.frames.push_back(std::move(fr));
+    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(frames.size()));
+  }
+  result.software = {{"opencv", CV_VERSION}, {"gl_renderer", preparer.GlRenderer()}};
+  return result;
+}
+
+Json ResultsToJson(const SuiteResult& result) {
+  Json frames = Json::array();
+  for (const FrameResult& f : result.frames) {
+    Json methods = Json::object();
+    for (const auto& [name, m] : f.methods) {
+      Json objects = Json::array();
+      for (const ObjectScore& o : m.regions.objects) {
+        Json jo = {{"id", o.id}, {"class", o.class_name}, {"area", RoundTo(o.area, 3)},
+                   {"iou", RoundTo(o.matched_iou, 6)}, {"matched_region", o.matched_region_id},
+                   {"best_iou", RoundTo(o.best_iou, 6)}, {"over_seg", o.over_segmentation}};
+        if (!o.excluded.empty()) jo["excluded"] = o.excluded;
+        objects.push_back(jo);
+      }
+      Json classes = Json::object();
+      for (const auto& [c, cm] : m.classes) classes[c] = ClassJson(cm);
+      Json timing = Json::object();
+      for (const auto& [stage, ms] : m.timing_ms) timing[stage] = RoundTo(ms, 3);
+      Json jm = {{"objects", objects},
+                 {"classes", classes},
+                 {"n_regions", m.n_regions},
+                 {"n_lines", m.n_lines},
+                 {"timing_ms", timing}};
+      jm["lines"] = m.has_lines ? Json{{"recall", RoundTo(m.lines.Recall(), 6)},
+                                       {"precision", RoundTo(m.lines.Precision(), 6)},
+                                       {"f", RoundTo(m.lines.F(), 6)}}
+                                : Json(nullptr);
+      if (!m.segmentation_file.empty()) jm["segmentation"] = m.segmentation_file;
+      methods[name] = jm;
+    }
+    frames.push_back({{"scene", f.spec.scene},
+                      {"sweep", f.spec.sweep},
+                      {"sweep_value", f.spec.sweep_value},
+                      {"lighting", f.lighting},
+                      {"image", f.image},
+                      {"gt", f.gt},
+                      {"methods", methods}});
+  }
+  Json params = Json::object();
+  for (const auto& [m, p] : result.params) params[m] = p;
+  return {{"schema", kResultsSchema}, {"suite", result.suite}, {"methods", result.methods},
+          {"params", params},         {"software", result.software}, {"frames", frames}};
+}
+
+std::string ResultsToCsv(const SuiteResult& result) {
+  struct Row {
+    std::string sweep;
+    double sweep_value;
+    std::string scene, method, cls, text;
+  };
+  std::vector<Row> rows;
+  for (const FrameResult& f : result.frames) {
+    const Json& L = f.lighting;
+    const std::string lighting =
+        Csv(LightingValue(L, {"exposure"})) + "," + Csv(LightingValue(L, {"color_temperature_k"})) +
+        "," + Csv(LightingValue(L, {"lamp_count"}), 0) + "," +
+        Csv(LightingValue(L, {"lamp_intensity"})) + "," +
+        Csv(LightingValue(L, {"sun", "enabled"}), 0) + "," +
+        Csv(LightingValue(L, {"sun", "intensity"})) + "," + Csv(LightingValue(L, {"floor_gloss"})) +
+        "," + Csv(LightingValue(L, {"shot_noise"})) + "," + Csv(LightingValue(L, {"read_noise"}));
+    for (const auto& [name, m] : f.methods) {
+      const bool stages = MethodHasLines(name);
+      std::string timing = Csv(m.timing_ms.at("total"), 3);
+      for (const std::string& st : kStages)
+        timing += "," + (stages || st == "preprocess" ? Csv(m.timing_ms.at(st), 3) : "");
+      const std::string lines = m.has_lines ? Csv(m.lines.Recall()) + "," +
+                                                  Csv(m.lines.Precision()) + "," + Csv(m.lines.F())
+                                            : ",,";
+      for (const std::string& c : kResultClasses) {
+        const ClassMetrics& cm = m.classes.at(c);
+        std::ostringstream t;
+        t << f.spec.sweep << "," << Csv(f.spec.sweep_value) << "," << f.spec.scene << "," << name
+          << "," << c << "," << cm.n_objects << "," << cm.n_excluded << "," << Csv(cm.mean_iou)
+          << "," << Csv(cm.covering) << "," << Csv(cm.recall_50) << "," << Csv(cm.over_seg) << ","
+          << Csv(cm.under_seg) << "," << lines << "," << m.n_regions << "," << m.n_lines << ","
+          << timing << "," << lighting;
+        rows.push_back({f.spec.sweep, f.spec.sweep_value, f.spec.scene, name, c, t.str()});
+      }
+    }
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return std::tie(a.sweep, a.sweep_value, a.scene, a.method, a.cls) <
+           std::tie(b.sweep, b.sweep_value, b.scene, b.method, b.cls);
+  });
+  std::string out = std::string("# schema=") + kResultsSchema + "\n";
+  out +=
+      "sweep,sweep_value,scene,method,class,n_objects,n_excluded,mean_iou,covering,recall_50,"
+      "over_seg,under_seg,line_recall,line_precision,line_f,n_regions,n_lines,ms_total,"
+      "ms_preprocess,ms_edges,ms_lines,ms_intersections,ms_polygons,ms_homogeneity,ms_merge,"
+      "exposure,color_temperature_k,lamp_count,lamp_intensity,sun_enabled,sun_intensity,"
+      "floor_gloss,shot_noise,read_noise\n";
+  for (const Row& r : rows) out += r.text + "\n";
+  return out;
+}
+
+std::string FormatSummaryTable(const SuiteResult& result) {
+  std::ostringstream out;
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "%-18s %7s %7s %7s %7s %7s %7s %7s %8s\n", "method", "floor",
+                "ceiling", "wall", "door", "all", "l.rec", "l.prec", "ms");
+  out << buf;
+  for (const std::string& m : result.methods) {
+    std::map<std::string, std::pair<double, int>> iou;
+    LineScores lines;
+    std::vector<double> ms;
+    for (const FrameResult& f : result.frames) {
+      const MethodFrameResult& r = f.methods.at(m);
+      for (const auto& [c, cm] : r.classes) {
+        if (cm.n_objects == 0) continue;
+        iou[c].first += cm.mean_iou;
+        ++iou[c].second;
+      }
+      lines += r.lines;
+      ms.push_back(r.timing_ms.at("total"));
+    }
+    auto mean = [&](const std::string& c) -> std::string {
+      const auto it = iou.find(c);
+      return it == iou.end() ? "-" : Csv(it->second.first / it->second.second, 3);
+    };
+    const bool has_lines = MethodHasLines(m);
+    std::snprintf(buf, sizeof(buf), "%-18s %7s %7s %7s %7s %7s %7s %7s %8.1f\n", m.c_str(),
+                  mean("floor").c_str(), mean("ceiling").c_str(), mean("wall").c_str(),
+                  mean("door").c_str(), mean("all").c_str(),
+                  has_lines ? Csv(lines.Recall(), 3).c_str() : "-",
+                  has_lines ? Csv(lines.Precision(), 3).c_str() : "-", Median(ms));
+    out << buf;
+  }
+  std::snprintf(buf, sizeof(buf),
+                "(%zu frames; IoU: mean over frames of the per-frame class mean, Hungarian "
+                "one-to-one; lines: length-weighted over frames, 2 px / 5 deg; ms: median "
+                "total per frame)\n",
+                result.frames.size());
+  out << buf;
+  return out.str();
+}
+
+}  // namespace lineseg::eval

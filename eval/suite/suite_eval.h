@@ -1,0 +1,96 @@
+#pragma once
+// `lineseg eval`: every method on exactly the same frames, scored against the frames' exact
+// ground truth, written as lineseg.results/1 (eval/RESULTS_SCHEMA.md).
+//
+// Per frame and method: the segmentation (run `repeats` times; the LAST run's output is
+// scored, all runs' times give the medians — the methods are deterministic, so every run
+// gives the same output), region scores against gt.json's objects (eval/metrics/
+// region_metrics.h: Hungarian matching on exact polygons, objects below
+// min_object_area_px2 excluded and counted) and line scores against gt.json's lines
+// (eval/metrics/line_metrics.h, 2 px / 5 deg).
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "eval/metrics/line_metrics.h"
+#include "eval/metrics/region_metrics.h"
+#include "eval/suite/frames.h"
+#include "eval/suite/methods.h"
+#include "scenegen/groundtruth/gt_io.h"
+#include "segmenter/pipeline/pipeline.h"
+
+namespace lineseg::eval {
+
+inline constexpr const char* kResultsSchema = "lineseg.results/1";
+// The classes of a results row; "all" = every scored object of the frame.
+inline const std::vector<std::string> kResultClasses = {"floor", "ceiling", "wall", "door",
+                                                        "all"};
+
+struct EvalOptions {
+  std::vector<std::string> methods = {"paper", "issa"};
+  MethodParams params;
+  RegionMetricOptions regions;
+  LineMatchOptions lines;
+  // Runs per frame and method for the timing medians (>= 1).
+  int repeats = 1;
+  // Write each method's segmentation of each frame to OUT/segmentations/<frame>/<method>.json
+  // and reference it from results.json (the report's gallery needs them).
+  bool write_segmentations = true;
+  bool Check(std::string* error) const;
+};
+
+// One results row's metrics (RESULTS_SCHEMA.md); NaN where undefined (no object).
+struct ClassMetrics {
+  int n_objects = 0, n_excluded = 0;
+  double mean_iou = 0, covering = 0, recall_50 = 0, over_seg = 0, under_seg = 0;
+};
+
+struct MethodFrameResult {
+  RegionScores regions;
+  std::map<std::string, ClassMetrics> classes;  // kResultClasses
+  bool has_lines = true;
+  LineScores lines;
+  int n_regions = 0, n_lines = 0;
+  std::map<std::string, double> timing_ms;  // total, preprocess, ... (medians)
+  std::string segmentation_file;           // relative to the output folder, or ""
+};
+
+struct FrameResult {
+  FrameSpec spec;
+  std::string image, gt;  // paths relative to the output folder (or absolute)
+  nlohmann::json lighting;
+  std::map<std::string, MethodFrameResult> methods;
+};
+
+struct SuiteResult {
+  std::string suite;  // a label, e.g. the scenes folder
+  std::vector<std::string> methods;
+  std::map<std::string, nlohmann::json> params;  // method -> every option in effect
+  nlohmann::json software;
+  std::vector<FrameResult> frames;
+};
+
+// Scores one segmentation against one ground truth (pure; used by EvaluateFrames and by
+// `lineseg eval frame`).
+MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
+                                    bool has_lines, const EvalOptions& options);
+
+// Prepares (renders or reuses) every frame into `frames_dir`, runs every method on it and
+// scores it. Segmentation files go to out_dir/segmentations when asked. `progress` (may be
+// empty) is called after each frame. Throws Error on bad options or input.
+SuiteResult EvaluateFrames(const std::vector<FrameSpec>& frames,
+                           const std::filesystem::path& frames_dir,
+                           const std::filesystem::path& out_dir, const EvalOptions& options,
+                           const std::function<void(int, int)>& progress = {});
+
+nlohmann::json ResultsToJson(const SuiteResult& result);
+std::string ResultsToCsv(const SuiteResult& result);
+// Per method: mean IoU per class (over frames where the class has objects), line recall /
+// precision (length-weighted over frames), median ms.
+std::string FormatSummaryTable(const SuiteResult& result);
+
+}  // namespace lineseg::eval
