@@ -28,10 +28,13 @@ struct MergeOptions {
   double weight_y = 1.0;
   double weight_u = 1.0;
   double weight_v = 1.0;
-  // Merge when D <= this [8-bit levels]. Typical 12: the brightness change of one wall
-  // across a corridor's depth is a few levels per face, while a door and its wall
-  // usually differ by 20 or more.
-  double max_colour_distance = 12.0;
+  // Merge when D <= this [8-bit levels]. Default 40, measured on the rendered suites
+  // (segmenter/README.md, "Merge threshold"): a wall lit by ceiling lamps darkens by far
+  // more than 12 levels from the camera to the corridor's end, so 12 left every wall in
+  // 5-10 pieces (wall IoU 0.27 on scenes/); faces that should stay apart are mostly
+  // separated by a detected line (a supported edge is never merged across), so the colour
+  // test only has to stop leaks through undetected boundaries. Range [0, 500].
+  double max_colour_distance = 40.0;
   // Compare the merged regions' means (true) or only the two faces' means (false).
   bool compare_region_means = true;
 
