@@ -79,6 +79,8 @@ Json FrameLighting(const PreparedFrame& frame) {
       ++count;
   }
   l["lamp_count"] = count;
+  // gt.json omits the sun's values when it is off; the rows carry the scene's setting.
+  if (!l["sun"].contains("intensity")) l["sun"]["intensity"] = s["lighting"]["sun"]["intensity"];
   l["floor_gloss"] = s["materials"]["floor"]["gloss"];
   l["shot_noise"] = s["effects"]["shot_noise"];
   l["read_noise"] = s["effects"]["read_noise"];

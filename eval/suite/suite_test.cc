@@ -1,0 +1,187 @@
+// The suite harness from known answers: a segmentation equal to the ground truth scores 1,
+// the results files follow lineseg.results/1, frames are rendered once and then reused
+// exactly by the documented rule.
+#include "eval/suite/suite_eval.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/file_io.h"
+
+namespace lineseg::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+Ring Rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// A 100x80 frame: floor below y = 50, one wall above it with a door in it.
+scenegen::GroundTruth DrawnTruth() {
+  scenegen::GroundTruth gt;
+  gt.width = 100;
+  gt.height = 80;
+  scenegen::GtObject floor{1, scenegen::ObjectClass::kFloor, {{Rect(0, 50, 100, 80), {}}}, 3000};
+  Polygon wall{Rect(0, 0, 100, 50), {Rect(40, 10, 60, 50)}};
+  std::reverse(wall.holes[0].begin(), wall.holes[0].end());  // holes run clockwise
+  scenegen::GtObject w{2, scenegen::ObjectClass::kWall, {wall}, 4200};
+  scenegen::GtObject door{3, scenegen::ObjectClass::kDoor, {{Rect(40, 10, 60, 50), {}}}, 800};
+  gt.objects = {floor, w, door};
+  gt.lines = {{{{0, 50}, {100, 50}}, "wall-floor"}, {{{40, 10}, {40, 50}}, "door-frame"}};
+  return gt;
+}
+
+Segmentation FromTruth(const scenegen::GroundTruth& gt) {
+  Segmentation s;
+  s.width = gt.width;
+  s.height = gt.height;
+  for (const scenegen::GtObject& o : gt.objects) {
+    SegmentedRegion r;
+    r.id = o.id + 10;
+    r.polygons = o.polygons;
+    s.regions.push_back(r);
+  }
+  for (const scenegen::GtLine& l : gt.lines) s.lines.push_back(l.segment);
+  return s;
+}
+
+TEST(ScoreSegmentation, TruthScoresOneAndEmptyScoresZero) {
+  const scenegen::GroundTruth gt = DrawnTruth();
+  EvalOptions options;
+  const MethodFrameResult r = ScoreSegmentation(gt, FromTruth(gt), true, options);
+  for (const char* c : {"floor", "wall", "door", "all"}) {
+    EXPECT_NEAR(r.classes.at(c).mean_iou, 1.0, 1e-9) << c;
+    EXPECT_NEAR(r.classes.at(c).recall_50, 1.0, 1e-9) << c;
+  }
+  EXPECT_EQ(r.classes.at("all").n_objects, 3);
+  EXPECT_EQ(r.classes.at("ceiling").n_objects, 0);
+  EXPECT_TRUE(std::isnan(r.classes.at("ceiling").mean_iou));
+  EXPECT_NEAR(r.lines.Recall(), 1.0, 1e-9);
+  EXPECT_NEAR(r.lines.Precision(), 1.0, 1e-9);
+
+  // One region over the whole frame: floor IoU = 3000 / 8000; the door unmatched (the
+  // one region goes to the object it overlaps most).
+  Segmentation one;
+  one.width = 100;
+  one.height = 80;
+  one.regions.push_back({});
+  one.regions[0].polygons = {{Rect(0, 0, 100, 80), {}}};
+  const MethodFrameResult u = ScoreSegmentation(gt, one, true, options);
+  EXPECT_NEAR(u.classes.at("wall").mean_iou, 4200.0 / 8000.0, 1e-9);
+  EXPECT_EQ(u.classes.at("floor").mean_iou, 0.0);
+  EXPECT_EQ(u.classes.at("door").mean_iou, 0.0);
+  EXPECT_EQ(u.lines.Recall(), 0.0);
+}
+
+TEST(ScoreSegmentation, SmallObjectsAreExcludedAndCounted) {
+  const scenegen::GroundTruth gt = DrawnTruth();
+  EvalOptions options;
+  options.regions.min_object_area_px2 = 1000;  // the 800 px^2 door is excluded
+  const MethodFrameResult r = ScoreSegmentation(gt, FromTruth(gt), true, options);
+  EXPECT_EQ(r.classes.at("door").n_objects, 0);
+  EXPECT_EQ(r.classes.at("door").n_excluded, 1);
+  EXPECT_EQ(r.classes.at("all").n_excluded, 1);
+  EXPECT_EQ(r.classes.at("all").n_objects, 2);
+}
+
+TEST(Methods, NamesAndParams) {
+  EXPECT_TRUE(IsMethodName("paper"));
+  EXPECT_TRUE(IsMethodName("lines:lsd"));
+  EXPECT_FALSE(IsMethodName("lines:sobel"));
+  MethodParams p;
+  AddMethodParam("paper:merge.max_colour_distance=30", &p);
+  EXPECT_EQ(MethodParamsJson("paper", p)["merge"]["max_colour_distance"].get<double>(), 30.0);
+  AddMethodParam("felzenszwalb:k=500", &p);
+  EXPECT_EQ(MethodParamsJson("felzenszwalb", p)["k"].get<double>(), 500.0);
+  EXPECT_THROW(AddMethodParam("sobel:k=1", &p), Error);
+  EXPECT_THROW(AddMethodParam("paper-k", &p), Error);
+  MethodParams bad;
+  AddMethodParam("paper:merge.no_such_key=1", &bad);
+  EXPECT_THROW(MethodParamsJson("paper", bad), Error);
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::path(LINESEG_BINARY_DIR) / "suite_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<FrameSpec> OneRandomFrame() {
+  SuiteSpec suite;
+  suite.random_count = 1;
+  suite.random_seed = 11;
+  suite.overrides = {"camera.width=160", "camera.height=120"};
+  return SuiteFrames(suite);
+}
+
+TEST(Frames, RenderedOnceThenReusedByTheRule) {
+  const fs::path dir = TempDir("reuse");
+  const std::vector<FrameSpec> frames = OneRandomFrame();
+  {
+    FramePreparer preparer(dir);
+    const PreparedFrame first = preparer.Prepare(frames[0]);
+    EXPECT_FALSE(first.reused);
+    EXPECT_EQ(first.image.cols, 160);
+    EXPECT_FALSE(first.gt.objects.empty());
+    const PreparedFrame second = preparer.Prepare(frames[0]);
+    EXPECT_TRUE(second.reused);
+    EXPECT_EQ(cv::norm(first.image, second.image, cv::NORM_INF), 0.0);
+  }
+  // Another value of one field: rendered again.
+  FrameSpec brighter = frames[0];
+  brighter.scene_json["lighting"]["exposure"] = 2.0;
+  EXPECT_FALSE(FramePreparer(dir).Prepare(brighter).reused);
+  // Back to the original: its folder now holds the brighter frame, so it renders again.
+  EXPECT_FALSE(FramePreparer(dir).Prepare(frames[0]).reused);
+  // Matching scene.json but a corrupt gt.json: an error naming the file, not a re-render.
+  WriteFileAtomic(dir / frames[0].scene / "gt.json", "{ broken");
+  try {
+    FramePreparer(dir).Prepare(frames[0]);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr((dir / frames[0].scene / "gt.json").string()));
+  }
+}
+
+TEST(EvaluateFrames, EveryMethodOnTheSameFrameAndSchemaFiles) {
+  const fs::path dir = TempDir("eval");
+  EvalOptions options;
+  options.methods = {"paper", "issa", "felzenszwalb", "lines:lsd"};
+  const SuiteResult r = EvaluateFrames(OneRandomFrame(), dir / "frames", dir, options);
+  ASSERT_EQ(r.frames.size(), 1u);
+  ASSERT_EQ(r.frames[0].methods.size(), 4u);
+  for (const auto& [m, mr] : r.frames[0].methods) {
+    EXPECT_GT(mr.n_regions, 0) << m;
+    EXPECT_TRUE(fs::exists(dir / mr.segmentation_file)) << m;
+  }
+  EXPECT_FALSE(r.frames[0].methods.at("felzenszwalb").has_lines);
+  const std::string csv = ResultsToCsv(r);
+  EXPECT_EQ(csv.rfind("# schema=lineseg.results/1\nsweep,sweep_value,scene,method,class,", 0), 0u);
+  // 4 methods x 5 classes rows, each with the header's number of columns.
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  std::getline(lines, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
+  }
+  EXPECT_EQ(rows, 20);
+  const nlohmann::json j = ResultsToJson(r);
+  EXPECT_EQ(j["schema"], "lineseg.results/1");
+  EXPECT_TRUE(fs::exists(dir / j["frames"][0]["image"].get<std::string>()));
+  EXPECT_TRUE(fs::exists(dir / j["frames"][0]["gt"].get<std::string>()));
+  EXPECT_THAT(FormatSummaryTable(r), HasSubstr("lines:lsd"));
+}
+
+}  // namespace
+}  // namespace lineseg::eval
