@@ -1,6 +1,6 @@
 #pragma once
-// The methods `lineseg eval` compares, behind one call that turns a frame into a
-// lineseg.segmentation/1 result (segmenter/pipeline/pipeline.h Segmentation):
+// The methods `lineseg eval` compares, by name, each run by segmenter/baselines/methods.h
+// (SegmentImageWithMethod) into a lineseg.segmentation/1 result:
 //   paper          the paper's pipeline (SegmentImage)
 //   issa           ISSA lines + the same stages 6-10 (segmenter/baselines/issa_method.h)
 //   felzenszwalb   graph-based pixel regions (segmenter/baselines/region_methods.h)
@@ -9,7 +9,7 @@
 //                  houghp) + the paper's stages 6-10
 // Every method sees the paper's stage-1 preprocessing (same grey and YUV images), so the
 // comparison is between the methods proper. Region methods produce no lines (their line
-// metrics are left out) and fill only timing_ms.total and preprocess.
+// metrics are left out).
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -22,20 +22,19 @@
 namespace lineseg::eval {
 
 // "paper", "issa", "felzenszwalb", "meanshift", then "lines:<source>" per line source.
-std::vector<std::string> MethodNames();
+std::vector<std::string> EvalMethodNames();
 bool IsMethodName(const std::string& name);
 // Region methods produce no line segments.
 bool MethodHasLines(const std::string& name);
 
 // Parameter overrides per method, "section.key=value" as `lineseg segment --set` takes them
-// (paper and lines:*: segmenter/pipeline/options_io.h keys; issa: "lines.<key>" for the
-// ISSA line options and the paper keys for stages 6-10; felzenszwalb / meanshift: the
-// option's key).
+// (ApplyMethodOptionAssignment: the paper pipeline's sections, and "issa.<key>",
+// "felzenszwalb.<key>", "meanshift.<key>", "lsd.<key>", ... for the baselines).
 struct MethodParams {
   std::map<std::string, std::vector<std::string>> overrides;  // method -> assignments
 };
 
-// Parses "method:key=value" (e.g. "paper:edges.high_threshold=400") into `params`. Throws
+// Parses "method:section.key=value" (e.g. "paper:edges.high_threshold=400") into `params`. Throws
 // Error naming the argument when the method is unknown or the form is wrong.
 void AddMethodParam(const std::string& argument, MethodParams* params);
 

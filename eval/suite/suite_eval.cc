@@ -98,7 +98,7 @@ bool EvalOptions::Check(std::string* error) const {
   for (const std::string& m : methods) {
     if (!IsMethodName(m)) {
       std::string valid;
-      for (const std::string& n : MethodNames()) valid += (valid.empty() ? "" : ", ") + n;
+      for (const std::string& n : EvalMethodNames()) valid += (valid.empty() ? "" : ", ") + n;
       return fail("unknown method '" + m + "' (valid: " + valid + ")");
     }
   }

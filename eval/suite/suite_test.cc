@@ -97,8 +97,8 @@ TEST(Methods, NamesAndParams) {
   MethodParams p;
   AddMethodParam("paper:merge.max_colour_distance=30", &p);
   EXPECT_EQ(MethodParamsJson("paper", p)["merge"]["max_colour_distance"].get<double>(), 30.0);
-  AddMethodParam("felzenszwalb:k=500", &p);
-  EXPECT_EQ(MethodParamsJson("felzenszwalb", p)["k"].get<double>(), 500.0);
+  AddMethodParam("felzenszwalb:felzenszwalb.k=500", &p);
+  EXPECT_EQ(MethodParamsJson("felzenszwalb", p)["felzenszwalb"]["k"].get<double>(), 500.0);
   EXPECT_THROW(AddMethodParam("sobel:k=1", &p), Error);
   EXPECT_THROW(AddMethodParam("paper-k", &p), Error);
   MethodParams bad;
