@@ -4,14 +4,18 @@ add_executable(lineseg
   bench_command.cc
   eval_command.cc
   render_command.cc
+  report_command.cc
   golden_command.cc
   segment_command.cc
   version_command.cc)
 target_include_directories(lineseg PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}"
+  # lineseg report: the interpreter the presets pin (/usr/bin/python3, with matplotlib) and
+  # the tree holding reports/make_report.py and scenes/.
+  LINESEG_PYTHON="${Python3_EXECUTABLE}" LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_lines
   lineseg_segmenter_baselines lineseg_eval_bench lineseg_eval_suite lineseg_eval_golden
-  lineseg_scenegen_views CLI11::CLI11)
+  lineseg_scenegen_views lineseg_render CLI11::CLI11)
 set_target_properties(lineseg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(LINESEG_BUILD_TESTS)
@@ -61,4 +65,31 @@ if(LINESEG_BUILD_TESTS)
     set_tests_properties(cli/bench_york_one_frame PROPERTIES LABELS unit
       PASS_REGULAR_EXPRESSION "meanshift.*\n.*lines.*paper.*issa.*lsd.*edlines.*fld.*houghp.*canny")
   endif()
+endif()
+
+if(LINESEG_BUILD_TESTS)
+  # lineseg report (issue 6): the quick report end to end, then its outputs checked against
+  # eval/RESULTS_SCHEMA.md and reports/README.md by cli/report_test.py. The fixture renders
+  # and evaluates 48 frames x 4 methods (about a minute on 2 loaded cores).
+  set(report_dir ${PROJECT_BINARY_DIR}/test_tmp/report)
+  add_test(NAME cli/report_quick_run
+           COMMAND ${CMAKE_COMMAND} -E env CI=1 MPLCONFIGDIR=${PROJECT_BINARY_DIR}/test_tmp/mplconfig
+                   $<TARGET_FILE:lineseg> report --quick --out ${report_dir})
+  set_tests_properties(cli/report_quick_run PROPERTIES LABELS render TIMEOUT 900
+    FIXTURES_SETUP report_quick PASS_REGULAR_EXPRESSION "test_tmp/report/index.html")
+  add_test(NAME cli/report_quick_outputs
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
+                   ${report_dir} ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(cli/report_quick_outputs PROPERTIES LABELS render TIMEOUT 120
+    FIXTURES_REQUIRED report_quick)
+  # Bad input: refused with exit code 1 before anything is rendered, naming the value.
+  add_test(NAME cli/report_unknown_method
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:lineseg>;report;--quick;--out;${PROJECT_BINARY_DIR}/test_tmp/report_bad;--methods;paper,nosuch"
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=lineseg report: error: --methods: unknown method 'nosuch' \\(valid: "
+                   -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+  add_test(NAME cli/report_bad_gallery
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:lineseg>;report;--quick;--out;${PROJECT_BINARY_DIR}/test_tmp/report_bad;--gallery;13"
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=error: --gallery must be in 0..12, got 13"
+                   -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+  set_tests_properties(cli/report_unknown_method cli/report_bad_gallery PROPERTIES LABELS unit)
 endif()

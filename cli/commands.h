@@ -11,5 +11,6 @@ int RunBench(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunGolden(int argc, char** argv);
+int RunReport(int argc, char** argv);
 
 }  // namespace lineseg::cli

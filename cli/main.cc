@@ -28,6 +28,8 @@ const std::vector<Command>& Commands() {
       {"eval", "score methods against ground truth (eval lines: line detectors on a dataset)",
        RunEval},
       {"golden", "check or update the accuracy goldens of golden/", RunGolden},
+      {"report", "illumination sweeps, timing and Fig. 6 panels as plots and index.html",
+       RunReport},
   };
   return commands;
 }

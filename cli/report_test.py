@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Checks the output of `lineseg report --quick` (ctest cli/report_quick runs the report
+first, then this; see cli/CMakeLists.txt).
+
+    /usr/bin/python3 cli/report_test.py REPORT_DIR
+
+What is checked, from the contracts rather than from a previous run:
+- eval/results.csv starts with the schema line and the header of eval/RESULTS_SCHEMA.md,
+  and has rows for every method of the run, the plain suite and every sweep axis;
+- eval/results.json names the software, with a non-empty GL_RENDERER;
+- every PNG that reports/README.md promises for this run exists in plots/, is a complete PNG
+  (signature, IHDR, IEND) of the size in reports/README.md's table, and index.html
+  embeds it (data-file="<name>").
+"""
+
+import csv
+import json
+import os
+import struct
+import sys
+import unittest
+
+REPORT = None  # set from argv
+
+METHODS = ["paper", "issa", "felzenszwalb", "meanshift"]
+SWEEPS = ["exposure", "color_temperature", "lamps", "lamp_intensity", "sun", "sun_intensity",
+          "floor_gloss", "noise"]
+GALLERY_ROWS = 4  # lineseg report's default --gallery
+# eval/RESULTS_SCHEMA.md, "results.csv", in its order.
+HEADER = ("sweep,sweep_value,scene,method,class,n_objects,n_excluded,mean_iou,covering,"
+          "recall_50,over_seg,under_seg,line_recall,line_precision,line_f,n_regions,n_lines,"
+          "ms_total,ms_preprocess,ms_edges,ms_lines,ms_intersections,ms_polygons,"
+          "ms_homogeneity,ms_merge,exposure,color_temperature_k,lamp_count,lamp_intensity,"
+          "sun_enabled,sun_intensity,floor_gloss,shot_noise,read_noise")
+# reports/README.md, "What it draws": file -> (width, height).
+EXPECTED_PNGS = dict(
+    [(f"iou_{axis}.png", (1200, 860)) for axis in SWEEPS] +
+    [("iou_overview.png", (1600, 820)), ("line_recall.png", (1600, 820)),
+     ("fps.png", (1000, 620)), ("timing_stages.png", (1200, 760)),
+     ("fig6_panels.png", (1200, 700))] +
+    [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS)) for m in METHODS])
+
+
+def png_size(path):
+    """(width, height) of a complete PNG; raises AssertionError otherwise."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path}: not a PNG signature"
+    assert data[12:16] == b"IHDR", f"{path}: first chunk is not IHDR"
+    assert data[-12:-8] == b"\x00\x00\x00\x00" and data[-8:-4] == b"IEND", \
+        f"{path}: no IEND at the end (truncated?)"
+    return struct.unpack(">II", data[16:24])
+
+
+class ReportQuickTest(unittest.TestCase):
+    def test_csv_schema_and_rows(self):
+        path = os.path.join(REPORT, "eval", "results.csv")
+        with open(path, newline="") as f:
+            lines = f.read().splitlines()
+        self.assertEqual(lines[0], "# schema=lineseg.results/1")
+        self.assertEqual(lines[1], HEADER)
+        rows = list(csv.DictReader(lines[1:]))
+        self.assertEqual({r["method"] for r in rows}, set(METHODS))
+        self.assertEqual({r["sweep"] for r in rows}, set(SWEEPS + ["none"]))
+        # --quick: the first 2 scene files of scenes/ (sorted by name).
+        scenes = sorted(os.path.splitext(n)[0] for n in os.listdir(SCENES)
+                        if n.endswith(".json"))[:2]
+        self.assertEqual({r["scene"] for r in rows}, set(scenes))
+
+    def test_software_names_renderer(self):
+        with open(os.path.join(REPORT, "eval", "results.json")) as f:
+            software = json.load(f)["software"]
+        for key in ("lineseg", "opencv", "gl_renderer"):
+            self.assertTrue(software.get(key), f"software.{key} missing or empty: {software}")
+
+    def test_every_png_real_and_referenced(self):
+        with open(os.path.join(REPORT, "index.html"), encoding="utf-8") as f:
+            page = f.read()
+        plots = os.path.join(REPORT, "plots")
+        for name, size in sorted(EXPECTED_PNGS.items()):
+            with self.subTest(png=name):
+                path = os.path.join(plots, name)
+                self.assertTrue(os.path.isfile(path), f"{path} missing")
+                self.assertEqual(png_size(path), size, name)
+                self.assertIn(f'data-file="{name}"', page)
+
+    def test_panels_written(self):
+        for name in ("edges", "chains", "lines", "intersections", "faces", "objects"):
+            path = os.path.join(REPORT, "panels", name + ".png")
+            with self.subTest(panel=name):
+                w, h = png_size(path)
+                self.assertGreater(w * h, 0)
+
+
+if __name__ == "__main__":
+    REPORT, SCENES = sys.argv[1], sys.argv[2]
+    unittest.main(argv=sys.argv[:1] + sys.argv[3:], verbosity=2)
