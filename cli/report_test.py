@@ -10,7 +10,7 @@ What is checked, from the contracts rather than from a previous run:
 - eval/results.json names the software, with a non-empty GL_RENDERER;
 - every PNG that reports/README.md promises for this run exists in plots/, is a complete PNG
   (signature, IHDR, IEND) of the size in reports/README.md's table, and index.html
-  embeds it (data-file="<name>").
+  embeds it (data-file="plots/<name>").
 """
 
 import csv
@@ -82,7 +82,7 @@ class ReportQuickTest(unittest.TestCase):
                 path = os.path.join(plots, name)
                 self.assertTrue(os.path.isfile(path), f"{path} missing")
                 self.assertEqual(png_size(path), size, name)
-                self.assertIn(f'data-file="{name}"', page)
+                self.assertIn(f'data-file="plots/{name}"', page)
 
     def test_panels_written(self):
         for name in ("edges", "chains", "lines", "intersections", "faces", "objects"):
