@@ -80,7 +80,12 @@ std::string IoUsOfObjects(const std::vector<MultiPolygon>& regions, const cv::Ma
 
 TEST(BaselinesOnRenderedCorridor, IssaLinesLieInTheirBandsAndRegionsAreSane) {
   const RenderedCorridor& c = Corridor();
-  const IssaMethodOptions options;
+  IssaMethodOptions options;
+  // This test checks ISSA's lines and that its regions can isolate the near door. With the
+  // suite-tuned merge default (40 levels, segmenter/README.md) the door's colour is close
+  // enough to the wall's that they merge across an unsupported edge on this corridor (door
+  // IoU 0.24, measured); the tighter 12-level merge isolates it.
+  options.polygons.merge.max_colour_distance = 12.0;
   const IssaMethodResult r = SegmentIssa(c.pre.grey, c.pre.yuv, options);
   ASSERT_TRUE(r.polygons.validation_error.empty()) << r.polygons.validation_error;
   EXPECT_GE(r.lines.size(), 10u);

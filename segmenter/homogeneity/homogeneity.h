@@ -37,13 +37,14 @@ struct HomogeneityOptions {
   double weight_v = 1.0;
   // The paper's constant k: H of a perfectly constant face. Typical 1.
   double k = 1.0;
-  // sigma_0 of f [8-bit grey levels]: the spread at which H has fallen to k / 2. Typical
-  // 12: sensor noise (2-4 levels) plus the shading of a matte wall across a face (up to
-  // about 10 levels in the York Urban indoor photos) stays below it, while a face that
-  // straddles a door edge or a textured poster (spread 20+) does not.
-  double sigma_scale = 12.0;
-  // Faces with H >= this are homogeneous. Default 0.5 (with k = 1, sigma_0 = 12): keep faces
-  // whose weighted standard deviation is at most 12 grey levels.
+  // sigma_0 of f [8-bit grey levels]: the spread at which H has fallen to k / 2. Typical 8:
+  // the noise plus shading of a matte wall in an indoor photo is a few grey levels.
+  // (12 keeps more shaded York ceilings but on the rendered suite it lets faces that
+  // straddle a door edge in dim light pass, and merges doors into walls: measured with
+  // `lineseg golden check`, dim wall IoU 0.64 -> 0.21, so 8 stays the default.)
+  double sigma_scale = 8.0;
+  // Faces with H >= this are homogeneous. Default 0.5 (with k = 1, sigma_0 = 8): keep faces
+  // whose weighted standard deviation is at most 8 grey levels.
   double min_homogeneity = 0.5;
   // Faces with fewer pixels are never kept [pixels]: their standard deviation says little
   // and they are slivers between lines. Typical 20.
