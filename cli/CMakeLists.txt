@@ -3,6 +3,7 @@ add_executable(lineseg
   main.cc
   bench_command.cc
   eval_command.cc
+  flags.cc
   render_command.cc
   report_command.cc
   golden_command.cc

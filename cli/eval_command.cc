@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_io.h"
@@ -26,20 +27,6 @@ namespace lineseg::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> SplitCommas(const std::string& list) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= list.size()) {
-    const size_t comma = list.find(',', start);
-    const std::string item =
-        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
                  const std::string& out_dir, const LineEvalOptions& base, bool quiet) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "eval/golden/golden.h"
 
@@ -19,20 +20,6 @@ namespace lineseg::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> Split(const std::string& list) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= list.size()) {
-    const size_t comma = list.find(',', start);
-    const std::string item =
-        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 struct GoldenArgs {
   std::string suites = "default,seeds", methods = "paper,issa";
@@ -62,7 +49,7 @@ std::vector<eval::Golden> Evaluate(const GoldenArgs& args, const eval::GoldenSui
 }
 
 std::vector<std::string> CheckedMethods(const std::string& list) {
-  std::vector<std::string> methods = Split(list);
+  std::vector<std::string> methods = SplitCommas(list);
   for (const std::string& m : methods) {
     bool known = false;
     for (const std::string& g : eval::GoldenMethods()) known |= g == m;
@@ -74,7 +61,7 @@ std::vector<std::string> CheckedMethods(const std::string& list) {
 int RunCheck(const GoldenArgs& args) {
   const std::vector<std::string> methods = CheckedMethods(args.methods);
   bool passed = true;
-  for (const std::string& suite_name : Split(args.suites)) {
+  for (const std::string& suite_name : SplitCommas(args.suites)) {
     const eval::GoldenSuite& suite = eval::FindGoldenSuite(suite_name);
     // Read every golden first: a bad file is reported before minutes of evaluation.
     std::vector<eval::Golden> goldens;
@@ -99,7 +86,7 @@ int RunUpdate(const GoldenArgs& args) {
   const std::vector<std::string> methods = CheckedMethods(args.methods);
   std::vector<std::pair<fs::path, eval::Golden>> to_write;
   std::vector<std::string> refused;
-  for (const std::string& suite_name : Split(args.suites)) {
+  for (const std::string& suite_name : SplitCommas(args.suites)) {
     const eval::GoldenSuite& suite = eval::FindGoldenSuite(suite_name);
     std::vector<std::optional<eval::Golden>> old;
     for (const std::string& m : methods) {
@@ -131,7 +118,7 @@ int RunUpdate(const GoldenArgs& args) {
 // Renders (or reuses) the suites' frames only: the ctest fixture that the check tests share.
 int RunGoldenRender(const GoldenArgs& args) {
   if (args.frames_dir.empty()) throw Error("golden render: --frames is required");
-  for (const std::string& suite_name : Split(args.suites)) {
+  for (const std::string& suite_name : SplitCommas(args.suites)) {
     const eval::GoldenSuite& suite = eval::FindGoldenSuite(suite_name);
     eval::FramePreparer preparer(args.frames_dir);
     int reused = 0, total = 0;
