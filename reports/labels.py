@@ -36,8 +36,9 @@ def format_value(value, axis):
     meta = AXES[axis]
     if "categories" in meta:
         return meta["categories"].get(value, f"{value:g}")
-    text = f"{value:g}"
-    return text + meta.get("suffix", "")
+    if "suffix" in meta:  # relative gains on a log axis: two significant digits (0.63×)
+        return f"{value:.2g}" + meta["suffix"]
+    return f"{value:g}"
 
 
 def format_values(chosen, all_values, axis):
