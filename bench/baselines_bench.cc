@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_io.h"
 #include "core/image_io.h"
 #include "segmenter/issa/issa_lines.h"
 #include "segmenter/regions/felzenszwalb.h"
@@ -49,12 +50,7 @@ std::vector<Frame> DrawnFrames() {
 std::vector<Frame> YorkFrames() {
   std::vector<Frame> frames;
   const std::filesystem::path dir = LINESEG_YORK_DIR;
-  if (dir.empty() || !std::filesystem::is_directory(dir)) return frames;
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".jpg") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& file : files) frames.push_back(MakeFrame(ToBgr8(ReadImage(file))));
+  for (const auto& file : ListFilesWithExtension(dir, ".jpg")) frames.push_back(MakeFrame(ToBgr8(ReadImage(file))));
   return frames;
 }
 

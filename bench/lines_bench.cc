@@ -16,6 +16,7 @@
 #include <opencv2/ximgproc.hpp>
 #include <vector>
 
+#include "core/file_io.h"
 #include "core/image_io.h"
 #include "segmenter/lines/paper_lines.h"
 #include "segmenter/preprocess/preprocess.h"
@@ -41,13 +42,7 @@ const std::vector<cv::Mat>& Frames() {
     cv::setNumThreads(1);
     std::vector<cv::Mat> out;
     const std::filesystem::path dir = LINESEG_YORK_DIR;
-    std::vector<std::filesystem::path> files;
-    if (!dir.empty() && std::filesystem::is_directory(dir)) {
-      for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.path().extension() == ".jpg") files.push_back(entry.path());
-      }
-    }
-    std::sort(files.begin(), files.end());
+    std::vector<std::filesystem::path> files = ListFilesWithExtension(dir, ".jpg");
     if (files.size() > kFrames) files.resize(kFrames);
     PreprocessOptions grey_only;
     grey_only.smoothing_sigma_px = 0.0;

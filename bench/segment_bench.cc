@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_io.h"
 #include "core/image_io.h"
 #include "segmenter/pipeline/pipeline.h"
 
@@ -70,12 +71,7 @@ std::vector<Frame> DrawnFrames() {
 std::vector<Frame> YorkFrames() {
   std::vector<Frame> frames;
   const std::filesystem::path dir = LINESEG_YORK_DIR;
-  if (dir.empty() || !std::filesystem::is_directory(dir)) return frames;
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() == ".jpg") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  std::vector<std::filesystem::path> files = ListFilesWithExtension(dir, ".jpg");
   constexpr size_t kMaxFrames = 12;  // enough variety; keeps the set-up short
   if (files.size() > kMaxFrames) files.resize(kMaxFrames);
   for (const auto& file : files) frames.push_back(MakeFrame(ReadImage(file)));

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -66,6 +67,19 @@ void WriteFileAtomic(const fs::path& path, const std::string& contents) {
     fs::remove(tmp, ec);
     throw Error("cannot move " + tmp.string() + " to " + path.string() + ": " + ec.message());
   }
+}
+
+std::vector<fs::path> ListFilesWithExtension(const fs::path& dir, const std::string& extension) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (dir.empty() || !fs::is_directory(dir, ec)) return files;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file(ec) && entry.path().extension() == extension) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace lineseg

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace lineseg {
 
@@ -20,5 +21,10 @@ std::filesystem::path TemporarySibling(const std::filesystem::path& path);
 
 // Creates `dir` (and parents) and checks that it is writable; throws Error otherwise.
 void EnsureWritableDirectory(const std::filesystem::path& dir);
+
+// The regular files in `dir` whose extension is `extension` (e.g. ".jpg"), sorted by path
+// for determinism. Empty when `dir` is empty or not a folder.
+std::vector<std::filesystem::path> ListFilesWithExtension(const std::filesystem::path& dir,
+                                                          const std::string& extension);
 
 }  // namespace lineseg

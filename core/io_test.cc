@@ -40,6 +40,19 @@ TEST(FileIo, AtomicWriteLeavesNoTemporaryFiles) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(FileIo, ListFilesWithExtensionIsSortedAndFiltered) {
+  const TempDir d("list");
+  WriteFileAtomic(d / "b.jpg", "x");
+  WriteFileAtomic(d / "a.jpg", "x");
+  WriteFileAtomic(d / "c.png", "x");
+  fs::create_directories(d / "dir.jpg");
+  const std::vector<fs::path> files = ListFilesWithExtension(d / "", ".jpg");
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].filename(), "a.jpg");
+  EXPECT_EQ(files[1].filename(), "b.jpg");
+  EXPECT_TRUE(ListFilesWithExtension(d / "missing", ".jpg").empty());
+}
+
 TEST(FileIo, MissingFileNamesThePath) {
   try {
     ReadFile("/nonexistent/lineseg/file.json");
