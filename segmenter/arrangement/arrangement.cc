@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 #include "core/error.h"
 #include "segmenter/regions/disjoint_sets.h"
@@ -64,6 +65,12 @@ void Arrangement::SetSupport(HalfEdgeId h, double fraction, bool supported) {
 LineId Arrangement::AddLine(const ArrangementLine& line) {
   lines_.push_back(line);
   return LineId(static_cast<int32_t>(lines_.size() - 1));
+}
+
+void Arrangement::Reserve(int vertices, int edges) {
+  vertices_.reserve(vertices);
+  half_edges_.reserve(2 * static_cast<size_t>(edges));
+  edges_.reserve(edges);
 }
 
 void Arrangement::ClearFaces() {
@@ -143,6 +150,103 @@ double CoveredLength(const std::vector<std::pair<double, double>>& intervals, do
 struct Crossing {
   Vec2 position;
   int line_a, line_b;
+};
+
+// A number in [0, 4) that increases with the counter-clockwise angle of d != 0 from the +x
+// axis (like atan2 but without its cost): 0 at +x, 1 at +y, 2 at -x, 3 at -y.
+double PseudoAngle(const Vec2& d) {
+  const double p = d.y() / (std::abs(d.x()) + std::abs(d.y()));
+  if (d.x() < 0) return 2.0 - p;
+  return d.y() < 0 ? 4.0 + p : p;
+}
+
+// Lists of ints in one allocation: list i is data[offset[i] .. offset[i + 1]).
+struct FlatLists {
+  std::vector<int> offset;
+  std::vector<int> data;
+};
+
+// The set of each element 0..n-1 as 0..*num_sets-1, numbered in order of first element.
+std::vector<int> SetIds(DisjointSets* sets, int n, int* num_sets) {
+  std::vector<int> id(n), id_of_root(n, -1);
+  *num_sets = 0;
+  for (int k = 0; k < n; ++k) {
+    const int r = sets->Find(k);
+    if (id_of_root[r] < 0) id_of_root[r] = (*num_sets)++;
+    id[k] = id_of_root[r];
+  }
+  return id;
+}
+
+// The items 0..n-1 grouped by key[item] in 0..num_keys-1, ascending within each group (a
+// counting sort).
+FlatLists GroupByKey(const std::vector<int>& key, int num_keys) {
+  FlatLists lists;
+  lists.offset.assign(num_keys + 1, 0);
+  for (int k : key) ++lists.offset[k + 1];
+  for (int g = 0; g < num_keys; ++g) lists.offset[g + 1] += lists.offset[g];
+  lists.data.resize(key.size());
+  std::vector<int> fill(lists.offset.begin(), lists.offset.end() - 1);
+  for (int i = 0; i < static_cast<int>(key.size()); ++i) lists.data[fill[key[i]]++] = i;
+  return lists;
+}
+
+// Vertices under construction: position, number of crossings snapped into it (its weight
+// when clusters merge) and the sorted ids of the lines through it.
+struct VertexBuilds {
+  std::vector<Vec2> position;
+  std::vector<int> weight;
+  std::vector<int> line_offset{0};
+  std::vector<int> line_data;
+
+  int Size() const { return static_cast<int>(position.size()); }
+  void Reserve(int n) {
+    position.reserve(n);
+    weight.reserve(n);
+    line_offset.reserve(n + 1);
+    line_data.reserve(2 * static_cast<size_t>(n));
+  }
+  void Add(const Vec2& p, const std::vector<int>& lines, int w) {
+    position.push_back(p);
+    weight.push_back(w);
+    line_data.insert(line_data.end(), lines.begin(), lines.end());
+    line_offset.push_back(static_cast<int>(line_data.size()));
+  }
+  const int* LinesBegin(int v) const { return line_data.data() + line_offset[v]; }
+  const int* LinesEnd(int v) const { return line_data.data() + line_offset[v + 1]; }
+};
+
+// Open-addressing map from a vertex pair (a, b), a <= b, to an edge index, sized once for
+// at most `capacity` pairs (load factor <= 1/2; no deletion).
+class PairIndex {
+ public:
+  explicit PairIndex(size_t capacity) {
+    size_t size = 16;
+    while (size < 2 * capacity) size *= 2;
+    mask_ = size - 1;
+    slots_.assign(size, {kEmpty, 0});
+  }
+  // The index stored for (a, b) and false, or `index` (now stored) and true.
+  std::pair<int, bool> Insert(int a, int b, int index) {
+    const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) |
+                         static_cast<uint32_t>(b);
+    size_t slot = static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+    while (true) {
+      auto& [k, v] = slots_[slot];
+      if (k == kEmpty) {
+        k = key;
+        v = index;
+        return {index, true};
+      }
+      if (k == key) return {v, false};
+      slot = (slot + 1) & mask_;
+    }
+  }
+
+ private:
+  static constexpr uint64_t kEmpty = ~0ull;
+  size_t mask_ = 0;
+  std::vector<std::pair<uint64_t, int>> slots_;
 };
 
 }  // namespace
@@ -266,91 +370,86 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     }
   }
 
-  // --- One vertex per cluster. ---
-  std::vector<int> cluster_of_root(n_cross, -1);
-  std::vector<std::vector<int>> cluster_members;
-  for (int k = 0; k < n_cross; ++k) {
-    const int r = uf.Find(k);
-    if (cluster_of_root[r] < 0) {
-      cluster_of_root[r] = static_cast<int>(cluster_members.size());
-      cluster_members.emplace_back();
-    }
-    cluster_members[cluster_of_root[r]].push_back(k);
-  }
+  // --- One vertex per cluster. Cluster ids in order of their first crossing; members and
+  // lines in flat lists (offsets + data), since nearly every cluster is one crossing of two
+  // lines and a vector per cluster would cost more than the geometry. ---
+  int num_clusters = 0;
+  const std::vector<int> cluster_of = SetIds(&uf, n_cross, &num_clusters);
+  const FlatLists members = GroupByKey(cluster_of, num_clusters);
   // Borders near a vertex join it and the vertex is projected onto its borders, so every
   // vertex lies in the closed rectangle and border vertices lie exactly on the border.
-  struct VertexBuild {
-    Vec2 position;
-    std::vector<int> lines;
-    int weight;
-  };
-  auto finalize = [&](const Vec2& mean, std::vector<int> lines, int weight) {
+  // `lines` is the vertex's line list (in/out): borders are added, then sorted and unique.
+  auto finalize = [&](const Vec2& mean, std::vector<int>* lines) {
     bool on_x0 = mean.x() <= x0 + snap, on_x1 = mean.x() >= x1 - snap;
     bool on_y0 = mean.y() <= y0 + snap, on_y1 = mean.y() >= y1 - snap;
-    for (int l : lines) {
+    for (int l : *lines) {
       if (l == 0) on_y0 = true;
       if (l == 1) on_x1 = true;
       if (l == 2) on_y1 = true;
       if (l == 3) on_x0 = true;
     }
     Vec2 p(std::clamp(mean.x(), x0, x1), std::clamp(mean.y(), y0, y1));
-    if (on_y0) p.y() = y0, lines.push_back(0);
-    if (on_x1) p.x() = x1, lines.push_back(1);
-    if (on_y1) p.y() = y1, lines.push_back(2);
-    if (on_x0) p.x() = x0, lines.push_back(3);
-    std::sort(lines.begin(), lines.end());
-    lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
-    return VertexBuild{p, std::move(lines), weight};
+    if (on_y0) p.y() = y0, lines->push_back(0);
+    if (on_x1) p.x() = x1, lines->push_back(1);
+    if (on_y1) p.y() = y1, lines->push_back(2);
+    if (on_x0) p.x() = x0, lines->push_back(3);
+    std::sort(lines->begin(), lines->end());
+    lines->erase(std::unique(lines->begin(), lines->end()), lines->end());
+    return p;
   };
-  std::vector<VertexBuild> clusters;
-  for (const std::vector<int>& members : cluster_members) {
+  VertexBuilds clusters;
+  clusters.Reserve(num_clusters);
+  {
     std::vector<int> lines;
-    Vec2 mean = Vec2::Zero();
-    for (int k : members) {
-      lines.push_back(crossings[k].line_a);
-      lines.push_back(crossings[k].line_b);
-      mean += crossings[k].position;
+    for (int c = 0; c < num_clusters; ++c) {
+      lines.clear();
+      Vec2 mean = Vec2::Zero();
+      for (int m = members.offset[c]; m < members.offset[c + 1]; ++m) {
+        const Crossing& x = crossings[members.data[m]];
+        lines.push_back(x.line_a);
+        lines.push_back(x.line_b);
+        mean += x.position;
+      }
+      const int weight = members.offset[c + 1] - members.offset[c];
+      mean /= static_cast<double>(weight);
+      clusters.Add(finalize(mean, &lines), lines, weight);
     }
-    mean /= static_cast<double>(members.size());
-    clusters.push_back(finalize(mean, std::move(lines), static_cast<int>(members.size())));
   }
   // Projection onto the borders can bring two clusters within `snap` (two clusters near a
   // corner both land on it): merge those too, so no two vertices are closer than `snap`.
+  VertexBuilds vertices;
   {
-    const int nc = static_cast<int>(clusters.size());
+    const int nc = clusters.Size();
     DisjointSets near(nc);
     std::vector<int> order(nc);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return clusters[a].position.x() < clusters[b].position.x();
+      return clusters.position[a].x() < clusters.position[b].x();
     });
     for (int i = 0; i < nc; ++i) {
       for (int j = i + 1; j < nc; ++j) {
-        const Vec2& pa = clusters[order[i]].position;
-        const Vec2& pb = clusters[order[j]].position;
+        const Vec2& pa = clusters.position[order[i]];
+        const Vec2& pb = clusters.position[order[j]];
         if (pb.x() - pa.x() > snap) break;
         if ((pa - pb).squaredNorm() <= snap * snap) near.Unite(order[i], order[j]);
       }
     }
-    std::vector<VertexBuild> merged;
-    std::vector<int> merged_of_root(nc, -1);
-    std::vector<Vec2> sums;
-    for (int c = 0; c < nc; ++c) {
-      const int r = near.Find(c);
-      if (merged_of_root[r] < 0) {
-        merged_of_root[r] = static_cast<int>(merged.size());
-        merged.push_back({Vec2::Zero(), {}, 0});
-        sums.push_back(Vec2::Zero());
+    int num_groups = 0;
+    const std::vector<int> group_of = SetIds(&near, nc, &num_groups);
+    const FlatLists groups = GroupByKey(group_of, num_groups);
+    vertices.Reserve(num_groups);
+    std::vector<int> lines;
+    for (int g = 0; g < num_groups; ++g) {
+      lines.clear();
+      Vec2 sum = Vec2::Zero();
+      int weight = 0;
+      for (int m = groups.offset[g]; m < groups.offset[g + 1]; ++m) {
+        const int c = groups.data[m];
+        lines.insert(lines.end(), clusters.LinesBegin(c), clusters.LinesEnd(c));
+        weight += clusters.weight[c];
+        sum += clusters.weight[c] * clusters.position[c];
       }
-      VertexBuild& m = merged[merged_of_root[r]];
-      m.lines.insert(m.lines.end(), clusters[c].lines.begin(), clusters[c].lines.end());
-      m.weight += clusters[c].weight;
-      sums[merged_of_root[r]] += clusters[c].weight * clusters[c].position;
-    }
-    clusters.clear();
-    for (size_t m = 0; m < merged.size(); ++m) {
-      clusters.push_back(finalize(sums[m] / merged[m].weight, std::move(merged[m].lines),
-                                  merged[m].weight));
+      vertices.Add(finalize(sum / weight, &lines), lines, weight);
     }
   }
 
@@ -358,11 +457,12 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   for (const Candidate& k : kept) arrangement.AddLine(k.line);
   // vertices_on_line[l] = (t, vertex) pairs.
   std::vector<std::vector<std::pair<double, int>>> vertices_on_line(num_lines);
-  for (const VertexBuild& c : clusters) {
-    const VertexId v = arrangement.AddVertex(c.position);
-    for (int l : c.lines) {
-      const ArrangementLine& line = kept[l].line;
-      vertices_on_line[l].emplace_back((c.position - line.point).dot(line.direction), v.value);
+  for (int v = 0; v < vertices.Size(); ++v) {
+    const Vec2& position = vertices.position[v];
+    arrangement.AddVertex(position);
+    for (const int* l = vertices.LinesBegin(v); l != vertices.LinesEnd(v); ++l) {
+      const ArrangementLine& line = kept[*l].line;
+      vertices_on_line[*l].emplace_back((position - line.point).dot(line.direction), v);
     }
   }
 
@@ -374,10 +474,14 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   // walking along M from P in both directions until a vertex is further than `snap` finds
   // them all. Repeat until no line gains a vertex (each pass can add vertices that start
   // new walks; in practice one or two passes). ---
-  std::vector<std::vector<int>> lines_of_vertex(arrangement.NumVertices());
-  for (int l = 0; l < num_lines; ++l) {
-    for (const auto& [t, v] : vertices_on_line[l]) lines_of_vertex[v].push_back(l);
-  }
+  // A vertex's lines: its cluster's (sorted) plus the few added by these passes.
+  std::unordered_map<int, std::vector<int>> added_lines_of_vertex;
+  auto vertex_on_line = [&](int v, int l) {
+    if (std::binary_search(vertices.LinesBegin(v), vertices.LinesEnd(v), l)) return true;
+    const auto it = added_lines_of_vertex.find(v);
+    return it != added_lines_of_vertex.end() &&
+           std::find(it->second.begin(), it->second.end(), l) != it->second.end();
+  };
   auto sort_line = [&](int l) {
     auto& on_line = vertices_on_line[l];
     std::sort(on_line.begin(), on_line.end());
@@ -387,26 +491,37 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   };
   for (int l = 0; l < num_lines; ++l) sort_line(l);
   constexpr int kMaxSnapPasses = 8;
+  const int nv_built = arrangement.NumVertices();
   for (int pass = 0; pass < kMaxSnapPasses; ++pass) {
     std::vector<std::pair<int, int>> added;  // (line, vertex)
-    // index_on_line[v] = (line, index of v in vertices_on_line[line]) for each line of v.
-    std::vector<std::vector<std::pair<int, int>>> index_on_line(arrangement.NumVertices());
+    // Per vertex, (line, index of the vertex in vertices_on_line[line]) for each of its lines,
+    // in line order: flat lists keyed by vertex.
+    std::vector<int> index_offset(nv_built + 1, 0);
     for (int l = 0; l < num_lines; ++l) {
-      for (int k = 0; k < static_cast<int>(vertices_on_line[l].size()); ++k) {
-        index_on_line[vertices_on_line[l][k].second].emplace_back(l, k);
+      for (const auto& [t, v] : vertices_on_line[l]) ++index_offset[v + 1];
+    }
+    for (int v = 0; v < nv_built; ++v) index_offset[v + 1] += index_offset[v];
+    std::vector<std::pair<int, int>> index_on_line(index_offset[nv_built]);
+    {
+      std::vector<int> fill(index_offset.begin(), index_offset.end() - 1);
+      for (int l = 0; l < num_lines; ++l) {
+        for (int k = 0; k < static_cast<int>(vertices_on_line[l].size()); ++k) {
+          index_on_line[fill[vertices_on_line[l][k].second]++] = {l, k};
+        }
       }
     }
     for (int l = 0; l < num_lines; ++l) {
       const ArrangementLine& line_l = kept[l].line;
       for (const auto& [t, p] : vertices_on_line[l]) {
-        for (const auto& [m, k] : index_on_line[p]) {
+        for (int e = index_offset[p]; e < index_offset[p + 1]; ++e) {
+          const auto [m, k] = index_on_line[e];
           if (m == l) continue;
           const auto& on_m = vertices_on_line[m];
           for (int dir : {-1, 1}) {
             for (int q = k + dir; q >= 0 && q < static_cast<int>(on_m.size()); q += dir) {
               const int w = on_m[q].second;
               if (DistanceToLine(arrangement.vertex(VertexId(w)).position, line_l) > snap) break;
-              added.emplace_back(l, w);
+              if (!vertex_on_line(w, l)) added.emplace_back(l, w);
             }
           }
         }
@@ -416,9 +531,8 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     added.erase(std::unique(added.begin(), added.end()), added.end());
     std::vector<int> changed;
     for (const auto& [l, w] : added) {
-      auto& lw = lines_of_vertex[w];
-      if (std::find(lw.begin(), lw.end(), l) != lw.end()) continue;
-      lw.push_back(l);
+      if (vertex_on_line(w, l)) continue;
+      added_lines_of_vertex[w].push_back(l);
       const ArrangementLine& line = kept[l].line;
       vertices_on_line[l].emplace_back(
           (arrangement.vertex(VertexId(w)).position - line.point).dot(line.direction), w);
@@ -435,8 +549,10 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     double support_fraction;
   };
   std::vector<EdgeBuild> edges;
-  std::unordered_map<int64_t, int> edge_of_pair;
-  edge_of_pair.reserve(4 * crossings.size() + 64);
+  size_t max_edges = 0;
+  for (const auto& on_line : vertices_on_line) max_edges += on_line.size();
+  edges.reserve(max_edges);
+  PairIndex edge_of_pair(max_edges);
   for (int l = 0; l < num_lines; ++l) {
     const auto& on_line = vertices_on_line[l];
     const ArrangementLine& line = kept[l].line;
@@ -447,20 +563,19 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
       if (prev >= 0) {
         const double len = t - prev_t;
         const double fraction = len > 0 ? CoveredLength(line.support, prev_t, t) / len : 0.0;
-        const int a = std::min(prev, v), b = std::max(prev, v);
-        const int64_t key = (static_cast<int64_t>(a) << 32) | static_cast<int64_t>(b);
-        auto [it, inserted] = edge_of_pair.try_emplace(key, static_cast<int>(edges.size()));
+        const auto [index, inserted] = edge_of_pair.Insert(
+            std::min(prev, v), std::max(prev, v), static_cast<int>(edges.size()));
         if (inserted) {
           edges.push_back({prev, v, l, fraction});
         } else {
-          edges[it->second].support_fraction =
-              std::max(edges[it->second].support_fraction, fraction);
+          edges[index].support_fraction = std::max(edges[index].support_fraction, fraction);
         }
       }
       prev = v;
       prev_t = t;
     }
   }
+  arrangement.Reserve(arrangement.NumVertices(), static_cast<int>(edges.size()));
   for (const EdgeBuild& e : edges) {
     const HalfEdgeId h = arrangement.AddEdgePair(VertexId(e.a), VertexId(e.b), LineId(e.line));
     arrangement.SetSupport(h, e.support_fraction,
@@ -468,8 +583,9 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   }
 
   // --- next/prev: at each vertex sort the outgoing half-edges by angle (mathematical
-  // sense, atan2 on pixel coordinates); next(h) is the outgoing half-edge immediately
-  // clockwise of twin(h), i.e. the previous one in counter-clockwise order. ---
+  // sense, counter-clockwise on pixel coordinates; PseudoAngle is monotonic in the angle and
+  // 5x cheaper than atan2); next(h) is the outgoing half-edge immediately clockwise of
+  // twin(h), i.e. the previous one in counter-clockwise order (cyclically). ---
   // Outgoing half-edges grouped by origin (counting sort), then sorted by angle.
   const int nv = arrangement.NumVertices(), nh = arrangement.NumHalfEdges();
   std::vector<int> offset(nv + 1, 0);
@@ -481,7 +597,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     for (int h = 0; h < nh; ++h) {
       const HalfEdgeId id(h);
       const Vec2 d = arrangement.DestPosition(id) - arrangement.OriginPosition(id);
-      outgoing[fill[arrangement.Origin(id).value]++] = {std::atan2(d.y(), d.x()), h};
+      outgoing[fill[arrangement.Origin(id).value]++] = {PseudoAngle(d), h};
     }
   }
   std::vector<int> index_at_origin(nh);

@@ -135,6 +135,8 @@ class Arrangement {
   void SetFace(HalfEdgeId h, FaceId f) { half_edges_[h.value].face = f; }
   void SetSupport(HalfEdgeId h, double fraction, bool supported);
   LineId AddLine(const ArrangementLine& line);
+  // Reserves room for `vertices` vertices and `edges` edges (2 x edges half-edges).
+  void Reserve(int vertices, int edges);
   void ClearFaces();
 
   int NumVertices() const { return static_cast<int>(vertices_.size()); }
