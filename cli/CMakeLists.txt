@@ -52,6 +52,22 @@ if(LINESEG_BUILD_TESTS)
            COMMAND lineseg bench x.png --lines lsd,sobel)
   set_tests_properties(cli/bench_unknown_line_source PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "error: --lines: lines 'sobel' is not one of")
+  # A folder of frame folders (NAME/image.png, as lineseg render writes them) is a frame set;
+  # a folder with neither images nor frame folders is refused by name.
+  add_test(NAME cli/bench_render_frames
+           COMMAND lineseg render ${PROJECT_SOURCE_DIR}/scenes/plain.json
+                   ${PROJECT_SOURCE_DIR}/scenes/dim.json --out ${PROJECT_BINARY_DIR}/cli_out/bench_frames --quiet)
+  set_tests_properties(cli/bench_render_frames PROPERTIES LABELS "unit;render"
+    FIXTURES_SETUP bench_frames)
+  add_test(NAME cli/bench_frame_folders
+           COMMAND lineseg bench ${PROJECT_BINARY_DIR}/cli_out/bench_frames --runs 1
+                   --methods paper,issa --lines paper)
+  set_tests_properties(cli/bench_frame_folders PROPERTIES LABELS "unit;render"
+    FIXTURES_REQUIRED bench_frames
+    PASS_REGULAR_EXPRESSION "2 frames from [^\n]*bench_frames[^\n]*\n2 frames at 384x288, 1 runs each")
+  add_test(NAME cli/bench_empty_folder COMMAND lineseg bench ${PROJECT_SOURCE_DIR}/cmake)
+  set_tests_properties(cli/bench_empty_folder PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "error: .*cmake: folder holds no images and no frame folders")
   set(york_image "${LINESEG_YORK_DIR}/P1020825.jpg")
   if(EXISTS "${york_image}")
     foreach(method paper issa felzenszwalb meanshift)

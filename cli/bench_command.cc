@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
@@ -31,35 +32,29 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::string item;
-  for (const char c : list + ",") {
-    if (c != ',') {
-      item += c;
-    } else if (!item.empty()) {
-      out.push_back(item);
-      item.clear();
-    }
-  }
-  return out;
-}
-
-// Image files of the arguments: files as given, folders expanded to their images, sorted.
+// Image files of the arguments, sorted within each folder: files as given, folders
+// expanded to their images; a folder without images but with frame folders (NAME/image.png,
+// as `lineseg render` and `lineseg eval --frames` write them) expands to those.
 std::vector<fs::path> FramePaths(const std::vector<std::string>& args) {
   static const std::set<std::string> kExtensions = {".jpg", ".jpeg", ".png", ".tif",
                                                     ".tiff", ".ppm", ".pgm", ".exr"};
   std::vector<fs::path> paths;
   for (const std::string& a : args) {
     if (fs::is_directory(a)) {
-      std::vector<fs::path> in_dir;
+      std::vector<fs::path> in_dir, frame_dirs;
       for (const auto& e : fs::directory_iterator(a)) {
         std::string ext = e.path().extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
         if (e.is_regular_file() && kExtensions.count(ext)) in_dir.push_back(e.path());
+        if (e.is_directory() && fs::is_regular_file(e.path() / "image.png")) {
+          frame_dirs.push_back(e.path() / "image.png");
+        }
       }
+      if (in_dir.empty()) in_dir = std::move(frame_dirs);
       std::sort(in_dir.begin(), in_dir.end());
-      if (in_dir.empty()) throw Error(a + ": folder holds no images");
+      if (in_dir.empty()) {
+        throw Error(a + ": folder holds no images and no frame folders (NAME/image.png)");
+      }
       paths.insert(paths.end(), in_dir.begin(), in_dir.end());
     } else {
       paths.emplace_back(a);
@@ -110,7 +105,7 @@ int RunBench(int argc, char** argv) {
   std::string size_text = "384x288", methods_text = "paper,issa,felzenszwalb,meanshift",
               lines_text = "paper,issa,lsd,edlines,fld,houghp", params_file, out_file;
   int runs = 3;
-  app.add_option("frames", inputs, "images or folders of images")->required();
+  app.add_option("frames", inputs, "images, folders of images, or folders of frame folders (NAME/image.png)")->required();
   app.add_option("--size", size_text,
                  "frame size WxH every frame is resized to (cv::INTER_AREA), or native; the "
                  "paper's is 384x288");
@@ -127,7 +122,7 @@ int RunBench(int argc, char** argv) {
 
   // Entries first, so that a bad name fails before frames are read.
   std::vector<MethodOptions> method_options, line_options;
-  for (const std::string& m : SplitList(methods_text)) {
+  for (const std::string& m : SplitCommas(methods_text)) {
     MethodOptions o = base;
     o.method = m;
     o.lines = m == "issa" ? "issa" : "paper";
@@ -135,7 +130,7 @@ int RunBench(int argc, char** argv) {
     if (!o.Check(&error)) throw Error("--methods: " + error);
     method_options.push_back(o);
   }
-  for (const std::string& l : SplitList(lines_text)) {
+  for (const std::string& l : SplitCommas(lines_text)) {
     MethodOptions o = base;
     o.method = "paper";
     o.lines = l;
@@ -149,7 +144,9 @@ int RunBench(int argc, char** argv) {
   for (const fs::path& p : FramePaths(inputs)) {
     cv::Mat bgr = ToBgr8(ReadImage(p));
     if (!size.empty() && bgr.size() != size) cv::resize(bgr, bgr, size, 0, 0, cv::INTER_AREA);
-    frames.push_back({p.filename().string(), bgr});
+    const bool frame_folder = p.filename() == "image.png" && p.has_parent_path();
+    frames.push_back({frame_folder ? p.parent_path().filename().string() : p.filename().string(),
+                      bgr});
   }
   // The line table starts from the preprocessed grey frame, computed once per frame.
   std::vector<cv::Mat> greys;
