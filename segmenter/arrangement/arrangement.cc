@@ -160,6 +160,43 @@ double PseudoAngle(const Vec2& d) {
   return d.y() < 0 ? 4.0 + p : p;
 }
 
+// Unites every two of the points 0..n-1 (position(i) -> Vec2) that are at most `distance`
+// apart: a sweep over x on a sorted copy. The sets (single linkage) do not depend on the
+// order of the unions.
+template <typename Position>
+void UniteWithinDistance(int n, Position position, double distance, DisjointSets* sets) {
+  struct Point {
+    double x, y;
+    int index;
+  };
+  std::vector<Point> by_x(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = position(i);
+    by_x[i] = {p.x(), p.y(), i};
+  }
+  std::sort(by_x.begin(), by_x.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
+  const double distance2 = distance * distance;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const double dx = by_x[j].x - by_x[i].x;
+      if (dx > distance) break;
+      const double dy = by_x[j].y - by_x[i].y;
+      if (dx * dx + dy * dy <= distance2) sets->Unite(by_x[i].index, by_x[j].index);
+    }
+  }
+}
+
+// A vertex on a line: its parameter t along the line and its position, kept beside the id so
+// the walks below read one array. Ordered by (t, vertex).
+struct VertexOnLine {
+  double t;
+  int vertex;
+  double x, y;
+  bool operator<(const VertexOnLine& o) const {
+    return t < o.t || (t == o.t && vertex < o.vertex);
+  }
+};
+
 // Lists of ints in one allocation: list i is data[offset[i] .. offset[i + 1]).
 struct FlatLists {
   std::vector<int> offset;
@@ -353,22 +390,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   // --- Snap crossings closer than `snap` (single linkage; a sweep over x). ---
   const int n_cross = static_cast<int>(crossings.size());
   DisjointSets uf(n_cross);
-  {
-    std::vector<int> by_x(n_cross);
-    std::iota(by_x.begin(), by_x.end(), 0);
-    std::sort(by_x.begin(), by_x.end(), [&](int p, int q) {
-      return crossings[p].position.x() < crossings[q].position.x();
-    });
-    const double snap2 = snap * snap;
-    for (int i = 0; i < n_cross; ++i) {
-      const Vec2& pi = crossings[by_x[i]].position;
-      for (int j = i + 1; j < n_cross; ++j) {
-        const Vec2& pj = crossings[by_x[j]].position;
-        if (pj.x() - pi.x() > snap) break;
-        if ((pj - pi).squaredNorm() <= snap2) uf.Unite(by_x[i], by_x[j]);
-      }
-    }
-  }
+  UniteWithinDistance(n_cross, [&](int k) { return crossings[k].position; }, snap, &uf);
 
   // --- One vertex per cluster. Cluster ids in order of their first crossing; members and
   // lines in flat lists (offsets + data), since nearly every cluster is one crossing of two
@@ -421,19 +443,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   {
     const int nc = clusters.Size();
     DisjointSets near(nc);
-    std::vector<int> order(nc);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return clusters.position[a].x() < clusters.position[b].x();
-    });
-    for (int i = 0; i < nc; ++i) {
-      for (int j = i + 1; j < nc; ++j) {
-        const Vec2& pa = clusters.position[order[i]];
-        const Vec2& pb = clusters.position[order[j]];
-        if (pb.x() - pa.x() > snap) break;
-        if ((pa - pb).squaredNorm() <= snap * snap) near.Unite(order[i], order[j]);
-      }
-    }
+    UniteWithinDistance(nc, [&](int c) { return clusters.position[c]; }, snap, &near);
     int num_groups = 0;
     const std::vector<int> group_of = SetIds(&near, nc, &num_groups);
     const FlatLists groups = GroupByKey(group_of, num_groups);
@@ -455,14 +465,15 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
 
   Arrangement arrangement(width, height);
   for (const Candidate& k : kept) arrangement.AddLine(k.line);
-  // vertices_on_line[l] = (t, vertex) pairs.
-  std::vector<std::vector<std::pair<double, int>>> vertices_on_line(num_lines);
+  // vertices_on_line[l]: the vertices on line l with their parameter t along it.
+  std::vector<std::vector<VertexOnLine>> vertices_on_line(num_lines);
   for (int v = 0; v < vertices.Size(); ++v) {
     const Vec2& position = vertices.position[v];
     arrangement.AddVertex(position);
     for (const int* l = vertices.LinesBegin(v); l != vertices.LinesEnd(v); ++l) {
       const ArrangementLine& line = kept[*l].line;
-      vertices_on_line[*l].emplace_back((position - line.point).dot(line.direction), v);
+      vertices_on_line[*l].push_back(
+          {(position - line.point).dot(line.direction), v, position.x(), position.y()});
     }
   }
 
@@ -486,7 +497,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     auto& on_line = vertices_on_line[l];
     std::sort(on_line.begin(), on_line.end());
     on_line.erase(std::unique(on_line.begin(), on_line.end(),
-                              [](const auto& a, const auto& b) { return a.second == b.second; }),
+                              [](const auto& a, const auto& b) { return a.vertex == b.vertex; }),
                   on_line.end());
   };
   for (int l = 0; l < num_lines; ++l) sort_line(l);
@@ -498,7 +509,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     // in line order: flat lists keyed by vertex.
     std::vector<int> index_offset(nv_built + 1, 0);
     for (int l = 0; l < num_lines; ++l) {
-      for (const auto& [t, v] : vertices_on_line[l]) ++index_offset[v + 1];
+      for (const VertexOnLine& on : vertices_on_line[l]) ++index_offset[on.vertex + 1];
     }
     for (int v = 0; v < nv_built; ++v) index_offset[v + 1] += index_offset[v];
     std::vector<std::pair<int, int>> index_on_line(index_offset[nv_built]);
@@ -506,22 +517,25 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
       std::vector<int> fill(index_offset.begin(), index_offset.end() - 1);
       for (int l = 0; l < num_lines; ++l) {
         for (int k = 0; k < static_cast<int>(vertices_on_line[l].size()); ++k) {
-          index_on_line[fill[vertices_on_line[l][k].second]++] = {l, k};
+          index_on_line[fill[vertices_on_line[l][k].vertex]++] = {l, k};
         }
       }
     }
     for (int l = 0; l < num_lines; ++l) {
       const ArrangementLine& line_l = kept[l].line;
-      for (const auto& [t, p] : vertices_on_line[l]) {
+      for (const VertexOnLine& on_l : vertices_on_line[l]) {
+        const int p = on_l.vertex;
         for (int e = index_offset[p]; e < index_offset[p + 1]; ++e) {
           const auto [m, k] = index_on_line[e];
           if (m == l) continue;
           const auto& on_m = vertices_on_line[m];
           for (int dir : {-1, 1}) {
             for (int q = k + dir; q >= 0 && q < static_cast<int>(on_m.size()); q += dir) {
-              const int w = on_m[q].second;
-              if (DistanceToLine(arrangement.vertex(VertexId(w)).position, line_l) > snap) break;
-              if (!vertex_on_line(w, l)) added.emplace_back(l, w);
+              const int w = on_m[q].vertex;
+              if (DistanceToLine(Vec2(on_m[q].x, on_m[q].y), line_l) > snap) break;
+              // A vertex of both lines starts its own walk over the rest of this stretch.
+              if (vertex_on_line(w, l)) break;
+              added.emplace_back(l, w);
             }
           }
         }
@@ -534,11 +548,14 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
       if (vertex_on_line(w, l)) continue;
       added_lines_of_vertex[w].push_back(l);
       const ArrangementLine& line = kept[l].line;
-      vertices_on_line[l].emplace_back(
-          (arrangement.vertex(VertexId(w)).position - line.point).dot(line.direction), w);
+      const Vec2& position = arrangement.vertex(VertexId(w)).position;
+      vertices_on_line[l].push_back(
+          {(position - line.point).dot(line.direction), w, position.x(), position.y()});
       changed.push_back(l);
     }
     if (changed.empty()) break;
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
     for (int l : changed) sort_line(l);
   }
 
@@ -558,7 +575,9 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     const ArrangementLine& line = kept[l].line;
     int prev = -1;
     double prev_t = 0.0;
-    for (const auto& [t, v] : on_line) {
+    for (const VertexOnLine& on : on_line) {
+      const double t = on.t;
+      const int v = on.vertex;
       if (v == prev) continue;
       if (prev >= 0) {
         const double len = t - prev_t;
