@@ -487,8 +487,10 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   // new walks; in practice one or two passes). ---
   // A vertex's lines: its cluster's (sorted) plus the few added by these passes.
   std::unordered_map<int, std::vector<int>> added_lines_of_vertex;
+  std::vector<char> has_added_lines(arrangement.NumVertices(), 0);
   auto vertex_on_line = [&](int v, int l) {
     if (std::binary_search(vertices.LinesBegin(v), vertices.LinesEnd(v), l)) return true;
+    if (!has_added_lines[v]) return false;
     const auto it = added_lines_of_vertex.find(v);
     return it != added_lines_of_vertex.end() &&
            std::find(it->second.begin(), it->second.end(), l) != it->second.end();
@@ -502,42 +504,30 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   };
   for (int l = 0; l < num_lines; ++l) sort_line(l);
   constexpr int kMaxSnapPasses = 8;
-  const int nv_built = arrangement.NumVertices();
   for (int pass = 0; pass < kMaxSnapPasses; ++pass) {
     std::vector<std::pair<int, int>> added;  // (line, vertex)
-    // Per vertex, (line, index of the vertex in vertices_on_line[line]) for each of its lines,
-    // in line order: flat lists keyed by vertex.
-    std::vector<int> index_offset(nv_built + 1, 0);
-    for (int l = 0; l < num_lines; ++l) {
-      for (const VertexOnLine& on : vertices_on_line[l]) ++index_offset[on.vertex + 1];
-    }
-    for (int v = 0; v < nv_built; ++v) index_offset[v + 1] += index_offset[v];
-    std::vector<std::pair<int, int>> index_on_line(index_offset[nv_built]);
-    {
-      std::vector<int> fill(index_offset.begin(), index_offset.end() - 1);
-      for (int l = 0; l < num_lines; ++l) {
-        for (int k = 0; k < static_cast<int>(vertices_on_line[l].size()); ++k) {
-          index_on_line[fill[vertices_on_line[l][k].vertex]++] = {l, k};
-        }
-      }
-    }
-    for (int l = 0; l < num_lines; ++l) {
-      const ArrangementLine& line_l = kept[l].line;
-      for (const VertexOnLine& on_l : vertices_on_line[l]) {
-        const int p = on_l.vertex;
-        for (int e = index_offset[p]; e < index_offset[p + 1]; ++e) {
-          const auto [m, k] = index_on_line[e];
-          if (m == l) continue;
-          const auto& on_m = vertices_on_line[m];
+    // For every vertex p of every line m and every other line l through p: walk along m
+    // from p both ways. (Iterating m's vertices in order keeps the walks in one array.)
+    for (int m = 0; m < num_lines; ++m) {
+      const auto& on_m = vertices_on_line[m];
+      for (int k = 0; k < static_cast<int>(on_m.size()); ++k) {
+        auto walk = [&](int l) {
+          if (l == m) return;
+          const ArrangementLine& line_l = kept[l].line;
           for (int dir : {-1, 1}) {
             for (int q = k + dir; q >= 0 && q < static_cast<int>(on_m.size()); q += dir) {
-              const int w = on_m[q].vertex;
               if (DistanceToLine(Vec2(on_m[q].x, on_m[q].y), line_l) > snap) break;
               // A vertex of both lines starts its own walk over the rest of this stretch.
+              const int w = on_m[q].vertex;
               if (vertex_on_line(w, l)) break;
               added.emplace_back(l, w);
             }
           }
+        };
+        const int p = on_m[k].vertex;
+        for (const int* l = vertices.LinesBegin(p); l != vertices.LinesEnd(p); ++l) walk(*l);
+        if (has_added_lines[p]) {
+          for (int l : added_lines_of_vertex.at(p)) walk(l);
         }
       }
     }
@@ -547,6 +537,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     for (const auto& [l, w] : added) {
       if (vertex_on_line(w, l)) continue;
       added_lines_of_vertex[w].push_back(l);
+      has_added_lines[w] = 1;
       const ArrangementLine& line = kept[l].line;
       const Vec2& position = arrangement.vertex(VertexId(w)).position;
       vertices_on_line[l].push_back(
