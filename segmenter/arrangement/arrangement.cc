@@ -81,6 +81,9 @@ void Arrangement::ClearFaces() {
 
 namespace {
 
+// Lines 0..3 of every arrangement are the image borders (top, right, bottom, left).
+constexpr int kNumBorders = 4;
+
 // Below this |sin| of the angle between two unit directions, lines are parallel for the
 // intersection: their crossing would lie more than ~1e9 px away (image sizes are < 1e5 px).
 constexpr double kParallelSin = 1e-9;
@@ -495,6 +498,12 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     return it != added_lines_of_vertex.end() &&
            std::find(it->second.begin(), it->second.end(), l) != it->second.end();
   };
+  auto for_each_line_of = [&](int v, auto&& fn) {
+    for (const int* l = vertices.LinesBegin(v); l != vertices.LinesEnd(v); ++l) fn(*l);
+    if (has_added_lines[v]) {
+      for (int l : added_lines_of_vertex.at(v)) fn(l);
+    }
+  };
   auto sort_line = [&](int l) {
     auto& on_line = vertices_on_line[l];
     std::sort(on_line.begin(), on_line.end());
@@ -524,11 +533,31 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
             }
           }
         };
-        const int p = on_m[k].vertex;
-        for (const int* l = vertices.LinesBegin(p); l != vertices.LinesEnd(p); ++l) walk(*l);
-        if (has_added_lines[p]) {
-          for (int l : added_lines_of_vertex.at(p)) walk(l);
-        }
+        for_each_line_of(on_m[k].vertex, walk);
+      }
+    }
+    // Two consecutive vertices a, b of a line l that were both projected onto the same
+    // border m (a line running within `snap` of the border; two straight lines cross only
+    // once) make l's edge a-b lie exactly on the border: the border's vertices between a
+    // and b go onto l too, so the common edges are built once. Otherwise the edge a-b
+    // would overlap the border's edges between a and b: a non-planar graph whose outer face
+    // is not the image rectangle (seen on York photos).
+    for (int l = kNumBorders; l < num_lines; ++l) {
+      const auto& on_l = vertices_on_line[l];
+      for (size_t k = 1; k < on_l.size(); ++k) {
+        const int a = on_l[k - 1].vertex, b = on_l[k].vertex;
+        for_each_line_of(a, [&](int m) {
+          if (m >= kNumBorders || !vertex_on_line(b, m)) return;
+          const auto& on_m = vertices_on_line[m];
+          int ia = -1, ib = -1;
+          for (int q = 0; q < static_cast<int>(on_m.size()); ++q) {
+            if (on_m[q].vertex == a) ia = q;
+            if (on_m[q].vertex == b) ib = q;
+          }
+          for (int q = std::min(ia, ib) + 1; q < std::max(ia, ib); ++q) {
+            added.emplace_back(l, on_m[q].vertex);
+          }
+        });
       }
     }
     std::sort(added.begin(), added.end());
