@@ -123,6 +123,22 @@ std::vector<LineSegment> DegenerateLines(std::mt19937* rng, int width, int heigh
   return lines;
 }
 
+// Seeds of DegenerateLines (found by running it over seeds 2000..21999) whose arrangement
+// once had an outer face that was not the image rectangle: a line running within the snap
+// distance of a border had two consecutive vertices projected onto it, and its edge between
+// them overlapped the border's own edges.
+TEST(Polygons, LinesAlongABorderShareItsEdges) {
+  for (unsigned seed : {4923u, 13575u, 14750u}) {
+    std::mt19937 rng(seed);
+    const std::vector<LineSegment> lines = DegenerateLines(&rng, 384, 288);
+    Arrangement a = BuildArrangement(lines, 384, 288, ArrangementOptions{});
+    BuildFaces(&a);
+    std::string error;
+    EXPECT_TRUE(Validate(a, &error)) << "seed " << seed << ": " << error;
+    EXPECT_DOUBLE_EQ(a.face(a.OuterFace()).area, -384.0 * 288.0) << "seed " << seed;
+  }
+}
+
 TEST(Polygons, DegenerateRandomLinesGiveAValidArrangement) {
   constexpr unsigned kFirstSeed = 2000;
   int total_faces = 0;
