@@ -24,11 +24,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
@@ -54,14 +54,6 @@ struct ReportArgs {
   int gallery = 4;
   bool quick = false, quiet = false;
 };
-
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> items;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
 
 // The panels make_report.py takes in order: edges, thinned+chains, lines, intersections,
 // faces, objects (reports/README.md, --panels).
@@ -129,7 +121,7 @@ int RunReportCommand(const ReportArgs& args) {
   if (args.gallery < 0 || args.gallery > 12)
     throw Error("--gallery must be in 0..12, got " + std::to_string(args.gallery));
   eval::EvalOptions options;
-  options.methods = SplitList(args.methods);
+  options.methods = SplitCommas(args.methods);
   options.write_segmentations = args.gallery > 0;
   std::string error;
   if (!options.Check(&error)) throw Error("--methods: " + error);
