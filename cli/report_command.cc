@@ -5,9 +5,14 @@
 //                  [--sweep-scenes K] [--gallery N] [--quiet]
 //
 // Frames: the suite's plain frames, plus every sweep of DefaultSweeps(quick) expanded over
-// the sweep's base frames (the first K plain frames; all of them by default).
-// --quick: only the first 2 plain frames (scene files sort first), each swept with 3 values
-// per axis (2 for sun) -- 2 + 2 x 23 = 48 frames; for tests.
+// its axis's base frames: the first K suite frames the axis changes (eval::SweepBaseFrames;
+// K = --sweep-scenes, all by default). So the sun axes sweep scenes with a window facing
+// the sun even when the first scenes have none; an axis no scene responds to is left out
+// with a note on stderr.
+// --quick: only the first 2 plain frames (scene files sort first), K = 2, 3 values per axis
+// (2 for sun). On scenes/: 2 plain + 2 scenes x 18 values (exposure, colour temperature,
+// lamps, lamp strength, gloss, noise) + sunlight x 5 (sun, sun strength) = 43 frames; for
+// tests.
 // Layout of DIR:
 //   frames/         rendered frames (reused when their scene.json matches, see frames.h)
 //   eval/           results.json, results.csv (lineseg.results/1), segmentations/
@@ -19,6 +24,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -132,14 +138,32 @@ int RunReportCommand(const ReportArgs& args) {
                          : args.scenes_dir;
   suite.random_count = args.random_count;
   suite.random_seed = args.seed;
-  std::vector<eval::FrameSpec> plain = eval::SuiteFrames(suite);
-  const int max_base = args.quick ? 2 : args.sweep_scenes;
+  const std::vector<eval::FrameSpec> suite_frames = eval::SuiteFrames(suite);
+  std::vector<eval::FrameSpec> plain = suite_frames;
   if (args.quick && plain.size() > 2) plain.resize(2);
-  std::vector<eval::FrameSpec> base = plain;
-  if (max_base >= 0 && static_cast<int>(base.size()) > max_base) base.resize(max_base);
+  // Each axis sweeps the first K suite scenes it changes (SweepBaseFrames): the sun axes
+  // need a window facing the sun, which the first scenes may lack.
+  const int max_base = args.quick ? 2 : args.sweep_scenes;
   std::vector<eval::FrameSpec> frames = plain;
-  for (const eval::Sweep& sweep : eval::DefaultSweeps(args.quick))
+  std::vector<std::string> swept_scenes, left_out;
+  for (const eval::Sweep& sweep : eval::DefaultSweeps(args.quick)) {
+    const std::vector<eval::FrameSpec> base =
+        eval::SweepBaseFrames(sweep.axis, suite_frames, max_base);
+    if (base.empty()) left_out.push_back(sweep.axis);
+    for (const eval::FrameSpec& b : base)
+      if (std::find(swept_scenes.begin(), swept_scenes.end(), b.scene) == swept_scenes.end())
+        swept_scenes.push_back(b.scene);
     for (eval::FrameSpec& f : eval::ExpandSweep(base, sweep)) frames.push_back(std::move(f));
+  }
+  if (!left_out.empty() && !args.quiet) {
+    std::string axes;
+    for (const std::string& a : left_out) axes += (axes.empty() ? "" : ", ") + a;
+    std::fprintf(stderr,
+                 "lineseg report: note: no scene of the suite is changed by the %s sweep "
+                 "(the sun needs a window in a wall facing it, lamp strength needs lamps), so "
+                 "it is left out\n",
+                 axes.c_str());
+  }
 
   const fs::path out(args.out_dir);
   const fs::path eval_dir = out / "eval";
@@ -148,7 +172,7 @@ int RunReportCommand(const ReportArgs& args) {
   const bool progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
   if (progress)
     std::fprintf(stderr, "lineseg report: %zu frames (%zu plain, %zu scenes swept) x %zu methods\n",
-                 frames.size(), plain.size(), base.size(), options.methods.size());
+                 frames.size(), plain.size(), swept_scenes.size(), options.methods.size());
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
   eval::SuiteResult result = eval::EvaluateFrames(
       frames, out / "frames", eval_dir, options, [&](int done, int total) {
@@ -223,7 +247,7 @@ int RunReport(int argc, char** argv) {
                  "comma-separated: paper, issa, felzenszwalb, meanshift, lines:<source>")
       ->capture_default_str();
   app.add_option("--sweep-scenes", args.sweep_scenes,
-                 "sweep only the first K plain frames (default: all)");
+                 "sweep each lighting axis over the first K scenes it changes (default: all)");
   app.add_flag("--quick", args.quick,
                "small run for tests: the first 2 plain frames, 3 values per sweep axis");
   app.add_option("--gallery", args.gallery, "worst frames per method in the gallery (0..12)")

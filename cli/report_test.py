@@ -6,7 +6,9 @@ first, then this; see cli/CMakeLists.txt).
 
 What is checked, from the contracts rather than from a previous run:
 - eval/results.csv starts with the schema line and the header of eval/RESULTS_SCHEMA.md,
-  and has rows for every method of the run, the plain suite and every sweep axis;
+  and has rows for every method of the run, the plain suite and every sweep axis, the sun
+  axes on scenes with windows only;
+- the sun-on frames differ from the sun-off frames (the sun reaches the image);
 - eval/results.json names the software, with a non-empty GL_RENDERER;
 - every PNG that reports/README.md promises for this run exists in plots/, is a complete PNG
   (signature, IHDR, IEND) of the size in reports/README.md's table, and index.html
@@ -25,6 +27,7 @@ REPORT = None  # set from argv
 METHODS = ["paper", "issa", "felzenszwalb", "meanshift"]
 SWEEPS = ["exposure", "color_temperature", "lamps", "lamp_intensity", "sun", "sun_intensity",
           "floor_gloss", "noise"]
+SUN_AXES = ("sun", "sun_intensity")
 GALLERY_ROWS = 4  # lineseg report's default --gallery
 # eval/RESULTS_SCHEMA.md, "results.csv", in its order.
 HEADER = ("sweep,sweep_value,scene,method,class,n_objects,n_excluded,mean_iou,covering,"
@@ -39,6 +42,11 @@ EXPECTED_PNGS = dict(
      ("fps.png", (1000, 620)), ("timing_stages.png", (1200, 760)),
      ("fig6_panels.png", (1200, 700))] +
     [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS)) for m in METHODS])
+
+
+def scene_windows(path):
+    with open(path) as f:
+        return json.load(f).get("geometry", {}).get("windows", [])
 
 
 def png_size(path):
@@ -62,10 +70,33 @@ class ReportQuickTest(unittest.TestCase):
         rows = list(csv.DictReader(lines[1:]))
         self.assertEqual({r["method"] for r in rows}, set(METHODS))
         self.assertEqual({r["sweep"] for r in rows}, set(SWEEPS + ["none"]))
-        # --quick: the first 2 scene files of scenes/ (sorted by name).
+        # --quick: the first 2 scene files of scenes/ (sorted by name) plain and on the axes
+        # that act on every scene; the sun axes on scenes with windows instead.
         scenes = sorted(os.path.splitext(n)[0] for n in os.listdir(SCENES)
                         if n.endswith(".json"))[:2]
-        self.assertEqual({r["scene"] for r in rows}, set(scenes))
+        self.assertEqual({r["scene"] for r in rows if r["sweep"] not in SUN_AXES},
+                         set(scenes))
+        sun_scenes = {r["scene"] for r in rows if r["sweep"] in SUN_AXES}
+        self.assertTrue(sun_scenes, "no sun sweep frames")
+        for scene in sorted(sun_scenes):
+            with self.subTest(scene=scene):
+                self.assertTrue(scene_windows(os.path.join(SCENES, scene + ".json")),
+                                f"the sun is swept on {scene}, which has no window")
+
+    def test_sun_sweep_changes_the_image(self):
+        # The frames of sun off and on differ where the sun falls: a flat sun curve must
+        # come from the method, not from an image the sun never reached. Threshold: the
+        # sun changes 8.6% of the pixels of scenes/sunlight.json by more than 20 levels.
+        import numpy as np
+        from matplotlib import image
+        frames = os.path.join(REPORT, "frames")
+        for scene in sorted(os.listdir(os.path.join(frames, "sun_1"))):
+            with self.subTest(scene=scene):
+                off, on = (image.imread(os.path.join(frames, f"sun_{v}", scene, "image.png"))
+                           for v in (0, 1))
+                changed = np.mean(np.abs(on - off).max(axis=2) > 20 / 255)
+                self.assertGreater(changed, 0.03, f"{scene}: sun on changes "
+                                                  f"{changed:.1%} of the pixels")
 
     def test_software_names_renderer(self):
         with open(os.path.join(REPORT, "eval", "results.json")) as f:

@@ -246,6 +246,10 @@ def render_html(inputs, args, made, colors, plot_dir):
         "methods": inputs.methods,
         "colors": colors,
         "sweeps": inputs.sweeps,
+        "swept_scenes": [(labels.AXIS_TITLES[axis], scenes)
+                         for axis, scenes in summary.swept_scenes(inputs.rows)],
+        "axes_left_out": [labels.AXIS_TITLES[axis] for axis in lineseg_results.SWEEPS
+                          if axis not in inputs.sweeps],
         "figures": figures,
         "default_table": summary.default_suite_table(inputs.rows, inputs.methods),
         "sweeps_table": summary.sweeps_table(inputs.rows, inputs.methods),

@@ -320,6 +320,20 @@ class SummaryKnownAnswerTest(unittest.TestCase):
         self.assertAlmostEqual(point["drop"], 0.6, places=12)
         self.assertEqual(point["holds"], [1.0])  # 0.2 < 0.9 * 0.8
 
+    def test_swept_scenes_per_axis(self):
+        # The sun swept on a windowed scene only, exposure on two others; plain rows and
+        # the scene order of the file do not matter.
+        rows = self.read([
+            {"sweep": "sun", "sweep_value": 1.0, "scene": "sunlight", "method": "paper"},
+            {"sweep": "exposure", "sweep_value": 0.1, "scene": "dim", "method": "paper"},
+            {"sweep": "exposure", "sweep_value": 0.1, "scene": "cluttered",
+             "method": "paper"},
+            {"sweep": "sun", "sweep_value": 0.0, "scene": "sunlight", "method": "issa"},
+            {"scene": "plain", "method": "paper"},
+        ])
+        self.assertEqual(summary.swept_scenes(rows),
+                         [("exposure", ["cluttered", "dim"]), ("sun", ["sunlight"])])
+
     def test_value_ranges_as_text(self):
         values = [0.1, 0.2, 0.5, 1.0, 2.0, 4.0]
         self.assertEqual(labels.format_values([0.5, 1.0, 2.0], values, "exposure"),
@@ -349,6 +363,15 @@ class SummaryKnownAnswerTest(unittest.TestCase):
         self.assertEqual(summary.stage_medians(rows, "issa"), {"edges": 2.0, "total": 4.0})
 
 
+def write_minimal_json(results_dir, methods, frames):
+    """results.json without the optional fields: frames are (scene, sweep, value)."""
+    with open(os.path.join(results_dir, "results.json"), "w") as handle:
+        json.dump({"schema": lineseg_results.SCHEMA, "suite": "minimal", "methods": methods,
+                   "params": {}, "software": {},
+                   "frames": [{"scene": s, "sweep": w, "sweep_value": v, "methods": {}}
+                              for s, w, v in frames]}, handle)
+
+
 class MinimalInputTest(unittest.TestCase):
     """A default-suite-only run (no sweeps, no image paths, no panels) with a `lines:<src>`
     method: only the plots that data support, and the page says what is left out."""
@@ -362,11 +385,8 @@ class MinimalInputTest(unittest.TestCase):
                         "ms_total": 3.0, "ms_edges": 1.0}
                        for s in ("a", "b") for m, iou in (("paper", 0.9),
                                                           ("lines:lsd", 0.5))])
-            with open(os.path.join(results, "results.json"), "w") as handle:
-                json.dump({"schema": lineseg_results.SCHEMA, "suite": "two scenes",
-                           "methods": ["paper", "lines:lsd"], "params": {}, "software": {},
-                           "frames": [{"scene": s, "sweep": "none", "sweep_value": 0,
-                                       "methods": {}} for s in ("a", "b")]}, handle)
+            write_minimal_json(results, ["paper", "lines:lsd"],
+                               [("a", "none", 0), ("b", "none", 0)])
             out = os.path.join(tmp, "report")
             run = run_report(results, out)
             self.assertEqual(run.returncode, 0, run.stderr)
@@ -378,6 +398,31 @@ class MinimalInputTest(unittest.TestCase):
             self.assertIn("names no image/gt files", html)
             self.assertIn("GL_RENDERER = not recorded", html)
             self.assertIn("lines:lsd", html)
+
+    def test_axes_without_frames_are_named(self):
+        # Only an exposure sweep (as when no scene of a suite lets the sun in and the
+        # other axes were not run): the page lists the scenes it swept and names the
+        # axes it has no frames for.
+        with tempfile.TemporaryDirectory() as tmp:
+            results = os.path.join(tmp, "eval")
+            os.makedirs(results)
+            frames = [("a", "exposure", v) for v in (0.5, 2.0)]
+            write_csv(os.path.join(results, "results.csv"),
+                      [{"sweep": w, "sweep_value": v, "scene": s, "method": "paper",
+                        "mean_iou": 0.5, "ms_total": 3.0} for s, w, v in frames])
+            write_minimal_json(results, ["paper"], frames)
+            out = os.path.join(tmp, "report")
+            run = run_report(results, out)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            with open(os.path.join(out, "index.html"), encoding="utf-8") as handle:
+                html = handle.read()
+            self.assertRegex(html, r"<td class=\"name\">Exposure</td><td class=\"name\">a</td>")
+            left_out = re.search(r"Not swept \(no scene of these results for them\):\s*([^.]*)\.",
+                                 html)
+            self.assertIsNotNone(left_out, "no note on the axes left out")
+            self.assertEqual(left_out.group(1).split(", "),
+                             [labels.AXIS_TITLES[a] for a in lineseg_results.SWEEPS
+                              if a != "exposure"])
 
 
 class ReaderAndNamesTest(unittest.TestCase):

@@ -114,8 +114,9 @@ def sweep_iou(rows, axis, methods, colors, path):
     for ax in axes[1, :]:
         ax.set_xlabel(AXES[axis]["label"])
     frames = max(n_frames.values()) if n_frames else 0
-    fig.suptitle(f"{AXIS_TITLES[axis]}: region IoU per class  "
-                 f"(median over {frames} frames per value)")
+    spread = ("one frame per value" if frames == 1
+              else f"median over {frames} frames per value")
+    fig.suptitle(f"{AXIS_TITLES[axis]}: region IoU per class  ({spread})")
     fig.legend(handles=_method_handles(methods, colors), loc="upper center",
                bbox_to_anchor=(0.5, 0.955), ncol=len(methods) + 1, frameon=False)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.86, bottom=0.08, hspace=0.22,

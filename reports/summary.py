@@ -26,6 +26,17 @@ def sweeps_of(rows):
     return [s for s in SWEEPS if s in present]
 
 
+def swept_scenes(rows):
+    """[(axis, [scenes swept on it, sorted])] for the sweep axes present, in the schema's
+    order: each axis runs on the scenes it changes (cli/report_command.cc), so they differ
+    between axes."""
+    scenes = {}
+    for r in rows:
+        if r["sweep"] != NO_SWEEP:
+            scenes.setdefault(r["sweep"], set()).add(r["scene"])
+    return [(s, sorted(scenes[s])) for s in SWEEPS if s in scenes]
+
+
 def frame_rows(rows, method, sweep=None):
     """The class=all row of every frame of a method (one per frame), optionally one sweep."""
     return [r for r in rows if r["method"] == method and r["class"] == ALL_CLASS

@@ -4,3 +4,4 @@ lineseg_add_library(eval_suite SOURCES frames.cc methods.cc suite_eval.cc
        lineseg_segmenter_baselines lineseg_linesources lineseg_core)
 
 lineseg_add_test(eval/suite suite SOURCES suite_test.cc DEPS lineseg_eval_suite LABELS render)
+lineseg_add_test(eval/suite sweeps SOURCES sweeps_test.cc DEPS lineseg_eval_suite LABELS unit)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -36,6 +37,15 @@ Json WithOverrides(Json normalized, const std::vector<std::string>& overrides,
   }
   scenegen::SceneFromJson(normalized, name, where);  // throws on impossible geometry
   return normalized;
+}
+
+// Throws Error listing the valid axes unless `axis` is one of SweepAxes().
+void CheckSweepAxis(const std::string& axis) {
+  const std::vector<std::string>& axes = SweepAxes();
+  if (std::find(axes.begin(), axes.end(), axis) != axes.end()) return;
+  std::string valid;
+  for (const std::string& a : axes) valid += (valid.empty() ? "" : ", ") + a;
+  throw Error("unknown sweep axis '" + axis + "' (valid: " + valid + ")");
 }
 
 }  // namespace
@@ -140,9 +150,8 @@ std::vector<std::string> SweepOverrides(const std::string& axis, double value,
     return {set("lighting.sun.enabled", true), set("lighting.sun.intensity", 3.0 * value)};
   if (axis == "floor_gloss") return {set("materials.floor.gloss", value)};
   if (axis == "noise") return {set("effects.shot_noise", value)};
-  std::string valid;
-  for (const std::string& a : SweepAxes()) valid += (valid.empty() ? "" : ", ") + a;
-  throw Error("unknown sweep axis '" + axis + "' (valid: " + valid + ")");
+  CheckSweepAxis(axis);
+  throw Error("SweepOverrides: no mapping for sweep axis '" + axis + "'");
 }
 
 std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Sweep& sweep) {
@@ -160,6 +169,41 @@ std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Swe
     }
   }
   return out;
+}
+
+bool SweepActsOn(const std::string& axis, const Json& normalized_scene) {
+  CheckSweepAxis(axis);
+  const Json& geometry = normalized_scene.at("geometry");
+  if (axis == "lamp_intensity") return geometry.at("lamps").at("enabled").get<bool>();
+  if (axis != "sun" && axis != "sun_intensity") return true;
+  const Json& sun = normalized_scene.at("lighting").at("sun");
+  const double az = sun.at("azimuth_deg").get<double>() * std::numbers::pi / 180.0;
+  // Components of the horizontal direction towards the sun along +x and +y; the elevation
+  // (1..89 deg, never 90) only scales both by cos(el) > 0.
+  // A sun parallel to a wall does not enter through it. cos(90 deg) evaluates to 6e-17, not
+  // 0; any azimuth a scene can state off the wall's plane (0.001 deg) gives at least 1.7e-5.
+  constexpr double kParallel = 1e-9;
+  const double towards_x = std::cos(az), towards_y = std::sin(az);
+  for (const Json& window : geometry.at("windows")) {
+    const std::string wall = window.at("wall").get<std::string>();
+    if ((wall == "left" && towards_y > kParallel) || (wall == "right" && towards_y < -kParallel) ||
+        (wall == "end" && towards_x > kParallel))
+      return true;
+  }
+  return false;
+}
+
+std::vector<FrameSpec> SweepBaseFrames(const std::string& axis,
+                                       const std::vector<FrameSpec>& plain, int max_scenes) {
+  std::vector<FrameSpec> base;
+  for (const FrameSpec& frame : plain) {
+    if (max_scenes >= 0 && static_cast<int>(base.size()) >= max_scenes) break;
+    if (frame.sweep != "none")
+      throw Error("SweepBaseFrames: frame " + frame.scene + " is already swept (" +
+                  frame.sweep + ")");
+    if (SweepActsOn(axis, frame.scene_json)) base.push_back(frame);
+  }
+  return base;
 }
 
 FramePreparer::FramePreparer(fs::path frames_dir) : frames_dir_(std::move(frames_dir)) {}

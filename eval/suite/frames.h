@@ -87,6 +87,33 @@ std::vector<std::string> SweepOverrides(const std::string& axis, double value,
 // Each base frame at each value of the sweep (base frames' sweep must be "none").
 std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Sweep& sweep);
 
+// Whether sweeping `axis` can change the image of a normalized scene; a sweep over a scene
+// where it cannot is a flat curve that measures nothing. With the sun direction
+// d = (cos el cos az, cos el sin az, sin el) towards the sun (scenes/README.md), sunlight
+// enters the closed corridor only through a hole in a wall whose outward normal n has
+// n . d > 0 (branches and the rooms behind open doors are closed boxes):
+//   sun, sun_intensity  a window in the left wall (n = +y) with sin(az) > 0, in the right
+//                       wall (n = -y) with sin(az) < 0, or in the end wall (n = +x) with
+//                       cos(az) > 0. The scene's own azimuth counts (the sweeps switch the
+//                       sun on and scale it, they do not move it). An open end towards the
+//                       sun does not count: it lights a sliver at the far end (open_end.json
+//                       with azimuth 20: 0.1% of the pixels change, sunlight.json: 8.6%).
+//   lamp_intensity      geometry.lamps.enabled (it scales the lamps' light only).
+//   every other axis    always (exposure, colour temperature, lamp count, floor gloss and
+//                       noise act on every lit corridor).
+// Necessary, not sufficient: a sunlit patch can still lie outside the camera's view.
+// Throws Error for an unknown axis.
+bool SweepActsOn(const std::string& axis, const nlohmann::json& normalized_scene);
+
+// The base frames of one sweep axis: the first `max_scenes` frames of `plain` (all of them
+// when max_scenes < 0) on which the axis acts (SweepActsOn), in suite order. So every axis
+// sweeps the same number of scenes where the suite has enough of them, each a scene where
+// the axis changes the image: with the default suite the sun axes sweep sunlight (its only
+// scene with windows) whatever the first scenes are. Empty when no frame of `plain` is
+// acted on (the caller says so and leaves the axis out). `plain` frames must be unswept.
+std::vector<FrameSpec> SweepBaseFrames(const std::string& axis,
+                                       const std::vector<FrameSpec>& plain, int max_scenes);
+
 // ---- Rendered frames ----------------------------------------------------------------------
 
 struct PreparedFrame {
