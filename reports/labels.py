@@ -10,7 +10,7 @@ AXES = {
                        "suffix": "×"},
     "sun": {"label": "sunlight with hard shadows", "log": False,
             "categories": {0.0: "off", 1.0: "on"}},
-    "sun_intensity": {"label": "sun intensity (× default)", "log": False},
+    "sun_intensity": {"label": "sun intensity (× the scene's sun)", "log": False},
     "floor_gloss": {"label": "floor gloss (specular weight, 0 = matte)", "log": False},
     "noise": {"label": "sensor shot noise σ (fraction of full scale)", "log": False},
 }

@@ -147,7 +147,9 @@ std::vector<std::string> SweepOverrides(const std::string& axis, double value,
                 scene["lighting"]["lamp_intensity"].get<double>() * value)};
   if (axis == "sun") return {set("lighting.sun.enabled", value != 0)};
   if (axis == "sun_intensity")
-    return {set("lighting.sun.enabled", true), set("lighting.sun.intensity", 3.0 * value)};
+    return {set("lighting.sun.enabled", true),
+            set("lighting.sun.intensity",
+                scene["lighting"]["sun"]["intensity"].get<double>() * value)};
   if (axis == "floor_gloss") return {set("materials.floor.gloss", value)};
   if (axis == "noise") return {set("effects.shot_noise", value)};
   CheckSweepAxis(axis);

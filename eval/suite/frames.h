@@ -67,8 +67,9 @@ std::string FrameDirName(const FrameSpec& frame);
 //                     geometry.lamps.spacing_m = length_m / value, first_m = spacing / 2
 //   lamp_intensity    lighting.lamp_intensity = scene's * value
 //   sun               lighting.sun.enabled = value != 0
-//   sun_intensity     lighting.sun.enabled = true, lighting.sun.intensity = 3 * value
-//                     (3 = the field's default sun)
+//   sun_intensity     lighting.sun.enabled = true,
+//                     lighting.sun.intensity = scene's * value (a scene without sun has
+//                     the field's default 3)
 //   floor_gloss       materials.floor.gloss = value                        (0 .. 1)
 //   noise             effects.shot_noise = value
 struct Sweep {

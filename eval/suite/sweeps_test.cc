@@ -81,6 +81,16 @@ TEST(SweepActsOn, LampStrengthNeedsLampsOtherAxesAlwaysAct) {
   }
 }
 
+TEST(SweepOverrides, SunStrengthScalesTheScenesOwnSun) {
+  Json sunny = CorridorJson("left", 90);
+  sunny["lighting"]["sun"]["intensity"] = 4.0;
+  EXPECT_THAT(SweepOverrides("sun_intensity", 2.0, Normalized(sunny)),
+              ElementsAre("lighting.sun.enabled=true", "lighting.sun.intensity=8.0"));
+  // Without a sun of its own a scene has the field's default strength, 3.
+  EXPECT_THAT(SweepOverrides("sun_intensity", 0.5, Normalized(CorridorJson("", 90))),
+              ElementsAre("lighting.sun.enabled=true", "lighting.sun.intensity=1.5"));
+}
+
 // A suite folder: two windowless corridors first (as cluttered and cool_6500k sort first
 // in scenes/), then a window on the shaded side, then two on the sunny side.
 fs::path WriteSuite(const std::string& name, bool with_sunny_windows) {
