@@ -90,7 +90,11 @@ class ReportQuickTest(unittest.TestCase):
         import numpy as np
         from matplotlib import image
         frames = os.path.join(REPORT, "frames")
-        for scene in sorted(os.listdir(os.path.join(frames, "sun_1"))):
+        # The scenes this report swept (the frames folder may also hold frames of earlier
+        # runs into the same --out, which the report reuses or ignores).
+        with open(os.path.join(REPORT, "eval", "results.csv"), newline="") as f:
+            rows = list(csv.DictReader(f.read().splitlines()[1:]))
+        for scene in sorted({r["scene"] for r in rows if r["sweep"] == "sun"}):
             with self.subTest(scene=scene):
                 off, on = (image.imread(os.path.join(frames, f"sun_{v}", scene, "image.png"))
                            for v in (0, 1))
