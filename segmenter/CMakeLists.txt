@@ -45,6 +45,8 @@ lineseg_add_library(segmenter_pipeline
   DEPS lineseg_segmenter_lines lineseg_segmenter_polygon_stages)
 lineseg_add_test(segmenter pipeline
   SOURCES pipeline/pipeline_test.cc DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(segmenter pipeline_york SOURCES pipeline/pipeline_york_test.cc
+  DEPS lineseg_segmenter_pipeline LABELS accuracy TIMEOUT 300)
 
 # Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.
 add_subdirectory(issa)
