@@ -5,3 +5,4 @@ lineseg_add_library(core
 
 lineseg_add_test(core geometry SOURCES geometry_test.cc polygon_ops_test.cc DEPS lineseg_core)
 lineseg_add_test(core io SOURCES io_test.cc DEPS lineseg_core)
+lineseg_add_test(core binary_image SOURCES binary_image_test.cc DEPS lineseg_core)

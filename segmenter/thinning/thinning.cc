@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "core/binary_image.h"
 #include "core/error.h"
 
 namespace lineseg {
@@ -30,16 +31,11 @@ class Thinner {
     const size_t size = static_cast<size_t>(stride_) * (edges.rows + 2);
     buffer_.assign(size, 0);
     codes_.assign(size, 0);
-    for (int y = 0; y < edges.rows; ++y) {
-      const uint8_t* row = edges.ptr<uint8_t>(y);
-      uint8_t* out = buffer_.data() + (y + 1) * stride_ + 1;
-      for (int x = 0; x < edges.cols; ++x) {
-        if (row[x]) {
-          out[x] = 1;
-          foreground_.push_back((y + 1) * stride_ + x + 1);
-        }
-      }
-    }
+    ForEachNonZero(edges, [this](int x, int y) {
+      const int i = (y + 1) * stride_ + x + 1;
+      buffer_[i] = 1;
+      foreground_.push_back(i);
+    });
     const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
     const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
     for (int d = 0; d < 8; ++d) offset_[d] = dy[d] * stride_ + dx[d];
