@@ -1,10 +1,13 @@
 #include "segmenter/chains/chains.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
+#include "core/binary_image.h"
 #include "core/error.h"
 
 namespace lineseg {
@@ -41,23 +44,55 @@ double SquaredStringHeight(const cv::Point* points, int count) {
   return worst;
 }
 
+// The step index d (kStepX[d], kStepY[d]) from a to its 8-neighbour b.
+int StepIndex(const cv::Point& a, const cv::Point& b) {
+  static constexpr int kIndex[3][3] = {{5, 4, 3}, {6, -1, 2}, {7, 0, 1}};  // [dx + 1][dy + 1]
+  return kIndex[b.x - a.x + 1][b.y - a.y + 1];
+}
+
+// Spans up to this many points cache their string-height decisions (8^(span - 1) entries).
+constexpr int kMaxCachedSpan = 6;
+
 // Follows and removes the chains of a padded 0/1 buffer.
+//
+// Two tables make the growth step cheap without changing a single decision:
+//  * order_: for every possible r = p - q (|r.x|, |r.y| <= span - 1, as the chain is
+//    8-connected), the eight steps sorted by decreasing score kUnit[d] . r, ties by
+//    increasing d. The first set neighbour in that order is the argmax of the score with
+//    the lowest d among equals, i.e. what comparing the scores of the set neighbours gives.
+//  * breaks_: the string height of a window depends only on the differences of its points
+//    (every term of SquaredDistanceToSegment is a difference from the window's first
+//    point), so on its span - 1 steps. The decision "h > max_string_height_px" is cached
+//    per step sequence (8^(span - 1) entries, filled on first use by the same function),
+//    for spans up to kMaxCachedSpan; longer spans compute it every time.
 class ChainFollower {
  public:
   ChainFollower(const cv::Mat& thinned, const ChainOptions& options)
-      : options_(options), stride_(thinned.cols + 2) {
+      : options_(options), span_(options.curvature_span_points), stride_(thinned.cols + 2) {
     buffer_.assign(static_cast<size_t>(stride_) * (thinned.rows + 2), 0);
-    for (int y = 0; y < thinned.rows; ++y) {
-      const uint8_t* row = thinned.ptr<uint8_t>(y);
-      uint8_t* out = buffer_.data() + Index(0, y);
-      for (int x = 0; x < thinned.cols; ++x) {
-        if (row[x]) {
-          out[x] = 1;
-          pixels_.emplace_back(x, y);
+    ForEachNonZero(thinned, [this](int x, int y) {
+      buffer_[Index(x, y)] = 1;
+      pixels_.emplace_back(x, y);
+    });
+    for (int d = 0; d < 8; ++d) offset_[d] = kStepY[d] * stride_ + kStepX[d];
+    // Scores of the steps for every r, in the expression the direction rule is written in.
+    const int reach = span_ - 1;
+    order_width_ = 2 * reach + 1;
+    order_.resize(static_cast<size_t>(order_width_) * order_width_);
+    for (int ry = -reach; ry <= reach; ++ry) {
+      for (int rx = -reach; rx <= reach; ++rx) {
+        std::array<uint8_t, 8>& order = order_[(ry + reach) * order_width_ + rx + reach];
+        double score[8];
+        for (int d = 0; d < 8; ++d) {
+          order[d] = static_cast<uint8_t>(d);
+          score[d] = kUnitX[d] * static_cast<double>(rx) + kUnitY[d] * static_cast<double>(ry);
         }
+        std::stable_sort(order.begin(), order.end(),
+                         [&score](uint8_t a, uint8_t b) { return score[a] > score[b]; });
       }
     }
-    for (int d = 0; d < 8; ++d) offset_[d] = kStepY[d] * stride_ + kStepX[d];
+    if (span_ <= kMaxCachedSpan) breaks_.assign(size_t{1} << (3 * (span_ - 1)), -1);
+    window_.resize(span_);
   }
 
   std::vector<PointChain> Run() {
@@ -65,9 +100,9 @@ class ChainFollower {
     // (pixels_ is in raster order).
     std::vector<cv::Point> ends;
     for (const cv::Point& p : pixels_) {
-      const int i = Index(p.x, p.y);
-      int neighbours = 0;
-      for (int d = 0; d < 8; ++d) neighbours += buffer_[i + offset_[d]];
+      const uint8_t* b = buffer_.data() + Index(p.x, p.y);
+      const int neighbours = b[-stride_ - 1] + b[-stride_] + b[-stride_ + 1] + b[-1] + b[1] +
+                             b[stride_ - 1] + b[stride_] + b[stride_ + 1];
       if (neighbours == 1) ends.push_back(p);
     }
     for (const cv::Point& p : ends) StartFrom(p);
@@ -114,52 +149,76 @@ class ChainFollower {
     }
   }
 
+  // tail_: the last points of the growing end in a ring, Tail(k) the point k steps back
+  // from the end.
+  const cv::Point& Tail(int k) const { return tail_[(tail_head_ - k) & (kRing - 1)]; }
+  void PushTail(const cv::Point& p) { tail_[++tail_head_ & (kRing - 1)] = p; }
+
+  // Whether appending `candidate` lifts the string height of the window (Tail(span - 2),
+  // ..., Tail(0), candidate) above the threshold. `steps` codes the window's steps, the
+  // k-th (from window point k to k + 1) in bits 3k..3k+2.
+  bool Breaks(const cv::Point& candidate, uint32_t steps) {
+    int8_t* cached = breaks_.empty() ? nullptr : &breaks_[steps];
+    if (cached && *cached >= 0) return *cached;
+    for (int k = 0; k + 1 < span_; ++k) window_[k] = Tail(span_ - 2 - k);
+    window_[span_ - 1] = candidate;
+    const bool breaks = SquaredStringHeight(window_.data(), span_) > max_h2_;
+    if (cached) *cached = breaks;
+    return breaks;
+  }
+
   // Extends one end of the chain until no neighbour is left or the string height passes
   // its threshold (the rejected candidate is queued as the start of the next chain).
   void Grow(bool at_back) {
-    const int span = options_.curvature_span_points;
+    const int span = span_;
+    const int reach = span - 1;
     std::vector<cv::Point>& grown = at_back ? forward_ : backward_;
-    cv::Point window[kMaxSpan];
+    int size = static_cast<int>(forward_.size() + backward_.size());
+    // Tail(k) for k < min(size, span): the chain point k steps back from the growing end.
+    const int tail_size = std::min(size, span);
+    for (int k = tail_size - 1; k >= 0; --k) PushTail(at_back ? FromBack(k) : FromFront(k));
+    // recent: the steps into Tail(j) from Tail(j + 1), j = 0..span - 3, the step into
+    // Tail(j) in bits 3 (span - 3 - j) (oldest lowest), so the window's code is
+    // recent | candidate step << 3 (span - 2). Only kept when breaks_ is used.
+    const bool coded = !breaks_.empty();
+    uint32_t recent = 0;
+    if (coded) {
+      for (int j = 0; j + 1 < tail_size && j <= span - 3; ++j) {
+        recent |= static_cast<uint32_t>(StepIndex(Tail(j + 1), Tail(j))) << (3 * (span - 3 - j));
+      }
+    }
     while (true) {
-      const int size = static_cast<int>(forward_.size() + backward_.size());
-      const cv::Point p = at_back ? FromBack(0) : FromFront(0);
-      const int back = std::min(size - 1, span - 1);
-      const cv::Point q = at_back ? FromBack(back) : FromFront(back);
-      const double rx = p.x - q.x, ry = p.y - q.y;
+      const cv::Point p = Tail(0);
+      const int back = std::min(size - 1, reach);
+      const cv::Point& q = Tail(back);
+      const uint8_t* order = order_[(p.y - q.y + reach) * order_width_ + p.x - q.x + reach].data();
       const int i = Index(p.x, p.y);
       int best = -1;
-      double best_score = -std::numeric_limits<double>::infinity();
-      for (int d = 0; d < 8; ++d) {
-        if (!buffer_[i + offset_[d]]) continue;
-        if (back == 0) {
+      for (int k = 0; k < 8; ++k) {
+        // A one-point chain (back == 0) takes the first set neighbour in step order.
+        const int d = back == 0 ? k : order[k];
+        if (buffer_[i + offset_[d]]) {
           best = d;
           break;
-        }
-        const double score = kUnitX[d] * rx + kUnitY[d] * ry;
-        if (score > best_score) {
-          best_score = score;
-          best = d;
         }
       }
       if (best < 0) return;
       const cv::Point c(p.x + kStepX[best], p.y + kStepY[best]);
-      if (size >= span - 1) {
-        // The window in order along the chain, ending at the candidate.
-        for (int k = 0; k < span - 1; ++k) {
-          window[k] = at_back ? FromBack(span - 2 - k) : FromFront(span - 2 - k);
-        }
-        window[span - 1] = c;
-        if (SquaredStringHeight(window, span) > max_h2_) {
-          pending_.push_back(c);
-          return;
-        }
+      if (size >= span - 1 &&
+          Breaks(c, coded ? recent | static_cast<uint32_t>(best) << (3 * (span - 2)) : 0)) {
+        pending_.push_back(c);
+        return;
       }
       buffer_[i + offset_[best]] = 0;
       grown.push_back(c);
+      ++size;
+      if (coded) recent = (recent >> 3) | static_cast<uint32_t>(best) << (3 * (span - 3));
+      PushTail(c);
     }
   }
 
   const ChainOptions options_;
+  const int span_;
   const double max_h2_ = options_.max_string_height_px * options_.max_string_height_px;
   const int stride_;
   int offset_[8];
@@ -168,6 +227,13 @@ class ChainFollower {
   std::vector<cv::Point> forward_, backward_;
   std::vector<cv::Point> pending_;
   std::vector<PointChain> chains_;
+  int order_width_ = 0;
+  std::vector<std::array<uint8_t, 8>> order_;  // see the class comment
+  std::vector<int8_t> breaks_;                 // -1 unknown, 0 / 1 cached decision
+  static constexpr int kRing = 64;             // a power of two > kMaxSpan
+  cv::Point tail_[kRing];
+  int tail_head_ = 0;
+  std::vector<cv::Point> window_;
 };
 
 }  // namespace
