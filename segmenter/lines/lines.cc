@@ -190,6 +190,24 @@ std::vector<FittedSegment> FitChains(const std::vector<PointChain>& chains,
 
 namespace {
 
+// Stable sort by decreasing length, each length computed once (the order is the one
+// std::stable_sort with the comparator a.Length() > b.Length() gives, which is unique).
+void SortByDecreasingLength(std::vector<FittedSegment>* segments) {
+  const size_t n = segments->size();
+  std::vector<double> length(n);
+  std::vector<int> order(n);
+  for (size_t i = 0; i < n; ++i) {
+    length[i] = (*segments)[i].segment.Length();
+    order[i] = static_cast<int>(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&length](int a, int b) { return length[a] > length[b]; });
+  std::vector<FittedSegment> sorted;
+  sorted.reserve(n);
+  for (const int i : order) sorted.push_back((*segments)[i]);
+  segments->swap(sorted);
+}
+
 // Interval of the segment's endpoints along the unit direction d, from origin o.
 std::pair<double, double> Interval(const LineSegment& s, const Vec2& o, const Vec2& d) {
   const double t0 = (s.p0 - o).dot(d), t1 = (s.p1 - o).dot(d);
@@ -202,10 +220,7 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
                                           const LineFitOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
-  auto by_length = [](const FittedSegment& a, const FittedSegment& b) {
-    return a.segment.Length() > b.segment.Length();
-  };
-  std::stable_sort(segments.begin(), segments.end(), by_length);
+  SortByDecreasingLength(&segments);
   auto drop_short = [&](std::vector<FittedSegment>* list) {
     while (!list->empty() && list->back().segment.Length() < options.min_length_px) {
       list->pop_back();
@@ -294,28 +309,46 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
     *r0 = std::clamp(static_cast<int>(y0 / cell), 0, rows - 1);
     *r1 = std::clamp(static_cast<int>(y1 / cell), 0, rows - 1);
   };
-  auto bin_of = [&](const FittedSegment& f) {
+  auto compute_bin = [&](const FittedSegment& f) {
     double a = std::atan2(f.line.direction.y(), f.line.direction.x());
     if (a < 0.0) a += std::numbers::pi;
     return std::clamp(static_cast<int>(a / bin_width), 0, bins - 1) % bins;
   };
+  // bin[i]: the angle bin of segment i's current line (updated when it absorbs another).
+  std::vector<int> bin(n);
+  for (int i = 0; i < n; ++i) bin[i] = compute_bin(segments[i]);
   const size_t keys = static_cast<size_t>(cols) * rows * bins;
-  // grid[key]: the segments filed under (cell, angle bin). Segments are visited from the
-  // shortest to the longest and each is filed after its own query, so a query sees only
-  // shorter segments, which the longer one absorbs; every pair is met once per pass.
-  std::vector<std::vector<int>> grid(keys);
+  // The segments filed under each (cell, angle bin) key, in filing order: a list through
+  // `entries` from first[key] along Entry::next (last[key] for appending, kNone ends it),
+  // so filing allocates nothing per key. Segments are visited from the shortest to the
+  // longest and each is filed after its own query, so a query sees only shorter segments,
+  // which the longer one absorbs; every pair is met once per pass.
+  constexpr int kNone = -1;
+  struct Entry {
+    int segment;
+    int next;
+  };
+  std::vector<Entry> entries;
+  std::vector<int> first(keys, kNone), last(keys, kNone);
   std::vector<size_t> used_keys;
   std::vector<int> seen(n, -1);
   std::vector<char> grew(n, 0), grew_now(n, 0);
   auto file = [&](int i) {
     int c0, c1, r0, r1;
     cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
-    const int b = bin_of(segments[i]);
+    const int b = bin[i];
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
         const size_t key = static_cast<size_t>(r * cols + c) * bins + b;
-        if (grid[key].empty()) used_keys.push_back(key);
-        grid[key].push_back(i);
+        const int e = static_cast<int>(entries.size());
+        entries.push_back({i, kNone});
+        if (first[key] == kNone) {
+          used_keys.push_back(key);
+          first[key] = e;
+        } else {
+          entries[last[key]].next = e;
+        }
+        last[key] = e;
       }
     }
   };
@@ -324,8 +357,9 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
   while (changed) {
     changed = false;
     std::fill(grew_now.begin(), grew_now.end(), 0);
-    for (const size_t key : used_keys) grid[key].clear();
+    for (const size_t key : used_keys) first[key] = last[key] = kNone;
     used_keys.clear();
+    entries.clear();
     std::fill(seen.begin(), seen.end(), -1);
     if (!first_pass) {
       // Later passes: only pairs with a segment g that grew in the previous pass. File
@@ -338,18 +372,20 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
         if (!alive[g] || !grew[g]) continue;
         int c0, c1, r0, r1;
         cells_of(segments[g].segment, &c0, &c1, &r0, &r1);
-        const int bin_g = bin_of(segments[g]);
+        const int bin_g = bin[g];
         for (int r = r0; r <= r1 && alive[g]; ++r) {
           for (int c = c0; c <= c1 && alive[g]; ++c) {
             for (const int db : {bins - 1, 0, 1}) {
               if (!alive[g]) break;
               const size_t key =
                   static_cast<size_t>(r * cols + c) * bins + (bin_g + db) % bins;
-              for (const int h : grid[key]) {
+              for (int e = first[key]; e != kNone; e = entries[e].next) {
+                const int h = entries[e].segment;
                 if (h == g || !alive[h] || seen[h] == g) continue;
                 seen[h] = g;
                 const int longer = std::min(g, h), shorter = std::max(g, h);
                 if (try_merge(&segments[longer], segments[shorter])) {
+                  bin[longer] = compute_bin(segments[longer]);
                   alive[shorter] = 0;
                   grew_now[longer] = 1;
                   changed = true;
@@ -368,16 +404,18 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
       if (!alive[i]) continue;
       int c0, c1, r0, r1;
       cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
-      const int bin_i = bin_of(segments[i]);
+      const int bin_i = bin[i];
       for (int r = r0; r <= r1; ++r) {
         for (int c = c0; c <= c1; ++c) {
           for (const int db : {bins - 1, 0, 1}) {
             const size_t key = static_cast<size_t>(r * cols + c) * bins + (bin_i + db) % bins;
-            for (const int j : grid[key]) {
+            for (int e = first[key]; e != kNone; e = entries[e].next) {
+              const int j = entries[e].segment;
               // Only segments after i (shorter) are filed: i absorbs them.
               if (!alive[j] || seen[j] == i) continue;
               seen[j] = i;
               if (try_merge(&segments[i], segments[j])) {
+                bin[i] = compute_bin(segments[i]);
                 alive[j] = 0;
                 grew_now[i] = 1;
                 changed = true;
@@ -395,7 +433,7 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
   for (int i = 0; i < n; ++i) {
     if (alive[i]) merged.push_back(segments[i]);
   }
-  std::stable_sort(merged.begin(), merged.end(), by_length);
+  SortByDecreasingLength(&merged);
   drop_short(&merged);
   return merged;
 }
