@@ -13,12 +13,24 @@ namespace {
 constexpr uint8_t kE = 1 << 0, kNE = 1 << 1, kN = 1 << 2, kNW = 1 << 3, kW = 1 << 4,
                   kSW = 1 << 5, kS = 1 << 6, kSE = 1 << 7;
 
-using Table = std::array<bool, 256>;
+// One family of elements applied in turn: hits[code] has bit k set when element k hits a
+// pixel with that neighbourhood code (at most 8 elements).
+struct Family {
+  int size = 0;
+  std::array<uint8_t, 256> hits{};
+};
 
-Table MakeTable(const NeighbourhoodElement& element) {
-  Table table{};
-  for (int code = 0; code < 256; ++code) table[code] = element.Hits(static_cast<uint8_t>(code));
-  return table;
+template <size_t N>
+Family MakeFamily(const std::array<NeighbourhoodElement, N>& elements) {
+  static_assert(N <= 8);
+  Family family;
+  family.size = static_cast<int>(N);
+  for (int code = 0; code < 256; ++code) {
+    for (size_t k = 0; k < N; ++k) {
+      if (elements[k].Hits(static_cast<uint8_t>(code))) family.hits[code] |= 1u << k;
+    }
+  }
+  return family;
 }
 
 // The thinning state: a padded 0/1 image, every foreground pixel's neighbourhood code
@@ -45,33 +57,38 @@ class Thinner {
   // Starts a family's candidates: the pixels that some element of the family hits now.
   // A pixel no element hits can only become a hit when its code changes, and then the
   // removal that changed it lists it again.
-  template <size_t N>
-  void Seed(int family, const std::array<Table, N>& tables) {
-    Table any{};
-    for (const Table& t : tables) {
-      for (int code = 0; code < 256; ++code) any[code] = any[code] || t[code];
-    }
-    pending_[family].clear();
+  void Seed(int index, const Family& family) {
+    pending_[index].clear();
     for (const int i : foreground_) {
-      if (any[codes_[i]]) pending_[family].push_back(i);
+      if (family.hits[codes_[i]]) pending_[index].push_back(i);
     }
   }
 
   // Applies the family's elements in turn until a full sequence removes nothing, visiting
   // only pixels whose code changed; returns the number of pixels removed.
-  template <size_t N>
-  int RunFamily(int family, const std::array<Table, N>& tables) {
-    std::vector<int> current;
-    current.swap(pending_[family]);
-    std::vector<int> next;
+  //
+  // Element k of a sequence tests the candidates of that sequence (the pixels listed at
+  // its start and those whose code changed during elements 0..k-1) with the codes they
+  // have when k is applied. Each candidate is filed, when listed and again whenever its
+  // code changes, under the later elements its code hits (candidates_[k]); element k
+  // then tests only candidates_[k], rechecking the code, which finds the same hits as
+  // testing every candidate against every element.
+  int RunFamily(int index, const Family& family) {
+    current_.clear();
+    current_.swap(pending_[index]);
     int total = 0;
-    while (!current.empty()) {
+    while (!current_.empty()) {
+      next_.clear();
+      for (const int i : current_) {
+        if (buffer_[i]) File(i, family, 0);
+      }
       int removed = 0;
-      for (const Table& table : tables) {
+      for (int k = 0; k < family.size; ++k) {
         hits_.clear();
-        for (const int i : current) {
-          if (buffer_[i] && table[codes_[i]]) hits_.push_back(i);
+        for (const int i : candidates_[k]) {
+          if (buffer_[i] && (family.hits[codes_[i]] >> k & 1)) hits_.push_back(i);
         }
+        candidates_[k].clear();
         for (const int i : hits_) {
           if (!buffer_[i]) continue;  // listed twice
           ++removed;
@@ -81,38 +98,47 @@ class Thinner {
             // j sees i in the opposite direction.
             codes_[j] &= static_cast<uint8_t>(~(1u << ((d + 4) & 7)));
             if (!buffer_[j]) continue;
-            current.push_back(j);  // later elements of this sequence
-            next.push_back(j);     // earlier elements, in the next sequence
-            for (int f = 0; f < 2; ++f) {
-              if (f != family) pending_[f].push_back(j);
-            }
+            File(j, family, k + 1);  // later elements of this sequence
+            next_.push_back(j);      // earlier elements, in the next sequence
+            pending_[1 - index].push_back(j);
           }
         }
       }
       total += removed;
       if (removed == 0) break;
-      current.swap(next);
-      next.clear();
+      current_.swap(next_);
     }
     return total;
   }
 
+  // The thinned map: 255 where the padded buffer still holds a pixel.
   cv::Mat Result(cv::Size size) const {
-    cv::Mat thinned(size, CV_8UC1, cv::Scalar(0));
-    for (const int i : foreground_) {
-      if (buffer_[i]) thinned.at<uint8_t>(i / stride_ - 1, i % stride_ - 1) = 255;
+    cv::Mat thinned(size, CV_8UC1);
+    for (int y = 0; y < size.height; ++y) {
+      const uint8_t* in = buffer_.data() + (y + 1) * stride_ + 1;
+      uint8_t* out = thinned.ptr<uint8_t>(y);
+      for (int x = 0; x < size.width; ++x) out[x] = static_cast<uint8_t>(in[x] * 255);
     }
     return thinned;
   }
 
  private:
+  // Lists pixel i for the elements k >= from of `family` that hit its current code.
+  void File(int i, const Family& family, int from) {
+    unsigned elements = family.hits[codes_[i]] >> from;
+    for (int k = from; elements != 0; ++k, elements >>= 1) {
+      if (elements & 1) candidates_[k].push_back(i);
+    }
+  }
+
   const int stride_;
   int offset_[8];
   std::vector<uint8_t> buffer_;
   std::vector<uint8_t> codes_;
   std::vector<int> foreground_;
   std::vector<int> pending_[2];  // per family: 0 = Golay L, 1 = staircase
-  std::vector<int> hits_;
+  std::vector<int> current_, next_, hits_;
+  std::vector<int> candidates_[8];  // per element of the running family
 };
 
 }  // namespace
@@ -162,29 +188,19 @@ cv::Mat ThinEdges(const cv::Mat& edges, const ThinningOptions& options) {
     throw Error("thinning: expected a non-empty CV_8UC1 binary image, got type " +
                 std::to_string(edges.type()));
   }
-  static const std::array<Table, 8> kGolayTables = [] {
-    std::array<Table, 8> t;
-    const auto e = GolayLElements();
-    for (int k = 0; k < 8; ++k) t[k] = MakeTable(e[k]);
-    return t;
-  }();
-  static const std::array<Table, 4> kStaircaseTables = [] {
-    std::array<Table, 4> t;
-    const auto e = StaircaseElements();
-    for (int k = 0; k < 4; ++k) t[k] = MakeTable(e[k]);
-    return t;
-  }();
+  static const Family kGolay = MakeFamily(GolayLElements());
+  static const Family kStaircase = MakeFamily(StaircaseElements());
 
   // Work on a copy with a one-pixel background frame, so every pixel has 8 neighbours.
   Thinner thinner(edges);
-  thinner.Seed(0, kGolayTables);
-  thinner.Seed(1, kStaircaseTables);
+  thinner.Seed(0, kGolay);
+  thinner.Seed(1, kStaircase);
   for (int round = 0; round < options.max_rounds; ++round) {
-    thinner.RunFamily(0, kGolayTables);
+    thinner.RunFamily(0, kGolay);
     if (!options.remove_staircase) break;
     // Both families are stable when the staircase pass removes nothing (L was stable
     // just before it); otherwise its removals may have created new L hits.
-    if (thinner.RunFamily(1, kStaircaseTables) == 0) break;
+    if (thinner.RunFamily(1, kStaircase) == 0) break;
   }
   return thinner.Result(edges.size());
 }
