@@ -1,5 +1,11 @@
 #pragma once
-// Stage 2: Canny edges (OpenCV's cv::Canny).
+// Stage 2: Canny edges, exactly OpenCV's cv::Canny.
+//
+// For the default Sobel aperture 3 the edge map is computed by our own implementation
+// (edges.cc: one pass over three rolling rows, non-maximum suppression without branches
+// so that the compiler vectorises it), which gives cv::Canny's map pixel for pixel (tested
+// on noise, plateaus, drawn lines and tiny images with both norms) in about half its time
+// on the York Urban photos. Apertures 5 and 7 call cv::Canny.
 //
 // Canny's hysteresis thresholds are in units of the gradient magnitude cv::Canny computes
 // from its Sobel aperture. With aperture 3 an axis-aligned step of h grey levels has

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/error.h"
 
 namespace lineseg {
@@ -62,6 +64,54 @@ TEST(Edges, RelativeThresholdsFollowContrast) {
   EXPECT_LT(t.high, 32.0);
   EXPECT_GT(t.low, 1.0);  // the median, not the floor, decided
   EXPECT_GE(step_rows(DetectEdges(image, relative)), 30);
+}
+
+// Known answer: DetectEdges computes Canny itself for aperture 3 (edges.cc); OpenCV's
+// cv::Canny is the reference it must reproduce pixel for pixel, with either norm, on
+// images that exercise every direction of the non-maximum suppression (smoothed noise,
+// a drawn disc and lines at many angles), ties (flat plateaus, repeated values), the
+// image border, and sizes down to one row or column.
+TEST(Edges, Aperture3IsCvCannyPixelForPixel) {
+  cv::RNG rng(/*seed=*/4242);
+  std::vector<cv::Mat> images;
+  for (const cv::Size size : {cv::Size(97, 61), cv::Size(64, 48), cv::Size(1, 17), cv::Size(23, 1),
+                              cv::Size(2, 2), cv::Size(9, 3)}) {
+    cv::Mat noise(size, CV_8UC1);
+    rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+    images.push_back(noise);
+    cv::Mat smooth;
+    cv::GaussianBlur(noise, smooth, cv::Size(5, 5), 1.2);
+    images.push_back(smooth);
+    cv::Mat quantised = smooth / 32 * 32;  // plateaus: many equal magnitudes
+    images.push_back(quantised);
+  }
+  cv::Mat drawing(120, 160, CV_8UC1, cv::Scalar(60));
+  cv::circle(drawing, cv::Point(80, 60), 35, cv::Scalar(200), cv::FILLED, cv::LINE_AA);
+  for (int k = 0; k < 12; ++k) {
+    const double a = k * CV_PI / 12;
+    cv::line(drawing, cv::Point(80, 60),
+             cv::Point(80 + int(90 * std::cos(a)), 60 + int(90 * std::sin(a))), cv::Scalar(20 * k),
+             1 + k % 3, k % 2 ? cv::LINE_AA : cv::LINE_8);
+  }
+  images.push_back(drawing);
+  for (const cv::Mat& image : images) {
+    for (const bool l2 : {true, false}) {
+      for (const auto [low, high] : {std::pair{20.0, 60.0}, std::pair{0.0, 0.0},
+                                     std::pair{35.5, 90.25}, std::pair{100.0, 300.0}}) {
+        EdgeOptions o;
+        o.low_threshold = low;
+        o.high_threshold = high;
+        o.l2_gradient = l2;
+        cv::Mat expected;
+        cv::Canny(image, expected, low, high, 3, l2);
+        const cv::Mat edges = DetectEdges(image, o);
+        ASSERT_EQ(edges.size(), image.size());
+        EXPECT_EQ(cv::countNonZero(edges != expected), 0)
+            << image.cols << "x" << image.rows << " l2 " << l2 << " thresholds " << low << "/"
+            << high << ": " << cv::countNonZero(expected) << " reference edge pixels";
+      }
+    }
+  }
 }
 
 TEST(Edges, CheckNamesTheBadField) {
