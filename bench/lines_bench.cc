@@ -1,7 +1,8 @@
 // Google Benchmark of line detection, single thread (cv::setNumThreads(1)): the paper's
 // detector (stages 1-5, DetectPaperLinesInImage from the grey image, smoothing included)
 // against OpenCV's EDLines (ximgproc EdgeDrawing), LSD (imgproc) and FLD (ximgproc), and
-// cv::Canny alone as the reference, on the same frames in the same run. Frames: the
+// stage 2 alone (DetectEdges, and cv::Canny as the reference), on the same frames in the
+// same run. Frames: the
 // first kFrames York Urban training photos at full size (640x480) when LINESEG_YORK_DIR
 // holds them, else a drawn corridor-like frame. One iteration processes every frame;
 // items_per_second is images per second.
@@ -102,8 +103,16 @@ void BM_FLD(benchmark::State& state) {
   });
 }
 
-// The Canny step alone with the paper detector's default thresholds (reference).
-void BM_Canny(benchmark::State& state) {
+// Stage 2 alone with the paper detector's defaults: DetectEdges (our Canny, the same
+// map as cv::Canny) and cv::Canny itself (reference).
+void BM_DetectEdges(benchmark::State& state) {
+  const PaperLineOptions options;
+  RunOverFrames(state, [&](const cv::Mat& grey) {
+    return static_cast<size_t>(DetectEdges(grey, options.edges).rows > 0);
+  });
+}
+
+void BM_CvCanny(benchmark::State& state) {
   const PaperLineOptions options;
   RunOverFrames(state, [&](const cv::Mat& grey) {
     cv::Mat edges;
@@ -117,7 +126,8 @@ BENCHMARK(BM_PaperLines)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EDLines)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LSD)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FLD)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Canny)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectEdges)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CvCanny)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lineseg
