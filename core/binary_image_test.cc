@@ -7,9 +7,11 @@
 namespace lineseg {
 namespace {
 
-std::vector<cv::Point> Visited(const cv::Mat& image) {
-  std::vector<cv::Point> out;
-  ForEachNonZero(image, [&out](int x, int y) { out.emplace_back(x, y); });
+std::vector<cv::Point> Listed(const cv::Mat& image) {
+  std::vector<cv::Point> out = {cv::Point(-1, -1)};  // appended to, not replaced
+  AppendNonZero(image, [](int x, int y) { return cv::Point(x, y); }, &out);
+  EXPECT_EQ(out.front(), cv::Point(-1, -1));
+  out.erase(out.begin());
   return out;
 }
 
@@ -20,7 +22,7 @@ std::vector<cv::Point> Reference(const cv::Mat& image) {
   return out;
 }
 
-TEST(ForEachNonZero, MatchesFindNonZeroOnSparseRandomImages) {
+TEST(AppendNonZero, MatchesFindNonZeroOnSparseRandomImages) {
   cv::RNG rng(/*seed=*/20261214);
   // Widths around multiples of 8 exercise the 8-byte words and the tail of each row;
   // densities from empty to full.
@@ -32,19 +34,19 @@ TEST(ForEachNonZero, MatchesFindNonZeroOnSparseRandomImages) {
           image.at<uint8_t>(y, x) = rng.uniform(0.0, 1.0) < density ? rng.uniform(1, 256) : 0;
         }
       }
-      EXPECT_EQ(Visited(image), Reference(image)) << cols << " cols, density " << density;
+      EXPECT_EQ(Listed(image), Reference(image)) << cols << " cols, density " << density;
     }
   }
 }
 
-TEST(ForEachNonZero, VisitsAViewInItsOwnCoordinates) {
+TEST(AppendNonZero, VisitsAViewInItsOwnCoordinates) {
   cv::Mat image(20, 40, CV_8UC1, cv::Scalar(0));
   image.at<uint8_t>(5, 10) = 255;   // inside the view at (7, 2)
   image.at<uint8_t>(5, 2) = 255;    // left of the view
   image.at<uint8_t>(15, 30) = 255;  // below the view
   const cv::Mat view = image(cv::Rect(3, 3, 20, 10));
   ASSERT_FALSE(view.isContinuous());
-  EXPECT_EQ(Visited(view), std::vector<cv::Point>{cv::Point(7, 2)});
+  EXPECT_EQ(Listed(view), std::vector<cv::Point>{cv::Point(7, 2)});
 }
 
 }  // namespace

@@ -70,10 +70,8 @@ class ChainFollower {
   ChainFollower(const cv::Mat& thinned, const ChainOptions& options)
       : options_(options), span_(options.curvature_span_points), stride_(thinned.cols + 2) {
     buffer_.assign(static_cast<size_t>(stride_) * (thinned.rows + 2), 0);
-    ForEachNonZero(thinned, [this](int x, int y) {
-      buffer_[Index(x, y)] = 1;
-      pixels_.emplace_back(x, y);
-    });
+    AppendNonZero(thinned, [](int x, int y) { return cv::Point(x, y); }, &pixels_);
+    for (const cv::Point& p : pixels_) buffer_[Index(p.x, p.y)] = 1;
     for (int d = 0; d < 8; ++d) offset_[d] = kStepY[d] * stride_ + kStepX[d];
     // Scores of the steps for every r, in the expression the direction rule is written in.
     const int reach = span_ - 1;

@@ -43,11 +43,9 @@ class Thinner {
     const size_t size = static_cast<size_t>(stride_) * (edges.rows + 2);
     buffer_.assign(size, 0);
     codes_.assign(size, 0);
-    ForEachNonZero(edges, [this](int x, int y) {
-      const int i = (y + 1) * stride_ + x + 1;
-      buffer_[i] = 1;
-      foreground_.push_back(i);
-    });
+    AppendNonZero(
+        edges, [this](int x, int y) { return (y + 1) * stride_ + x + 1; }, &foreground_);
+    for (const int i : foreground_) buffer_[i] = 1;
     const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
     const int dy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
     for (int d = 0; d < 8; ++d) offset_[d] = dy[d] * stride_ + dx[d];
