@@ -107,6 +107,44 @@ TEST(Chains, CircleChainsStayUnderTheThreshold) {
   }
 }
 
+TEST(Chains, EveryWindowStaysUnderTheThresholdAtEverySpan) {
+  // The break decision is cached per step sequence for spans up to 6 and computed for
+  // longer spans (chains.cc); both must keep every window of every chain at or under the
+  // threshold, at a tight threshold (many breaks) and the default one, on circles and a
+  // wavy line (curvature of both signs), using every pixel once.
+  cv::Mat image(200, 200, CV_8UC1, cv::Scalar(0));
+  for (const int r : {5, 12, 30}) cv::circle(image, {60, 60}, r, 255, 1, cv::LINE_8);
+  std::vector<cv::Point> wave;
+  for (int x = 10; x < 190; ++x) {
+    wave.emplace_back(x, static_cast<int>(std::lround(150 + 20 * std::sin(x / 9.0))));
+  }
+  cv::polylines(image, std::vector<std::vector<cv::Point>>{wave}, false, 255, 1, cv::LINE_8);
+  for (const int span : {3, 5, 6, 7, 12}) {
+    size_t chain_count[2] = {0, 0};
+    for (const int t : {0, 1}) {
+      const double threshold = t == 0 ? 0.3 : 1.0;
+      ChainOptions options;
+      options.curvature_span_points = span;
+      options.max_string_height_px = threshold;
+      options.min_length_points = 2;
+      const std::vector<PointChain> chains = FindPointChains(image, options);
+      chain_count[t] = chains.size();
+      size_t total = 0;
+      for (const PointChain& chain : chains) {
+        EXPECT_LE(MaxStringHeight(chain, span), threshold) << "span " << span;
+        EXPECT_TRUE(EightConnected(chain));
+        total += chain.points.size();
+      }
+      // Every pixel is used once; a break may leave a single pixel, a dropped 1-point
+      // chain (measured: at most 1 of the 535 pixels).
+      EXPECT_LE(static_cast<int>(total), cv::countNonZero(image)) << "span " << span;
+      EXPECT_GE(static_cast<int>(total), cv::countNonZero(image) - 2) << "span " << span;
+    }
+    // The tight threshold breaks more often, so both decisions are exercised.
+    EXPECT_GT(chain_count[0], chain_count[1]) << "span " << span;
+  }
+}
+
 TEST(Chains, ShortChainsAreDropped) {
   cv::Mat image(40, 80, CV_8UC1, cv::Scalar(0));
   cv::line(image, {5, 5}, {14, 5}, 255);    // 10 points
