@@ -5,7 +5,10 @@
 // (edges.cc: one pass over three rolling rows, non-maximum suppression without branches
 // so that the compiler vectorises it), which gives cv::Canny's map pixel for pixel (tested
 // on noise, plateaus, drawn lines and tiny images with both norms) in about half its time
-// on the York Urban photos. Apertures 5 and 7 call cv::Canny.
+// on the York Urban photos. It runs on one thread, where cv::Canny splits the rows over
+// OpenCV's threads: on the 2-core build machine it still beat cv::Canny at 2 threads
+// (640x480 York photos, median 1.3 vs 1.6 ms), on many cores cv::Canny would be faster.
+// Apertures 5 and 7 call cv::Canny.
 //
 // Canny's hysteresis thresholds are in units of the gradient magnitude cv::Canny computes
 // from its Sobel aperture. With aperture 3 an axis-aligned step of h grey levels has
