@@ -107,6 +107,10 @@ int RunSegment(int argc, char** argv) {
       WriteSegmentation(std::filesystem::path(out_dir) / (stem.string() + ".json"), s);
       std::printf("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(), s.lines.size(),
                   s.regions.size(), s.timing_ms.total);
+      if (!s.validation_error.empty()) {
+        std::fprintf(stderr, "lineseg segment: warning: %s: arrangement check: %s\n",
+                     image_path.c_str(), s.validation_error.c_str());
+      }
     } catch (const Error& e) {
       ++failures;
       std::fprintf(stderr, "lineseg segment: error: %s\n", e.what());

@@ -60,6 +60,7 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
   s.timing_ms.polygons = r.ms_polygons;
   s.timing_ms.homogeneity = r.ms_homogeneity;
   s.timing_ms.merge = r.ms_merge;
+  s.validation_error = r.validation_error;
   if (debug) *debug = std::move(r);
   return s;
 }

@@ -60,6 +60,10 @@ struct Segmentation {
   std::vector<LineSegment> lines;   // the line source's segments
   std::vector<SegmentedRegion> regions;
   Timing timing_ms;
+  // Empty when the arrangement passed Validate() (stage 7; or validation is off), else its
+  // message, e.g. a face bent past the convexity tolerance (segmenter/README.md, stage 7).
+  // The regions are still written; the message says where they may be off.
+  std::string validation_error;
 };
 
 // Intermediates for the Fig. 6 panels and for tests (at the processed scale).

@@ -138,6 +138,8 @@ TEST(SegmentationIo, WritesAndReadsBackEveryField) {
   EXPECT_EQ(r.width, s.width);
   EXPECT_EQ(r.method, "paper");
   EXPECT_EQ(r.params, s.params);
+  EXPECT_EQ(r.validation_error, "");
+  EXPECT_FALSE(SegmentationToJson(s).contains("validation_error"));  // written only when set
   ASSERT_EQ(r.lines.size(), s.lines.size());
   ASSERT_EQ(r.regions.size(), s.regions.size());
   for (size_t i = 0; i < r.regions.size(); ++i) {
@@ -153,6 +155,10 @@ TEST(SegmentationIo, WritesAndReadsBackEveryField) {
     }
     EXPECT_NEAR(r.regions[i].mean_yuv[0], s.regions[i].mean_yuv[0], 1e-3);  // 3 decimals
   }
+  // A failed arrangement check travels with the file.
+  s.validation_error = "face 3: not convex at vertex (1, 2): 1.2 px on the reflex side";
+  WriteSegmentation(path, s);
+  EXPECT_EQ(ReadSegmentation(path).validation_error, s.validation_error);
   // A wrong schema is refused with the file's name.
   nlohmann::json j = SegmentationToJson(s);
   j["schema"] = "lineseg.segmentation/0";

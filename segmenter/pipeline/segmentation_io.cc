@@ -70,6 +70,7 @@ Json SegmentationToJson(const Segmentation& s) {
                     {"merge", RoundTo(t.merge, 4)},
                     {"total", RoundTo(t.total, 4)}};
   for (const auto& [name, ms] : t.extra) j["timing_ms"][name] = RoundTo(ms, 4);
+  if (!s.validation_error.empty()) j["validation_error"] = s.validation_error;
   return j;
 }
 
@@ -130,6 +131,7 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
       continue;
     s.timing_ms.extra.emplace_back(name, Number(t, name.c_str(), wt));
   }
+  if (j.contains("validation_error")) s.validation_error = String(j, "validation_error", where);
   return s;
 }
 
