@@ -11,7 +11,8 @@
 // with a note on stderr.
 // --quick: only the first 2 plain frames (scene files sort first), K = 2, 3 values per axis
 // (2 for sun). On scenes/: 2 plain + 2 scenes x 18 values (exposure, colour temperature,
-// lamps, lamp strength, gloss, noise) + sunlight x 5 (sun, sun strength) = 43 frames; for
+// lamps, lamp strength, gloss, noise) + 2 windowed scenes (sunlight, sunlit_right) x 5 (sun,
+// sun strength) = 48 frames; for
 // tests.
 // Layout of DIR:
 //   frames/         rendered frames (reused when their scene.json matches, see frames.h)

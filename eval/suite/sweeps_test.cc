@@ -171,7 +171,10 @@ TEST(SweepBaseFrames, DefaultSuiteSunSweepsAWindowedScene) {
   EXPECT_TRUE(plain[1].scene_json["geometry"]["windows"].empty()) << plain[1].scene;
   const std::vector<FrameSpec> base = SweepBaseFrames("sun", plain, 2);
   ASSERT_FALSE(base.empty()) << "no scene of scenes/ lets the sun in";
-  EXPECT_EQ(base[0].scene, "sunlight");  // the suite's only scene with windows
+  // The suite's scenes with windows, in name order.
+  ASSERT_EQ(base.size(), 2u);
+  EXPECT_EQ(base[0].scene, "sunlight");
+  EXPECT_EQ(base[1].scene, "sunlit_right");
   for (const FrameSpec& f : base)
     EXPECT_FALSE(f.scene_json["geometry"]["windows"].empty()) << f.scene;
 }
