@@ -1,5 +1,6 @@
 #include "segmenter/homogeneity/homogeneity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -40,6 +41,15 @@ double Homogeneity(double sigma_w, const HomogeneityOptions& o) {
 
 namespace {
 
+// static_cast<int>(std::ceil(x)) for |x| < 1e9 (pixel coordinates), without the libm call
+// that the baseline x86-64 target makes of std::ceil: truncation rounds towards zero, which is
+// the ceiling for negative x, one short of it for positive non-integers.
+inline int CeilToInt(double x) {
+  if (!(x > -1e9 && x < 1e9)) return static_cast<int>(std::ceil(std::clamp(x, -1e9, 1e9)));
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
 // Calls span(face, row, i_begin, i_end) for the pixels [i_begin, i_end) of every row of
 // every bounded face. Each edge's crossing with the row y = j is computed from its
 // endpoints in a canonical order (upper endpoint first), so the two faces of an edge see
@@ -60,8 +70,8 @@ void ForEachFaceSpan(const Arrangement& a, int num_bounded_faces, SpanFn&& span)
       y_max = std::max(y_max, a.OriginPosition(h).y());
       h = a.Next(h);
     } while (h != start);
-    const int j0 = std::max(0, static_cast<int>(std::ceil(y_min)));
-    const int j1 = std::min(height, static_cast<int>(std::ceil(y_max)));  // exclusive
+    const int j0 = std::max(0, CeilToInt(y_min));
+    const int j1 = std::min(height, CeilToInt(y_max));  // exclusive
     if (j1 <= j0) continue;
     left.assign(j1 - j0, std::numeric_limits<double>::quiet_NaN());
     right.assign(j1 - j0, std::numeric_limits<double>::quiet_NaN());
@@ -75,8 +85,8 @@ void ForEachFaceSpan(const Arrangement& a, int num_bounded_faces, SpanFn&& span)
         const Vec2& bottom = down ? q : p;
         const double slope = (bottom.x() - top.x()) / (bottom.y() - top.y());
         std::vector<double>& side = down ? right : left;
-        const int r0 = std::max(j0, static_cast<int>(std::ceil(top.y())));
-        const int r1 = std::min(j1, static_cast<int>(std::ceil(bottom.y())));
+        const int r0 = std::max(j0, CeilToInt(top.y()));
+        const int r1 = std::min(j1, CeilToInt(bottom.y()));
         for (int j = r0; j < r1; ++j) side[j - j0] = top.x() + (j - top.y()) * slope;
       }
       h = a.Next(h);
@@ -84,8 +94,8 @@ void ForEachFaceSpan(const Arrangement& a, int num_bounded_faces, SpanFn&& span)
     for (int j = j0; j < j1; ++j) {
       const double xl = left[j - j0], xr = right[j - j0];
       if (std::isnan(xl) || std::isnan(xr)) continue;
-      const int i0 = std::max(0, static_cast<int>(std::ceil(xl)));
-      const int i1 = std::min(width, static_cast<int>(std::ceil(xr)));
+      const int i0 = std::max(0, CeilToInt(xl));
+      const int i1 = std::min(width, CeilToInt(xr));
       if (i1 > i0) span(fi, j, i0, i1);
     }
   }
