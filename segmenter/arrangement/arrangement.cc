@@ -231,6 +231,68 @@ FlatLists GroupByKey(const std::vector<int>& key, int num_keys) {
   return lists;
 }
 
+// Splits the sets of `sets` (from UniteWithinDistance: single linkage, which chains) that
+// are not compact: a set whose bounding box has a diagonal above `distance` is rebuilt by
+// uniting its pairs closest first, each only while the united bounding box keeps a diagonal
+// of at most `distance`, so that every member lies within `distance` of its set's mean.
+// Compact sets are kept as they are. Returns the new sets.
+template <typename Position>
+DisjointSets SplitChainedSets(int n, Position position, double distance, DisjointSets* sets) {
+  const double distance2 = distance * distance;
+  struct Box {
+    double x0, y0, x1, y1;
+    double Diagonal2() const { return (x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0); }
+  };
+  auto point_box = [&](int i) {
+    const Vec2 p = position(i);
+    return Box{p.x(), p.y(), p.x(), p.y()};
+  };
+  auto join = [](const Box& a, const Box& b) {
+    return Box{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
+               std::max(a.y1, b.y1)};
+  };
+  int num_sets = 0;
+  const std::vector<int> set_of = SetIds(sets, n, &num_sets);
+  const FlatLists members = GroupByKey(set_of, num_sets);
+  DisjointSets out(n);
+  std::vector<Box> box(n);
+  for (int i = 0; i < n; ++i) box[i] = point_box(i);
+  struct Pair {
+    double d2;
+    int a, b;
+  };
+  std::vector<Pair> pairs;
+  for (int g = 0; g < num_sets; ++g) {
+    const int* m = members.data.data() + members.offset[g];
+    const int size = members.offset[g + 1] - members.offset[g];
+    if (size == 1) continue;
+    Box all = box[m[0]];
+    for (int k = 1; k < size; ++k) all = join(all, box[m[k]]);
+    if (all.Diagonal2() <= distance2) {
+      for (int k = 1; k < size; ++k) out.Unite(m[0], m[k]);
+      continue;
+    }
+    pairs.clear();
+    for (int i = 0; i < size; ++i) {
+      for (int j = i + 1; j < size; ++j) {
+        const double d2 = (position(m[i]) - position(m[j])).squaredNorm();
+        if (d2 <= distance2) pairs.push_back({d2, m[i], m[j]});
+      }
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
+      return p.d2 < q.d2 || (p.d2 == q.d2 && (p.a < q.a || (p.a == q.a && p.b < q.b)));
+    });
+    for (const Pair& pair : pairs) {
+      const int ra = out.Find(pair.a), rb = out.Find(pair.b);
+      if (ra == rb) continue;
+      const Box united = join(box[ra], box[rb]);
+      if (united.Diagonal2() > distance2) continue;
+      box[out.Unite(ra, rb)] = united;
+    }
+  }
+  return out;
+}
+
 // Vertices under construction: position, number of crossings snapped into it (its weight
 // when clusters merge) and the sorted ids of the lines through it.
 struct VertexBuilds {
@@ -394,6 +456,7 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   const int n_cross = static_cast<int>(crossings.size());
   DisjointSets uf(n_cross);
   UniteWithinDistance(n_cross, [&](int k) { return crossings[k].position; }, snap, &uf);
+  uf = SplitChainedSets(n_cross, [&](int k) { return crossings[k].position; }, snap, &uf);
 
   // --- One vertex per cluster. Cluster ids in order of their first crossing; members and
   // lines in flat lists (offsets + data), since nearly every cluster is one crossing of two

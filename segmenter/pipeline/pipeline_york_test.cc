@@ -1,6 +1,7 @@
 // Stages 6-7 on real photos (label `accuracy`; skipped when the York Urban data is absent):
 // the arrangement of the paper's lines on every York training photo, at the paper's
-// 384x288 and at the photos' 640x480, must tile the image rectangle.
+// 384x288 and at the photos' 640x480, must pass Validate (tiles the image rectangle with
+// convex faces, 1 px tolerance).
 
 #include <gtest/gtest.h>
 
@@ -14,17 +15,12 @@
 namespace lineseg {
 namespace {
 
-TEST(PipelineYork, ArrangementsTileTheImage) {
+TEST(PipelineYork, ArrangementsValidate) {
   const std::vector<std::filesystem::path> files =
       ListFilesWithExtension(LINESEG_YORK_DIR, ".jpg");
   if (files.empty()) GTEST_SKIP() << "York Urban data not found at " << LINESEG_YORK_DIR;
   const PaperSegmenterOptions options;
-  // Everything Validate checks, with the convexity tolerance raised from 1 px to 2 px: where
-  // 6-9 nearly concurrent lines snap into one vertex it can sit up to 1.5 px from one of
-  // its lines (segmenter/README.md, stage 7, known limit), which bends a face by that much.
-  ValidateOptions tiling;
-  tiling.convexity_tolerance_px = 2.0;
-  int runs = 0, strict_failures = 0;
+  int runs = 0, euler_deficient = 0;
   for (const bool paper_size : {true, false}) {
     for (const auto& file : files) {
       cv::Mat bgr = ToBgr8(ReadImage(file));
@@ -34,14 +30,15 @@ TEST(PipelineYork, ArrangementsTileTheImage) {
       Arrangement a = BuildArrangement(lines, bgr.cols, bgr.rows, options.polygons.arrangement);
       BuildFaces(&a);
       std::string error;
-      EXPECT_TRUE(Validate(a, &error, tiling))
+      EXPECT_TRUE(Validate(a, &error))
           << file.filename() << " at " << bgr.cols << "x" << bgr.rows << ": " << error;
-      strict_failures += !Validate(a, &error);
+      // Not asserted (segmenter/README.md, stage 7, known limit): edges that cross without a
+      // vertex in knots of nearly concurrent lines make V - E + F fall below 2.
+      euler_deficient += a.NumVertices() - a.NumEdges() + a.NumFaces() != 2;
       ++runs;
     }
   }
-  std::printf("%d of %d arrangements exceed the default 1 px convexity tolerance\n",
-              strict_failures, runs);
+  std::printf("%d of %d arrangements have V - E + F != 2\n", euler_deficient, runs);
 }
 
 }  // namespace
