@@ -200,6 +200,135 @@ struct VertexOnLine {
   }
 };
 
+// An edge before it enters the DCEL.
+struct EdgeBuild {
+  int a, b;  // vertex ids
+  int line;
+  double support_fraction;
+};
+
+// Snapping moves vertices by up to the snap distance off their lines, so in knots of nearly
+// concurrent lines two edges a pixel long can cross between their vertices, which no line
+// test above sees (the graph is then not planar: V - E + F < 2). Each such pair is split at
+// its crossing, a new vertex on both (the sub-edges keep their edge's line and support).
+//
+// Only an edge with a displaced end can be crossed so: two edges whose ends lie exactly on
+// their lines are pieces of two straight lines, which cross only at their own (shared)
+// vertex. `displaced[v]` marks the vertices that may lie off a line of theirs (snapped
+// clusters, projected onto a border, or put on a line by the snap walks); the search
+// buckets the edges with a displaced end and tests every edge against those near it.
+void SplitCrossingEdges(const std::vector<char>& displaced, Arrangement* arrangement,
+                        std::vector<EdgeBuild>* edges) {
+  const int n = static_cast<int>(edges->size());
+  auto position = [&](int v) -> const Vec2& { return arrangement->vertex(VertexId(v)).position; };
+  // Edges by the cells of side kCell their bounding boxes touch.
+  constexpr double kCell = 4.0;
+  const int cols = static_cast<int>(std::ceil((arrangement->width() + 1) / kCell)) + 1;
+  const int rows = static_cast<int>(std::ceil((arrangement->height() + 1) / kCell)) + 1;
+  auto cell_of = [&](double x, double y, int* c, int* r) {
+    *c = std::clamp(static_cast<int>((x + 0.5) / kCell), 0, cols - 1);
+    *r = std::clamp(static_cast<int>((y + 0.5) / kCell), 0, rows - 1);
+  };
+  // Every edge listed in the cells it passes (the bounding boxes of its pieces a cell
+  // long), grouped by cell with a counting sort; then every pair in a cell with a displaced
+  // edge among the two is tested, once.
+  auto pieces = [&](int e, auto&& fn) {
+    const Vec2& p = position((*edges)[e].a);
+    const Vec2& q = position((*edges)[e].b);
+    const int steps = 1 + static_cast<int>((q - p).norm() / kCell);
+    Vec2 from = p;
+    int last = -1;
+    for (int k = 1; k <= steps; ++k) {
+      const Vec2 to = k == steps ? q : p + (static_cast<double>(k) / steps) * (q - p);
+      int c0, r0, c1, r1;
+      cell_of(std::min(from.x(), to.x()), std::min(from.y(), to.y()), &c0, &r0);
+      cell_of(std::max(from.x(), to.x()), std::max(from.y(), to.y()), &c1, &r1);
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          const int cell = r * cols + c;
+          if (cell != last) fn(cell);  // consecutive pieces share their end cell
+          last = cell;
+        }
+      }
+      from = to;
+    }
+  };
+  const int num_cells = cols * rows;
+  std::vector<int> offset(num_cells + 1, 0);
+  for (int e = 0; e < n; ++e) pieces(e, [&](int cell) { ++offset[cell + 1]; });
+  for (int c = 0; c < num_cells; ++c) offset[c + 1] += offset[c];
+  std::vector<int> in_cell(offset[num_cells]);
+  {
+    std::vector<int> fill(offset.begin(), offset.end() - 1);
+    for (int e = 0; e < n; ++e) pieces(e, [&](int cell) { in_cell[fill[cell]++] = e; });
+  }
+  struct Split {
+    int edge;
+    double s;  // parameter along the edge, (0, 1)
+    int vertex;
+  };
+  std::vector<Split> splits;
+  std::vector<std::pair<int, int>> seen;  // crossing pairs (e < f), to split each once
+  for (int c = 0; c < num_cells; ++c) {
+    for (int x = offset[c]; x < offset[c + 1]; ++x) {
+      const int ie = in_cell[x];
+      const EdgeBuild& e = (*edges)[ie];
+      const bool e_displaced = displaced[e.a] || displaced[e.b];
+      for (int y = x + 1; y < offset[c + 1]; ++y) {
+        const int jf = in_cell[y];
+        const EdgeBuild& f = (*edges)[jf];
+        if (jf == ie || !(e_displaced || displaced[f.a] || displaced[f.b])) continue;
+        if (e.a == f.a || e.a == f.b || e.b == f.a || e.b == f.b) continue;
+        const Vec2& p = position(e.a);
+        const Vec2 d = position(e.b) - p;
+        const Vec2& r = position(f.a);
+        const Vec2 g = position(f.b) - r;
+        const double den = Cross(d, g);
+        if (std::abs(den) < 1e-12) continue;
+        const double s_e = Cross(r - p, g) / den, s_f = Cross(r - p, d) / den;
+        constexpr double kInterior = 1e-9;
+        if (!(s_e > kInterior && s_e < 1 - kInterior && s_f > kInterior && s_f < 1 - kInterior))
+          continue;
+        seen.emplace_back(std::min(ie, jf), std::max(ie, jf));
+        splits.push_back({ie, s_e, -1});
+        splits.push_back({jf, s_f, -1});
+      }
+    }
+  }
+  if (splits.empty()) return;
+  // A pair sharing several cells was found several times: keep its first finding.
+  std::vector<int> order(seen.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int p, int q) { return seen[p] < seen[q]; });
+  std::vector<Split> unique_splits;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (k > 0 && seen[order[k]] == seen[order[k - 1]]) continue;
+    const Split& first = splits[2 * order[k]];
+    const Split& second = splits[2 * order[k] + 1];
+    const EdgeBuild& e = (*edges)[first.edge];
+    const Vec2 x = position(e.a) + first.s * (position(e.b) - position(e.a));
+    const int v = arrangement->AddVertex(x).value;
+    unique_splits.push_back({first.edge, first.s, v});
+    unique_splits.push_back({second.edge, second.s, v});
+  }
+  std::sort(unique_splits.begin(), unique_splits.end(), [](const Split& p, const Split& q) {
+    return p.edge < q.edge || (p.edge == q.edge && p.s < q.s);
+  });
+  std::vector<EdgeBuild> out;
+  out.reserve(edges->size() + unique_splits.size());
+  size_t k = 0;
+  for (int e = 0; e < n; ++e) {
+    const EdgeBuild& edge = (*edges)[e];
+    int from = edge.a;
+    for (; k < unique_splits.size() && unique_splits[k].edge == e; ++k) {
+      out.push_back({from, unique_splits[k].vertex, edge.line, edge.support_fraction});
+      from = unique_splits[k].vertex;
+    }
+    out.push_back({from, edge.b, edge.line, edge.support_fraction});
+  }
+  *edges = std::move(out);
+}
+
 // Lists of ints in one allocation: list i is data[offset[i] .. offset[i + 1]).
 struct FlatLists {
   std::vector<int> offset;
@@ -643,11 +772,6 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   }
 
   // --- Edges between consecutive vertices along each line; one edge per vertex pair. ---
-  struct EdgeBuild {
-    int a, b;
-    int line;
-    double support_fraction;
-  };
   std::vector<EdgeBuild> edges;
   size_t max_edges = 0;
   for (const auto& on_line : vertices_on_line) max_edges += on_line.size();
@@ -676,6 +800,15 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
       prev = v;
       prev_t = t;
     }
+  }
+  if (options.split_crossings) {
+    // Exact vertices: one crossing of two lines, never moved, on no other line.
+    std::vector<char> displaced(arrangement.NumVertices(), 0);
+    for (int v = 0; v < vertices.Size(); ++v) {
+      displaced[v] = vertices.weight[v] > 1 ||
+                     vertices.LinesEnd(v) - vertices.LinesBegin(v) != 2 || has_added_lines[v];
+    }
+    SplitCrossingEdges(displaced, &arrangement, &edges);
   }
   arrangement.Reserve(arrangement.NumVertices(), static_cast<int>(edges.size()));
   for (const EdgeBuild& e : edges) {

@@ -75,6 +75,12 @@ struct ArrangementOptions {
   double min_support_fraction = 0.5;
   // Lines whose detected segment is shorter than this are ignored [px] (0 keeps all).
   double min_segment_length_px = 0.0;
+  // Split edges that cross without a shared vertex at their crossing. Snapped vertices sit
+  // up to snap_distance_px off their lines, so in knots of nearly concurrent lines two short
+  // edges can cross between their vertices; without the split the graph is not planar
+  // there (V - E + F < 2 in 73 of 102 York Urban runs; faces overlap by a few pixels).
+  // true: a planar subdivision always, at about +2 ms a 384x288 York frame (~8 000 faces).
+  bool split_crossings = true;
 
   bool Check(std::string* error) const;
 };

@@ -110,6 +110,7 @@ std::vector<Field> Fields(PaperSegmenterOptions* o) {
       Number("arrangement", "snap_distance_px", &ar.snap_distance_px),
       Number("arrangement", "min_support_fraction", &ar.min_support_fraction),
       Number("arrangement", "min_segment_length_px", &ar.min_segment_length_px),
+      Bool("arrangement", "split_crossings", &ar.split_crossings),
       Number("homogeneity", "weight_y", &ho.weight_y),
       Number("homogeneity", "weight_u", &ho.weight_u),
       Number("homogeneity", "weight_v", &ho.weight_v),

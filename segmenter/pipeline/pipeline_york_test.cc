@@ -32,8 +32,10 @@ TEST(PipelineYork, ArrangementsValidate) {
       std::string error;
       EXPECT_TRUE(Validate(a, &error))
           << file.filename() << " at " << bgr.cols << "x" << bgr.rows << ": " << error;
-      // Not asserted (segmenter/README.md, stage 7, known limit): edges that cross without a
-      // vertex in knots of nearly concurrent lines make V - E + F fall below 2.
+      // A planar subdivision: edges crossing without a vertex (knots of nearly concurrent
+      // lines) would make V - E + F fall below 2 (73 of 102 runs before split_crossings).
+      EXPECT_EQ(a.NumVertices() - a.NumEdges() + a.NumFaces(), 2)
+          << file.filename() << " at " << bgr.cols << "x" << bgr.rows;
       euler_deficient += a.NumVertices() - a.NumEdges() + a.NumFaces() != 2;
       ++runs;
     }

@@ -139,6 +139,31 @@ TEST(Polygons, LinesAlongABorderShareItsEdges) {
   }
 }
 
+// Seeds of DegenerateLines (from seeds 2000..21999) where two short edges in a knot of
+// nearly concurrent lines crossed without a vertex, so that V - E + F was 0, not 2; the
+// arrangement splits them at their crossing (ArrangementOptions::split_crossings).
+TEST(Polygons, EdgesThatCrossBetweenSnappedVerticesAreSplit) {
+  for (const bool split : {true, false}) {
+    ArrangementOptions options;
+    options.split_crossings = split;
+    int planar = 0;
+    const std::vector<unsigned> seeds = {4829, 5146, 6895, 8420, 14586};
+    for (unsigned seed : seeds) {
+      std::mt19937 rng(seed);
+      Arrangement a = BuildArrangement(DegenerateLines(&rng, 384, 288), 384, 288, options);
+      BuildFaces(&a);
+      std::string error;
+      EXPECT_TRUE(Validate(a, &error)) << "seed " << seed << ": " << error;
+      planar += a.NumVertices() - a.NumEdges() + a.NumFaces() == 2;
+    }
+    if (split) {
+      EXPECT_EQ(planar, static_cast<int>(seeds.size()));
+    } else {
+      EXPECT_LT(planar, static_cast<int>(seeds.size()));  // the seeds do exercise the split
+    }
+  }
+}
+
 TEST(Polygons, DegenerateRandomLinesGiveAValidArrangement) {
   constexpr unsigned kFirstSeed = 2000;
   int total_faces = 0;
