@@ -79,8 +79,10 @@ struct ArrangementOptions {
   // up to snap_distance_px off their lines, so in knots of nearly concurrent lines two short
   // edges can cross between their vertices; without the split the graph is not planar
   // there (V - E + F < 2 in 73 of 102 York Urban runs; faces overlap by a few pixels).
-  // true: a planar subdivision always, at about +2 ms a 384x288 York frame (~8 000 faces).
-  bool split_crossings = true;
+  // true: a planar subdivision always. Default false, by measurement: lineseg bench on the 51
+  // York photos at 384x288, stage 6 median 7.4 -> 10.8 ms (45 rendered corridors: 0.49 ->
+  // 0.94 ms), while the suites' accuracy is unchanged to 3 decimals.
+  bool split_crossings = false;
 
   bool Check(std::string* error) const;
 };

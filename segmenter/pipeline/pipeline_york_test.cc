@@ -19,7 +19,7 @@ TEST(PipelineYork, ArrangementsValidate) {
   const std::vector<std::filesystem::path> files =
       ListFilesWithExtension(LINESEG_YORK_DIR, ".jpg");
   if (files.empty()) GTEST_SKIP() << "York Urban data not found at " << LINESEG_YORK_DIR;
-  const PaperSegmenterOptions options;
+  PaperSegmenterOptions options;
   int runs = 0, euler_deficient = 0;
   for (const bool paper_size : {true, false}) {
     for (const auto& file : files) {
@@ -29,18 +29,26 @@ TEST(PipelineYork, ArrangementsValidate) {
       const std::vector<LineSegment> lines = DetectPaperLines(pre.grey, options.lines).segments;
       Arrangement a = BuildArrangement(lines, bgr.cols, bgr.rows, options.polygons.arrangement);
       BuildFaces(&a);
+      // The default (split_crossings off) must validate; with the split it is also planar.
+      ArrangementOptions split = options.polygons.arrangement;
+      split.split_crossings = true;
+      Arrangement planar = BuildArrangement(lines, bgr.cols, bgr.rows, split);
+      BuildFaces(&planar);
+      std::string planar_error;
+      EXPECT_TRUE(Validate(planar, &planar_error)) << file.filename() << ": " << planar_error;
+      EXPECT_EQ(planar.NumVertices() - planar.NumEdges() + planar.NumFaces(), 2)
+          << file.filename() << " at " << bgr.cols << "x" << bgr.rows << " (split_crossings)";
       std::string error;
       EXPECT_TRUE(Validate(a, &error))
           << file.filename() << " at " << bgr.cols << "x" << bgr.rows << ": " << error;
-      // A planar subdivision: edges crossing without a vertex (knots of nearly concurrent
-      // lines) would make V - E + F fall below 2 (73 of 102 runs before split_crossings).
-      EXPECT_EQ(a.NumVertices() - a.NumEdges() + a.NumFaces(), 2)
-          << file.filename() << " at " << bgr.cols << "x" << bgr.rows;
+      // Without the split, edges crossing without a vertex in knots of nearly concurrent lines
+      // leave V - E + F below 2 (segmenter/README.md, stage 7): counted, not asserted.
       euler_deficient += a.NumVertices() - a.NumEdges() + a.NumFaces() != 2;
       ++runs;
     }
   }
-  std::printf("%d of %d arrangements have V - E + F != 2\n", euler_deficient, runs);
+  std::printf("%d of %d default arrangements have V - E + F != 2 (0 with split_crossings)\n",
+              euler_deficient, runs);
 }
 
 }  // namespace
