@@ -262,13 +262,13 @@ void SplitCrossingEdges(const std::vector<char>& displaced, Arrangement* arrange
     std::vector<int> fill(offset.begin(), offset.end() - 1);
     for (int e = 0; e < n; ++e) pieces(e, [&](int cell) { in_cell[fill[cell]++] = e; });
   }
-  struct Split {
-    int edge;
-    double s;  // parameter along the edge, (0, 1)
-    int vertex;
+  // Crossings as found: edge e at parameter s_e crosses edge f at s_f (both in (0, 1)).
+  struct EdgeCrossing {
+    int e, f;
+    double s_e, s_f;
+    std::pair<int, int> Key() const { return {std::min(e, f), std::max(e, f)}; }
   };
-  std::vector<Split> splits;
-  std::vector<std::pair<int, int>> seen;  // crossing pairs (e < f), to split each once
+  std::vector<EdgeCrossing> crossings;
   for (int c = 0; c < num_cells; ++c) {
     for (int x = offset[c]; x < offset[c + 1]; ++x) {
       const int ie = in_cell[x];
@@ -289,27 +289,28 @@ void SplitCrossingEdges(const std::vector<char>& displaced, Arrangement* arrange
         constexpr double kInterior = 1e-9;
         if (!(s_e > kInterior && s_e < 1 - kInterior && s_f > kInterior && s_f < 1 - kInterior))
           continue;
-        seen.emplace_back(std::min(ie, jf), std::max(ie, jf));
-        splits.push_back({ie, s_e, -1});
-        splits.push_back({jf, s_f, -1});
+        crossings.push_back({ie, jf, s_e, s_f});
       }
     }
   }
-  if (splits.empty()) return;
+  if (crossings.empty()) return;
   // A pair sharing several cells was found several times: keep its first finding.
-  std::vector<int> order(seen.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int p, int q) { return seen[p] < seen[q]; });
+  std::stable_sort(crossings.begin(), crossings.end(),
+                   [](const EdgeCrossing& p, const EdgeCrossing& q) { return p.Key() < q.Key(); });
+  struct Split {
+    int edge;
+    double s;  // parameter along the edge, (0, 1)
+    int vertex;
+  };
   std::vector<Split> unique_splits;
-  for (size_t k = 0; k < order.size(); ++k) {
-    if (k > 0 && seen[order[k]] == seen[order[k - 1]]) continue;
-    const Split& first = splits[2 * order[k]];
-    const Split& second = splits[2 * order[k] + 1];
-    const EdgeBuild& e = (*edges)[first.edge];
-    const Vec2 x = position(e.a) + first.s * (position(e.b) - position(e.a));
-    const int v = arrangement->AddVertex(x).value;
-    unique_splits.push_back({first.edge, first.s, v});
-    unique_splits.push_back({second.edge, second.s, v});
+  for (size_t k = 0; k < crossings.size(); ++k) {
+    const EdgeCrossing& x = crossings[k];
+    if (k > 0 && x.Key() == crossings[k - 1].Key()) continue;
+    const EdgeBuild& e = (*edges)[x.e];
+    const int v =
+        arrangement->AddVertex(position(e.a) + x.s_e * (position(e.b) - position(e.a))).value;
+    unique_splits.push_back({x.e, x.s_e, v});
+    unique_splits.push_back({x.f, x.s_f, v});
   }
   std::sort(unique_splits.begin(), unique_splits.end(), [](const Split& p, const Split& q) {
     return p.edge < q.edge || (p.edge == q.edge && p.s < q.s);
