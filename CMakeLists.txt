@@ -1,6 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
 project(lineseg VERSION 0.1.0 LANGUAGES CXX C)
 
+# ccache as the compiler launcher when it is installed (ci/install-deps installs it): a
+# rebuild after a branch switch or in a second worktree then costs seconds, not minutes.
+find_program(LINESEG_CCACHE ccache)
+if(LINESEG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${LINESEG_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${LINESEG_CCACHE}")
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -19,6 +19,7 @@ target_compile_definitions(lines_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_
 # truth alone, at 384x288 in one GL context.
 add_executable(scenegen_bench scenegen_bench.cc)
 target_link_libraries(scenegen_bench PRIVATE lineseg_scenegen_views benchmark::benchmark)
+target_compile_definitions(scenegen_bench PRIVATE LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The paper's pipeline (issue 3): per-stage times at 384x288 with cv::Canny as the reference.
 add_executable(segment_bench segment_bench.cc)

@@ -5,8 +5,6 @@ function(lineseg_add_library name)
   add_library(lineseg_${name} STATIC ${ARG_SOURCES})
   target_include_directories(lineseg_${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(lineseg_${name} PUBLIC ${ARG_DEPS})
-  target_compile_definitions(lineseg_${name} PUBLIC
-    LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
 # lineseg_add_test(<folder> <name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s])
