@@ -67,6 +67,7 @@ set(LINESEG_YORK_DIR "${LINESEG_SHARED_DIR}/data/yorkurban-train" CACHE PATH
 add_subdirectory(core)
 add_subdirectory(scenegen)
 add_subdirectory(segmenter)
+add_subdirectory(baselines)
 add_subdirectory(eval)
 add_subdirectory(cli)
 add_subdirectory(reports)

@@ -2,13 +2,13 @@
 
 # Baselines (issue 4): the ISSA line source and the pixel-based region segmenters.
 add_executable(baselines_bench baselines_bench.cc)
-target_link_libraries(baselines_bench PRIVATE lineseg_segmenter_issa lineseg_segmenter_regions
+target_link_libraries(baselines_bench PRIVATE lineseg_baselines_issa lineseg_baselines_pixel_segmenters
   benchmark::benchmark)
 target_compile_definitions(baselines_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")
 
 # The OSMesa renderer (issue 2): frames per second of Renderer::Render at 384x288.
 add_executable(render_bench render_bench.cc)
-target_link_libraries(render_bench PRIVATE lineseg_render_test_worlds benchmark::benchmark)
+target_link_libraries(render_bench PRIVATE lineseg_scenegen_testing benchmark::benchmark)
 
 # Line detection (issue 3, stages 1-5): the paper's detector vs EDLines, LSD, FLD, Canny.
 add_executable(lines_bench lines_bench.cc)

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "baselines/issa/issa_lines.h"
+#include "baselines/pixel_segmenters/felzenszwalb.h"
+#include "baselines/pixel_segmenters/label_regions.h"
+#include "baselines/pixel_segmenters/meanshift.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
-#include "segmenter/issa/issa_lines.h"
-#include "segmenter/regions/felzenszwalb.h"
-#include "segmenter/regions/label_regions.h"
-#include "segmenter/regions/meanshift.h"
 
 namespace lineseg {
 namespace {

@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "scenegen/render/renderer.h"
-#include "scenegen/render/test_worlds.h"
+#include "scenegen/testing/test_worlds.h"
 
 namespace {
 

@@ -1,6 +1,7 @@
 # The `lineseg` executable: one source file per verb, listed in main.cc's dispatch table.
 add_executable(lineseg
   main.cc
+  methods_command.cc
   bench_command.cc
   eval_command.cc
   flags.cc
@@ -14,13 +15,21 @@ target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}"
   # lineseg report: the interpreter the presets pin (/usr/bin/python3, with matplotlib) and
   # the tree holding reports/make_report.py and scenes/.
   LINESEG_PYTHON="${Python3_EXECUTABLE}" LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_lines
-  lineseg_segmenter_baselines lineseg_eval_bench lineseg_eval_suite lineseg_eval_golden
-  lineseg_scenegen_views lineseg_render CLI11::CLI11)
+target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_line_eval
+  lineseg_baselines_registry lineseg_eval_speed lineseg_eval_suite lineseg_eval_golden lineseg_eval_report
+  lineseg_scenegen_views lineseg_scenegen_render CLI11::CLI11)
 set_target_properties(lineseg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(LINESEG_BUILD_TESTS)
   add_test(NAME cli/help COMMAND lineseg --help)
+  # Every option is listed from the tables that check them.
+  add_test(NAME cli/segment_list_params COMMAND lineseg segment --list-params)
+  set_tests_properties(cli/segment_list_params PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "preprocess.smoothing_sigma_px +number +0.7 +\\[0, 10\\] px.*merge.max_colour_distance.*issa.min_votes.*houghp.max_gap_px")
+  # The registry is listed: every method and line source, with its kind.
+  add_test(NAME cli/methods COMMAND lineseg methods)
+  set_tests_properties(cli/methods PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "paper +lines +paper .*\n.*issa +lines +issa .*\n.*felzenszwalb +pixels .*lines:lsd +lines +lsd .*line sources.*houghp")
   add_test(NAME cli/unknown_command COMMAND lineseg frobnicate)
   set_tests_properties(cli/unknown_command PROPERTIES WILL_FAIL TRUE)
   set_tests_properties(cli/help cli/unknown_command PROPERTIES LABELS unit)
@@ -43,11 +52,11 @@ if(LINESEG_BUILD_TESTS)
   add_test(NAME cli/segment_unknown_method
            COMMAND lineseg segment x.png --out ${PROJECT_BINARY_DIR}/cli_out --method watershed)
   set_tests_properties(cli/segment_unknown_method PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "error: method 'watershed' is not one of felzenszwalb\\|issa\\|meanshift\\|paper")
+    PASS_REGULAR_EXPRESSION "error: unknown method 'watershed' \\(valid: paper, issa, felzenszwalb, meanshift, lines:")
   add_test(NAME cli/segment_issa_contradicting_lines
            COMMAND lineseg segment x.png --out ${PROJECT_BINARY_DIR}/cli_out --method issa --lines lsd)
   set_tests_properties(cli/segment_issa_contradicting_lines PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "error: method issa uses the ISSA lines; --lines lsd contradicts it")
+    PASS_REGULAR_EXPRESSION "error: method issa uses the issa lines; --lines lsd contradicts it")
   add_test(NAME cli/bench_unknown_line_source
            COMMAND lineseg bench x.png --lines lsd,sobel)
   set_tests_properties(cli/bench_unknown_line_source PROPERTIES LABELS unit
@@ -85,9 +94,9 @@ if(LINESEG_BUILD_TESTS)
 endif()
 
 # `lineseg segment` end to end (runs the executable built above).
-lineseg_add_test(cli segment SOURCES segment_command_test.cc DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(cli SOURCES segment_command_test.cc DEPS lineseg_segmenter_pipeline)
 if(LINESEG_BUILD_TESTS)
-  add_dependencies(test_cli_segment lineseg)
+  add_dependencies(test_cli lineseg)
 endif()
 
 if(LINESEG_BUILD_TESTS)

@@ -16,13 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "baselines/registry/registry.h"
 #include "cli/commands.h"
 #include "cli/flags.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
-#include "eval/bench/speed_comparison.h"
-#include "segmenter/baselines/methods.h"
+#include "core/timer.h"
+#include "eval/speed/speed_comparison.h"
 #include "segmenter/edges/edges.h"
 #include "segmenter/preprocess/preprocess.h"
 
@@ -30,7 +31,7 @@ namespace lineseg::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 
 // Image files of the arguments, sorted within each folder: files as given, folders
 // expanded to their images; a folder without images but with frame folders (NAME/image.png,
@@ -73,16 +74,13 @@ cv::Size ParseSize(const std::string& s) {
   return cv::Size(w, h);
 }
 
-double MsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
 TimedRun FromSegmentation(const Segmentation& s, double total_ms) {
   TimedRun run;
   run.total_ms = total_ms;
   const Timing& t = s.timing_ms;
   run.stages_ms = {{"preprocess", t.preprocess}};
-  if (s.method == "felzenszwalb" || s.method == "meanshift") {
+  const MethodEntry* method = FindMethod(s.method);
+  if (method && !method->HasLines()) {
     for (const auto& [name, ms] : t.extra) run.stages_ms.emplace_back(name, ms);
   } else {
     run.stages_ms.insert(run.stages_ms.end(),
@@ -124,8 +122,9 @@ int RunBench(int argc, char** argv) {
   std::vector<MethodOptions> method_options, line_options;
   for (const std::string& m : SplitCommas(methods_text)) {
     MethodOptions o = base;
-    o.method = m;
-    o.lines = m == "issa" ? "issa" : "paper";
+    const MethodOptions named = MethodOptionsFor(m);
+    o.method = named.method;
+    o.lines = named.lines;
     std::string error;
     if (!o.Check(&error)) throw Error("--methods: " + error);
     method_options.push_back(o);
@@ -158,7 +157,7 @@ int RunBench(int argc, char** argv) {
   cv::setNumThreads(1);
   std::vector<BenchEntry> entries;
   for (const MethodOptions& o : method_options) {
-    entries.push_back({"method", o.method, [o](const BenchFrame& f) {
+    entries.push_back({"method", o.OutputName(), [o](const BenchFrame& f) {
                          const auto t = Clock::now();
                          const Segmentation s = SegmentImageWithMethod(f.bgr, o);
                          return FromSegmentation(s, MsSince(t));
@@ -186,19 +185,10 @@ int RunBench(int argc, char** argv) {
   std::printf("%s", FormatSpeedTable(c, "paper").c_str());
   std::printf("(count: regions for methods, segments for line sources, edge pixels for canny)\n");
 
-  const auto median_of = [&c](const std::string& group, const std::string& name) {
-    for (const BenchRow& r : c.rows)
-      if (r.group == group && r.name == name) return r.median_ms;
-    return 0.0;
-  };
-  const double paper = median_of("method", "paper"), issa = median_of("method", "issa");
-  const double paper_lines = median_of("lines", "paper"), edlines = median_of("lines", "edlines");
-  if (paper > 0 && issa > 0)
-    std::printf("\nissue 4 target: paper >= 5x faster than issa (whole pipeline): %.2fx -> %s\n",
-                issa / paper, issa / paper >= 5.0 ? "met" : "NOT met");
-  if (paper_lines > 0 && edlines > 0)
-    std::printf("issue 4 target: paper line stage faster than edlines: %.2fx -> %s\n",
-                edlines / paper_lines, paper_lines < edlines ? "met" : "NOT met");
+  std::printf("%s", FormatSpeedRatios(c, {{"method", "paper", "issa"},
+                                            {"lines", "paper", "edlines"},
+                                            {"lines", "paper", "issa"}})
+                        .c_str());
   if (!out_file.empty()) {
     Json j = ToJson(c);
     j["inputs"] = inputs;

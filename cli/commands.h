@@ -7,6 +7,7 @@ namespace lineseg::cli {
 
 int RunVersion(int argc, char** argv);
 int RunSegment(int argc, char** argv);
+int RunMethods(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunRender(int argc, char** argv);

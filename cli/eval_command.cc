@@ -19,7 +19,7 @@
 #include "core/file_io.h"
 #include "core/json_io.h"
 #include "eval/datasets/line_dataset.h"
-#include "eval/lines/line_eval.h"
+#include "eval/line_eval/line_eval.h"
 #include "eval/suite/suite_eval.h"
 #include "segmenter/pipeline/segmentation_io.h"
 
@@ -81,13 +81,13 @@ int RunEvalSuite(SuiteArgs args) {
   if (!args.sweep.empty()) {
     const std::vector<eval::Sweep> sweeps = eval::DefaultSweeps(args.quick);
     std::vector<eval::FrameSpec> swept;
-    bool found = false;
+    // "all", or one axis (ParseSweepAxis names the valid ones).
+    const bool all = args.sweep == "all";
+    const eval::SweepAxis axis = all ? eval::SweepAxis::kNone : eval::ParseSweepAxis(args.sweep);
     for (const eval::Sweep& s : sweeps) {
-      if (args.sweep != "all" && s.axis != args.sweep) continue;
-      found = true;
+      if (!all && s.axis != axis) continue;
       for (eval::FrameSpec& f : eval::ExpandSweep(frames, s)) swept.push_back(std::move(f));
     }
-    if (!found) eval::SweepOverrides(args.sweep, 0, frames.front().scene_json);  // names the axes
     frames = std::move(swept);
   }
   EnsureWritableDirectory(args.out_dir);
@@ -127,9 +127,9 @@ int RunEvalFrame(const std::string& gt_file, const std::string& segmentation_fil
   std::printf("%-8s %9s %10s %8s %9s %8s\n", "class", "n_objects", "n_excluded", "mean_iou",
               "recall_50", "covering");
   for (const std::string& c : eval::kResultClasses) {
-    const eval::ClassMetrics& m = r.classes.at(c);
-    std::printf("%-8s %9d %10d %8.4f %9.4f %8.4f\n", c.c_str(), m.n_objects, m.n_excluded,
-                m.mean_iou, m.recall_50, m.covering);
+    const ClassScore& m = r.classes.at(c);
+    std::printf("%-8s %9d %10d %8.4f %9.4f %8.4f\n", c.c_str(), m.objects, m.excluded_small,
+                m.mean_iou, m.recall, m.covering);
   }
   if (r.has_lines)
     std::printf("lines: recall %.4f precision %.4f F %.4f\n", r.lines.Recall(),

@@ -91,7 +91,8 @@ int RunUpdate(const GoldenArgs& args) {
     std::vector<std::optional<eval::Golden>> old;
     for (const std::string& m : methods) {
       const fs::path path = eval::GoldenPath(args.golden_dir, suite.name, m);
-      old.push_back(fs::exists(path) ? std::optional(eval::ReadGolden(path)) : std::nullopt);
+      old.push_back(fs::exists(path) ? std::optional(eval::ReadGolden(path, /*read_v1=*/true))
+                                     : std::nullopt);
     }
     const std::vector<eval::Golden> fresh = Evaluate(args, suite, methods);
     for (size_t i = 0; i < methods.size(); ++i) {

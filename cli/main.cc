@@ -23,6 +23,8 @@ const std::vector<Command>& Commands() {
       {"version", "print the version and the libraries' versions", RunVersion},
       {"render", "render corridor scenes with exact ground truth (polygons, lines)", RunRender},
       {"segment", "segment images into objects with the paper's method", RunSegment},
+      {"methods", "list the segmentation methods and line sources (the method registry)",
+       RunMethods},
       {"bench", "compare the speed of methods and line sources over the same frames",
        RunBench},
       {"eval", "score methods against ground truth (eval lines: line detectors on a dataset)",

@@ -8,12 +8,13 @@
 #include <filesystem>
 #include <map>
 
+#include "baselines/registry/baseline_params.h"
+#include "baselines/registry/registry.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
-#include "segmenter/baselines/methods.h"
 #include "segmenter/pipeline/options_io.h"
 #include "segmenter/pipeline/panels.h"
 #include "segmenter/pipeline/pipeline.h"
@@ -31,8 +32,11 @@ int RunSegment(int argc, char** argv) {
   std::vector<std::string> assignments;
   bool stages = false;
   uint64_t seed = 6;
-  app.add_option("images", images, "input images (any format OpenImageIO reads)")->required();
-  app.add_option("--out", out_dir, "output folder")->required();
+  bool list_params = false;
+  app.add_option("images", images, "input images (any format OpenImageIO reads)");
+  app.add_option("--out", out_dir, "output folder");
+  app.add_flag("--list-params", list_params,
+               "print every option (path, type, default, range, meaning) and exit");
   app.add_option("--params", params_file,
                  "JSON file of options, {\"section\": {\"option\": value}} (see "
                  "segmenter/README.md; the params block of an output JSON works too)");
@@ -40,17 +44,30 @@ int RunSegment(int argc, char** argv) {
       ->take_all();
   app.add_flag("--stages", stages, "also write the Fig. 6 panels as PNG");
   app.add_option("--seed", seed, "seed of the panels' random colours");
-  // Baselines (issue 4; segmenter/baselines/methods.h).
-  MethodOptions method_options;
-  app.add_option("--method", method_options.method,
-                 "paper (default), issa (ISSA-style Hough lines + the paper's stages 6-10), "
-                 "felzenszwalb or meanshift (pixel region segmenters)");
-  app.add_option("--lines", method_options.lines,
-                 "line source of the polygon pipeline: paper (default), issa, lsd, edlines, "
-                 "fld, houghp");
-  app.add_flag("--lines-only", method_options.lines_only,
+  // Baselines (issue 4; baselines/registry/registry.h).
+  std::string method = "paper", lines;
+  bool lines_only = false;
+  app.add_option("--method", method,
+                 "one of " + MethodNameList(", ") + " (default paper; `lineseg methods` "
+                 "describes each)");
+  app.add_option("--lines", lines,
+                 "line source of a lines method: " + LineSourceNameList(", ") +
+                     " (default: the method's own)");
+  app.add_flag("--lines-only", lines_only,
                "stop after the line stage: write the lines and their timing, no regions");
   CLI11_PARSE(app, argc, argv);
+  if (list_params) {
+    std::vector<OptionSpec> specs = SegmenterOptionSpecs();
+    for (const OptionSpec& s : BaselineOptionSpecs()) specs.push_back(s);
+    std::fputs(FormatOptionList(specs).c_str(), stdout);
+    return 0;
+  }
+  if (images.empty()) throw Error("no input images (lineseg segment IMAGE... --out DIR)");
+  if (out_dir.empty()) throw Error("--out is required");
+
+  MethodOptions method_options = MethodOptionsFor(method);
+  if (!lines.empty()) method_options.lines = lines;
+  method_options.lines_only = lines_only;
 
   if (!params_file.empty()) {
     ApplyMethodOptionsJson(ReadJsonFile(params_file), params_file, &method_options);

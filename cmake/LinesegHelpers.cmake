@@ -7,16 +7,20 @@ function(lineseg_add_library name)
   target_link_libraries(lineseg_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-# lineseg_add_test(<folder> <name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s])
-#   A GoogleTest executable whose tests register as `<folder>/<name>.<Suite>.<Test>`,
-#   so `ctest -R <folder>/` runs one folder's tests and `ctest -L unit` one label.
-function(lineseg_add_test folder name)
+# lineseg_add_test(<folder> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s] [SUFFIX name])
+#   The GoogleTest executable of one folder, `test_<folder>` (slashes as underscores, plus
+#   `_<suffix>` for a second executable of the folder with another label, e.g. the York
+#   accuracy tests). Its tests register as `<folder>/<Suite>.<Test>`, so
+#   `ctest -R segmenter/arrangement/` runs that folder's tests and `ctest -L unit` one label.
+function(lineseg_add_test folder)
   if(NOT LINESEG_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
-  set(target test_${folder}_${name})
-  string(REPLACE "/" "_" target ${target})
+  cmake_parse_arguments(ARG "" "TIMEOUT;SUFFIX" "SOURCES;DEPS;LABELS" ${ARGN})
+  string(REPLACE "/" "_" target "test_${folder}")
+  if(ARG_SUFFIX)
+    set(target ${target}_${ARG_SUFFIX})
+  endif()
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
@@ -30,7 +34,7 @@ function(lineseg_add_test folder name)
     set(ARG_TIMEOUT 120)
   endif()
   gtest_discover_tests(${target}
-    TEST_PREFIX "${folder}/${name}."
+    TEST_PREFIX "${folder}/"
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,4 +1,5 @@
-# segmenter: see ARCHITECTURE.md and segmenter/README.md.
+# segmenter: exactly the paper's ten stages, one folder and one library per stage, and the
+# pipeline that chains them. See ARCHITECTURE.md and segmenter/README.md.
 
 # Stages 1-5: the paper's line detector.
 lineseg_add_library(segmenter_preprocess SOURCES preprocess/preprocess.cc DEPS lineseg_core)
@@ -10,48 +11,43 @@ lineseg_add_library(segmenter_lines
   DEPS lineseg_segmenter_preprocess lineseg_segmenter_edges lineseg_segmenter_thinning
        lineseg_segmenter_chains)
 
-lineseg_add_test(segmenter preprocess SOURCES preprocess/preprocess_test.cc
+lineseg_add_test(segmenter/preprocess SOURCES preprocess/preprocess_test.cc
   DEPS lineseg_segmenter_preprocess)
-lineseg_add_test(segmenter edges SOURCES edges/edges_test.cc DEPS lineseg_segmenter_edges)
-lineseg_add_test(segmenter thinning SOURCES thinning/thinning_test.cc
+lineseg_add_test(segmenter/edges SOURCES edges/edges_test.cc DEPS lineseg_segmenter_edges)
+lineseg_add_test(segmenter/thinning SOURCES thinning/thinning_test.cc
   DEPS lineseg_segmenter_thinning)
-lineseg_add_test(segmenter chains SOURCES chains/chains_test.cc DEPS lineseg_segmenter_chains)
-lineseg_add_test(segmenter lines SOURCES lines/lines_test.cc lines/paper_lines_test.cc
+lineseg_add_test(segmenter/chains SOURCES chains/chains_test.cc DEPS lineseg_segmenter_chains)
+lineseg_add_test(segmenter/lines SOURCES lines/lines_test.cc lines/paper_lines_test.cc
   DEPS lineseg_segmenter_lines)
-lineseg_add_test(segmenter lines_york SOURCES lines/paper_lines_york_test.cc
-  DEPS lineseg_segmenter_lines LABELS accuracy TIMEOUT 300)
+lineseg_add_test(segmenter/lines SUFFIX york SOURCES lines/paper_lines_york_test.cc
+  DEPS lineseg_segmenter_lines lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy TIMEOUT 300)
 
-# Stages 6-10 (arrangement, polygons, homogeneity, merge, objects).
-lineseg_add_library(segmenter_arrangement
-  SOURCES arrangement/arrangement.cc polygons/polygons.cc
-  DEPS lineseg_core)
-lineseg_add_library(segmenter_polygon_stages
-  SOURCES homogeneity/homogeneity.cc merge/merge.cc objects/objects.cc
-          pipeline/polygon_stages.cc
+# Stages 6-10: arrangement, convex faces, homogeneity, merge, objects.
+lineseg_add_library(segmenter_arrangement SOURCES arrangement/arrangement.cc DEPS lineseg_core)
+lineseg_add_library(segmenter_polygons SOURCES polygons/polygons.cc
   DEPS lineseg_segmenter_arrangement)
-lineseg_add_test(segmenter arrangement
-  SOURCES arrangement/arrangement_test.cc DEPS lineseg_segmenter_arrangement)
-lineseg_add_test(segmenter polygons
-  SOURCES polygons/polygons_test.cc DEPS lineseg_segmenter_arrangement)
-lineseg_add_test(segmenter homogeneity
-  SOURCES homogeneity/homogeneity_test.cc DEPS lineseg_segmenter_polygon_stages)
-lineseg_add_test(segmenter polygon_stages
-  SOURCES pipeline/polygon_stages_test.cc DEPS lineseg_segmenter_polygon_stages)
+lineseg_add_library(segmenter_homogeneity SOURCES homogeneity/homogeneity.cc
+  DEPS lineseg_segmenter_polygons)
+lineseg_add_library(segmenter_merge SOURCES merge/merge.cc DEPS lineseg_segmenter_homogeneity)
+lineseg_add_library(segmenter_objects SOURCES objects/objects.cc DEPS lineseg_segmenter_merge)
 
-# The whole pipeline (stages 1-10), its options and lineseg.segmentation/1 IO, the panels.
+lineseg_add_test(segmenter/arrangement SOURCES arrangement/arrangement_test.cc
+  DEPS lineseg_segmenter_polygons)
+lineseg_add_test(segmenter/polygons SOURCES polygons/polygons_test.cc
+  DEPS lineseg_segmenter_polygons)
+lineseg_add_test(segmenter/homogeneity SOURCES homogeneity/homogeneity_test.cc
+  DEPS lineseg_segmenter_homogeneity)
+lineseg_add_test(segmenter/merge SOURCES merge/merge_test.cc DEPS lineseg_segmenter_merge)
+lineseg_add_test(segmenter/objects SOURCES objects/objects_test.cc DEPS lineseg_segmenter_objects)
+
+# The whole pipeline (stages 1-10 and 6-10 from any lines), its options and
+# lineseg.segmentation/1 IO, the panels.
 lineseg_add_library(segmenter_pipeline
-  SOURCES pipeline/pipeline.cc pipeline/options_io.cc pipeline/segmentation_io.cc
-          pipeline/panels.cc
-  DEPS lineseg_segmenter_lines lineseg_segmenter_polygon_stages)
-lineseg_add_test(segmenter pipeline
-  SOURCES pipeline/pipeline_test.cc DEPS lineseg_segmenter_pipeline)
-lineseg_add_test(segmenter pipeline_york SOURCES pipeline/pipeline_york_test.cc
+  SOURCES pipeline/polygon_stages.cc pipeline/pipeline.cc pipeline/options_io.cc
+          pipeline/segmentation_io.cc pipeline/panels.cc
+  DEPS lineseg_segmenter_lines lineseg_segmenter_objects)
+lineseg_add_test(segmenter/pipeline
+  SOURCES pipeline/pipeline_test.cc pipeline/polygon_stages_test.cc
+  DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(segmenter/pipeline SUFFIX york SOURCES pipeline/pipeline_york_test.cc
   DEPS lineseg_segmenter_pipeline LABELS accuracy TIMEOUT 300)
-
-# Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.
-add_subdirectory(issa)
-add_subdirectory(regions)
-add_subdirectory(baselines)
-
-# Line detectors a user would pick instead (issue 4): lsd, edlines, fld, houghp.
-add_subdirectory(linesources)

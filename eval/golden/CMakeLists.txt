@@ -1,7 +1,7 @@
 # Golden regressions: golden/<suite>/<method>.json and the accuracy gate.
 lineseg_add_library(eval_golden SOURCES golden.cc DEPS lineseg_eval_suite lineseg_core)
 
-lineseg_add_test(eval/golden golden SOURCES golden_test.cc DEPS lineseg_eval_golden)
+lineseg_add_test(eval/golden SOURCES golden_test.cc DEPS lineseg_eval_golden)
 
 if(LINESEG_BUILD_TESTS)
   # Accuracy gate: per suite one fixture renders the frames into the build tree once; the
@@ -49,7 +49,7 @@ if(LINESEG_BUILD_TESTS)
     COMMAND lineseg golden check --suite default --methods paper --golden-dir ${_td}/other_schema
             --source-dir ${PROJECT_SOURCE_DIR} --frames ${PROJECT_BINARY_DIR}/accuracy/unused)
   set_tests_properties(eval/golden/bad_input.other_schema PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "error: .*other_schema/default/paper.json.*lineseg.golden/0.*lineseg.golden/1|error: .*other_schema/default/paper.json.*lineseg.golden/1.*lineseg.golden/0")
+    PASS_REGULAR_EXPRESSION "error: .*other_schema/default/paper.json.*lineseg.golden/0.*lineseg.golden/2|error: .*other_schema/default/paper.json.*lineseg.golden/2.*lineseg.golden/0")
 endif()
 
 if(LINESEG_BUILD_TESTS)

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/version.h"
 #include "core/file_io.h"
 #include "core/json_io.h"
 
@@ -76,11 +77,11 @@ const std::vector<std::string>& GoldenMethods() {
 std::map<std::string, double> GatedMetrics(const MethodFrameResult& r) {
   std::map<std::string, double> m;
   for (const auto& [c, cm] : r.classes) {
-    if (cm.n_objects == 0) continue;
+    if (cm.objects == 0) continue;
     m[c + ".mean_iou"] = cm.mean_iou;
     if (c == "all") {
       m["all.covering"] = cm.covering;
-      m["all.recall_50"] = cm.recall_50;
+      m["all.recall_50"] = cm.recall;
     }
   }
   if (r.has_lines) {
@@ -94,6 +95,7 @@ std::map<std::string, double> GatedMetrics(const MethodFrameResult& r) {
 Golden MakeGolden(const SuiteResult& result, const std::string& method, const GoldenSuite& suite,
                   const EvalOptions& options) {
   Golden g;
+  g.producer_version = kVersion;
   g.suite = suite.name;
   g.method = method;
   g.suite_definition = {{"scenes", suite.scenes_subdir},
@@ -113,25 +115,41 @@ Golden MakeGolden(const SuiteResult& result, const std::string& method, const Go
   return g;
 }
 
-Json GoldenToJson(const Golden& g) {
-  Json scenes = Json::object();
+nlohmann::ordered_json GoldenToJson(const Golden& g) {
+  // The top level in reading order (schema first); below it nlohmann::json's std::map keeps
+  // keys sorted, so a diff of two goldens lines up. No timing: a regression file holds only
+  // what the gate compares and what produced it.
+  nlohmann::ordered_json scenes = nlohmann::ordered_json::object();
   for (const auto& [scene, metrics] : g.metrics) {
     Json m = Json::object();
     for (const auto& [k, v] : metrics) m[k] = v;
-    scenes[scene] = {{"metrics", m}, {"ms_total", g.ms_total.count(scene) ? g.ms_total.at(scene) : 0.0}};
+    scenes[scene] = {{"metrics", m}};
   }
-  // nlohmann::json objects are std::map: keys come out sorted.
-  return {{"schema", kGoldenSchema},       {"suite", g.suite},   {"method", g.method},
-          {"suite_definition", g.suite_definition}, {"params", g.params},
-          {"scoring", g.scoring},          {"scenes", scenes}};
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["schema"] = kGoldenSchema;
+  j["producer"] = {{"program", "lineseg"}, {"version", g.producer_version}};
+  j["suite"] = g.suite;
+  j["method"] = g.method;
+  j["suite_definition"] = g.suite_definition;
+  j["params"] = g.params;
+  j["scoring"] = g.scoring;
+  j["scenes"] = scenes;
+  return j;
 }
 
-Golden GoldenFromJson(const Json& j, const std::string& where) {
+Golden GoldenFromJson(const Json& j, const std::string& where, bool read_v1) {
   if (!j.is_object() || !j.contains("schema"))
     throw Error(where + ": not a golden file (no \"schema\"; expected " + kGoldenSchema + ")");
-  RequireSchema(j, kGoldenSchema, where);
+  const bool v1 = j.at("schema") == "lineseg.golden/1";
+  if (v1 && !read_v1) {
+    throw Error(where + ": lineseg.golden/1 (with timings, without the producing version and "
+                "with an incomplete parameter set) is no longer read; expected " +
+                std::string(kGoldenSchema) + ": re-earn it with `lineseg golden update`");
+  }
+  if (!v1) RequireSchema(j, kGoldenSchema, where);
   Golden g;
   try {
+    if (!v1) g.producer_version = j.at("producer").at("version").get<std::string>();
     g.suite = j.at("suite").get<std::string>();
     g.method = j.at("method").get<std::string>();
     g.suite_definition = j.at("suite_definition");
@@ -144,7 +162,6 @@ Golden GoldenFromJson(const Json& j, const std::string& where) {
         g.metrics[scene][metric] = v.get<double>();
       }
       g.metrics[scene];  // a scene with no metric still counts as seen
-      g.ms_total[scene] = s.value("ms_total", 0.0);
     }
   } catch (const Json::exception& e) {
     throw Error(where + ": malformed golden file: " + e.what());
@@ -152,18 +169,42 @@ Golden GoldenFromJson(const Json& j, const std::string& where) {
   return g;
 }
 
-Golden ReadGolden(const fs::path& path) {
+Golden ReadGolden(const fs::path& path, bool read_v1) {
   if (!fs::exists(path)) throw Error(path.string() + ": no golden file (run lineseg golden update --allow-new)");
-  return GoldenFromJson(ReadJsonFile(path), path.string());
+  return GoldenFromJson(ReadJsonFile(path), path.string(), read_v1);
 }
 
 fs::path GoldenPath(const fs::path& golden_dir, const std::string& suite, const std::string& method) {
   return golden_dir / suite / (method + ".json");
 }
 
+// The dotted paths where two option trees differ (a key in one only, or another value).
+std::vector<std::string> DifferingOptions(const Json& a, const Json& b, const std::string& path) {
+  if (a.is_object() && b.is_object()) {
+    std::vector<std::string> out;
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a.items()) keys.insert(k);
+    for (const auto& [k, v] : b.items()) keys.insert(k);
+    for (const std::string& k : keys) {
+      const std::string p = path + "." + k;
+      if (!a.contains(k) || !b.contains(k)) {
+        out.push_back(p + (a.contains(k) ? " (only in the golden)" : " (not in the golden)"));
+        continue;
+      }
+      for (const std::string& d : DifferingOptions(a.at(k), b.at(k), p)) out.push_back(d);
+    }
+    return out;
+  }
+  if (a == b) return {};
+  return {path + ": " + a.dump() + " -> " + b.dump()};
+}
+
 GoldenCheck CheckGolden(const Golden& golden, const Golden& fresh, const GoldenTolerance& tol) {
   GoldenCheck c;
   c.params_differ = golden.params != fresh.params || golden.scoring != fresh.scoring;
+  c.differing_params = DifferingOptions(golden.params, fresh.params, "params");
+  for (const std::string& s : DifferingOptions(golden.scoring, fresh.scoring, "scoring"))
+    c.differing_params.push_back(s);
   for (const auto& [scene, metrics] : golden.metrics) {
     const auto it = fresh.metrics.find(scene);
     if (it == fresh.metrics.end()) {
@@ -228,8 +269,14 @@ std::string FormatGoldenCheck(const Golden& golden, const GoldenCheck& c) {
     for (const std::string& s : c.new_scenes) out += " " + s;
     out += "\n";
   }
-  if (c.params_differ)
-    out += what + ": note: the parameters or scoring differ from those that produced the golden\n";
+  if (c.params_differ) {
+    out += what + ": note: the parameters or scoring differ from those that produced the golden:\n";
+    constexpr size_t kShown = 8;
+    for (size_t i = 0; i < c.differing_params.size() && i < kShown; ++i)
+      out += "  " + c.differing_params[i] + "\n";
+    if (c.differing_params.size() > kShown)
+      out += "  ... and " + std::to_string(c.differing_params.size() - kShown) + " more\n";
+  }
   if (c.Passed()) out += what + ": passed (" + std::to_string(golden.metrics.size()) + " scenes)\n";
   return out;
 }

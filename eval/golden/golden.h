@@ -2,16 +2,19 @@
 // Golden regressions: the expected accuracy of a method on a suite, per scene, as diffable
 // text, and the gate that compares a fresh evaluation with it.
 //
-// File golden/<suite>/<method>.json, schema "lineseg.golden/1", keys sorted:
-//   { "schema": "lineseg.golden/1", "suite": "default", "method": "paper",
+// File golden/<suite>/<method>.json, schema "lineseg.golden/2"; the top-level keys in this
+// order, the keys below them sorted:
+//   { "schema": "lineseg.golden/2",
+//     "producer": {"program": "lineseg", "version": "0.1.0"},
+//     "suite": "default", "method": "paper",
 //     "suite_definition": {"scenes": "scenes", "random_count": 0, "random_seed": 1},
-//     "params": {...every option of the method...},
+//     "params": {...every option of the method, as its segmentations record them...},
 //     "scoring": {"min_object_area_px2": 200, "line_max_distance_px": 2, ...},
 //     "scenes": { "plain": { "metrics": {"all.mean_iou": 0.81, "door.mean_iou": ..,
-//                                        "lines.recall": .., ...},
-//                            "ms_total": 31.2 } } }
-// Metrics are rounded to 4 decimals (the gate's tolerances are 100x coarser). ms_total is
-// recorded for the reader and never compared.
+//                                        "lines.recall": .., ...} } } }
+// Metrics are rounded to 4 decimals (the gate's tolerances are 100x coarser). No timing:
+// a regression file holds what the gate compares and what produced it (lineseg bench
+// measures speed). lineseg.golden/1 files are refused with a message to re-earn them.
 //
 // The gate (CheckGolden): a metric FELL when fresh < golden - tolerance; a scene of the
 // golden that is no longer evaluated, or a metric it no longer has, fails as well. The
@@ -29,7 +32,7 @@
 
 namespace lineseg::eval {
 
-inline constexpr const char* kGoldenSchema = "lineseg.golden/1";
+inline constexpr const char* kGoldenSchema = "lineseg.golden/2";
 
 // The named suites of golden/: "default" = every scene of scenes/, "seeds" = a fixed set of
 // procedural corridors (RandomSceneJson(seed 7, 0..5)).
@@ -63,10 +66,13 @@ struct GoldenTolerance {
 };
 
 struct Golden {
+  std::string producer_version;  // lineseg's version that produced it (core/version.h)
   std::string suite, method;
   nlohmann::json suite_definition, params, scoring;
   // scene -> metric -> value
   std::map<std::string, std::map<std::string, double>> metrics;
+  // Fresh evaluations only (never written): the median total ms per scene, printed by
+  // `lineseg golden check` beside the verdict and never compared.
   std::map<std::string, double> ms_total;
 };
 
@@ -77,10 +83,12 @@ std::map<std::string, double> GatedMetrics(const MethodFrameResult& result);
 
 Golden MakeGolden(const SuiteResult& result, const std::string& method, const GoldenSuite& suite,
                   const EvalOptions& options);
-nlohmann::json GoldenToJson(const Golden& golden);
-// Throws Error naming `where` (the file) for another schema or a malformed field.
-Golden GoldenFromJson(const nlohmann::json& j, const std::string& where);
-Golden ReadGolden(const std::filesystem::path& path);
+nlohmann::ordered_json GoldenToJson(const Golden& golden);
+// Throws Error naming `where` (the file) for another schema or a malformed field. With
+// read_v1 (`lineseg golden update` only, to show what changes), a lineseg.golden/1 file is
+// read too: its metrics and parameters, without a producer.
+Golden GoldenFromJson(const nlohmann::json& j, const std::string& where, bool read_v1 = false);
+Golden ReadGolden(const std::filesystem::path& path, bool read_v1 = false);
 std::filesystem::path GoldenPath(const std::filesystem::path& golden_dir, const std::string& suite,
                                  const std::string& method);
 
@@ -96,6 +104,9 @@ struct GoldenCheck {
   std::vector<std::string> missing;     // "scene" or "scene metric" no longer evaluated
   std::vector<std::string> new_scenes;  // evaluated but not in the golden (not gated)
   bool params_differ = false;
+  // Where they differ: "params.edges.high_threshold: 60.0 -> 400", "params.x.y (not in the
+  // golden)", ...
+  std::vector<std::string> differing_params;
   bool Passed() const { return fell.empty() && missing.empty(); }
 };
 

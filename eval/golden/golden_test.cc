@@ -20,6 +20,7 @@ using ::testing::HasSubstr;
 
 Golden MakeTestGolden(double shift_a, double shift_b) {
   Golden g;
+  g.producer_version = "0.1.0";
   g.suite = "default";
   g.method = "paper";
   g.params = {{"edges", {{"high_threshold", 60}}}};
@@ -36,6 +37,20 @@ TEST(GoldenCheck, IdenticalPasses) {
   EXPECT_TRUE(c.Passed());
   EXPECT_TRUE(c.improved.empty());
   EXPECT_FALSE(c.params_differ);
+}
+
+TEST(GoldenCheck, DifferingParametersAreNamed) {
+  const Golden g = MakeTestGolden(0, 0);
+  Golden fresh = g;
+  fresh.params["edges"]["high_threshold"] = 400;
+  fresh.params["arrangement"] = {{"split_crossings", false}};
+  const GoldenCheck c = CheckGolden(g, fresh, GoldenTolerance{});
+  EXPECT_TRUE(c.Passed());
+  EXPECT_TRUE(c.params_differ);
+  EXPECT_THAT(c.differing_params,
+              ::testing::ElementsAre("params.arrangement (not in the golden)",
+                                     "params.edges.high_threshold: 60 -> 400"));
+  EXPECT_THAT(FormatGoldenCheck(g, c), HasSubstr("params.edges.high_threshold: 60 -> 400"));
 }
 
 TEST(GoldenCheck, DropWithinTolerancePasses) {
@@ -92,16 +107,32 @@ TEST(GoldenCheck, MissingSceneOrMetricFailsNewSceneIsNotGated) {
 
 TEST(GoldenFile, RoundTripAndSortedText) {
   const Golden g = MakeTestGolden(0, 0);
-  const Golden back = GoldenFromJson(GoldenToJson(g), "mem");
+  const Golden back = GoldenFromJson(nlohmann::json::parse(GoldenToJson(g).dump()), "mem");
   EXPECT_EQ(back.metrics, g.metrics);
   EXPECT_EQ(back.params, g.params);
+  EXPECT_EQ(back.producer_version, g.producer_version);
   const std::string text = GoldenToJson(g).dump(2);
-  EXPECT_LT(text.find("\"method\""), text.find("\"params\""));  // sorted keys
-  EXPECT_LT(text.find("\"params\""), text.find("\"schema\""));
+  // The schema first, then what produced the file; no timing is written.
+  EXPECT_EQ(text.find("\"schema\""), 4u) << text;
+  EXPECT_LT(text.find("\"schema\""), text.find("\"producer\""));
+  EXPECT_LT(text.find("\"producer\""), text.find("\"params\""));
+  EXPECT_EQ(text.find("ms_total"), std::string::npos) << text;
+}
+
+TEST(GoldenFile, TheOldSchemaIsRefusedWithAnInstructionToReEarnIt) {
+  nlohmann::json j = nlohmann::json::parse(GoldenToJson(MakeTestGolden(0, 0)).dump());
+  j["schema"] = "lineseg.golden/1";
+  try {
+    GoldenFromJson(j, "golden/default/paper.json");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("golden/default/paper.json"));
+    EXPECT_THAT(e.what(), HasSubstr("lineseg golden update"));
+  }
 }
 
 TEST(GoldenFile, OtherSchemaNamesTheFileAndBothSchemas) {
-  nlohmann::json j = GoldenToJson(MakeTestGolden(0, 0));
+  nlohmann::json j = nlohmann::json::parse(GoldenToJson(MakeTestGolden(0, 0)).dump());
   j["schema"] = "lineseg.golden/0";
   try {
     GoldenFromJson(j, "golden/default/paper.json");
@@ -109,7 +140,7 @@ TEST(GoldenFile, OtherSchemaNamesTheFileAndBothSchemas) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("golden/default/paper.json"));
     EXPECT_THAT(e.what(), HasSubstr("lineseg.golden/0"));
-    EXPECT_THAT(e.what(), HasSubstr("lineseg.golden/1"));
+    EXPECT_THAT(e.what(), HasSubstr("lineseg.golden/2"));
   }
 }
 
@@ -161,17 +192,17 @@ nlohmann::json PlainScene() {
 TEST(Sweeps, OverridesAreTheSceneFields) {
   nlohmann::json scene = PlainScene();
   scene["lighting"]["exposure"] = 0.5;
-  EXPECT_THAT(SweepOverrides("exposure", 4.0, scene), ::testing::ElementsAre("lighting.exposure=2.0"));
-  EXPECT_THAT(SweepOverrides("sun", 0, scene), ::testing::ElementsAre("lighting.sun.enabled=false"));
-  EXPECT_THAT(SweepOverrides("noise", 0.02, scene), ::testing::ElementsAre("effects.shot_noise=0.02"));
-  EXPECT_THAT(SweepOverrides("lamps", 0, scene),
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("exposure"), 4.0, scene), ::testing::ElementsAre("lighting.exposure=2.0"));
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("sun"), 0, scene), ::testing::ElementsAre("lighting.sun.enabled=false"));
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("noise"), 0.02, scene), ::testing::ElementsAre("effects.shot_noise=0.02"));
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("lamps"), 0, scene),
               ::testing::ElementsAre("geometry.lamps.enabled=false"));
   // plain.json is 20 m long: 4 lamps are 5 m apart, the first at 2.5 m.
-  EXPECT_THAT(SweepOverrides("lamps", 4, scene),
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("lamps"), 4, scene),
               ::testing::ElementsAre("geometry.lamps.enabled=true", "geometry.lamps.spacing_m=5.0",
                                      "geometry.lamps.first_m=2.5"));
-  EXPECT_THROW(SweepOverrides("lamps", 2.5, scene), Error);
-  EXPECT_THROW(SweepOverrides("brightness", 1, scene), Error);
+  EXPECT_THROW(SweepOverrides(ParseSweepAxis("lamps"), 2.5, scene), Error);
+  EXPECT_THROW(SweepOverrides(ParseSweepAxis("brightness"), 1, scene), Error);
 }
 
 TEST(Sweeps, ExpandAppliesEveryValueAndNamesFolders) {
@@ -182,12 +213,12 @@ TEST(Sweeps, ExpandAppliesEveryValueAndNamesFolders) {
   ASSERT_EQ(base.size(), 1u);
   EXPECT_EQ(base[0].scene, "random_3_0");
   EXPECT_EQ(FrameDirName(base[0]), "random_3_0");
-  const std::vector<FrameSpec> swept = ExpandSweep(base, {"floor_gloss", {0.0, 0.75}});
+  const std::vector<FrameSpec> swept = ExpandSweep(base, {SweepAxis::kFloorGloss, {0.0, 0.75}});
   ASSERT_EQ(swept.size(), 2u);
   EXPECT_EQ(swept[1].scene_json["materials"]["floor"]["gloss"].get<double>(), 0.75);
   EXPECT_EQ(FrameDirName(swept[1]), "floor_gloss_0.75/random_3_0");
   for (const Sweep& s : DefaultSweeps(/*quick=*/false))
-    EXPECT_NO_THROW(ExpandSweep(base, s)) << s.axis;  // every value is a valid scene
+    EXPECT_NO_THROW(ExpandSweep(base, s)) << SweepAxisName(s.axis);  // every value is a valid scene
 }
 
 }  // namespace

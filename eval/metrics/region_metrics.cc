@@ -113,14 +113,14 @@ RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
       ++out.excluded_other_objects;
     } else if (o.area < options.min_object_area_px2) {
       o.excluded = "small";
-      ++out.excluded_small_objects;
+      ++out.all.excluded_small;
       ++out.classes[o.class_name].excluded_small;
     } else {
       scored.push_back(static_cast<int>(k));
       out.classes[o.class_name];
     }
   }
-  out.scored_objects = static_cast<int>(scored.size());
+  out.all.objects = static_cast<int>(scored.size());
 
   std::vector<Shape> region_shapes(regions.size());
   out.regions.resize(regions.size());
@@ -199,12 +199,26 @@ RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
     *covering = s.area > 0.0 ? s.area_best_iou / s.area : kNaN;
     *over = MeanOr(s.over, s.count);
   };
+  // Under-segmentation per class over the regions matched to an object of that class.
+  std::map<int, std::string> class_of;
+  for (const ObjectScore& o : out.objects) class_of[o.id] = o.class_name;
+  std::map<std::string, std::pair<double, int>> under;  // class -> (sum, count)
+  for (const RegionScore& r : out.regions) {
+    if (r.matched_object_id < 0) continue;
+    auto& u = under[class_of[r.matched_object_id]];
+    u.first += r.under_segmentation;
+    ++u.second;
+  }
   for (auto& [name, c] : out.classes) {
     const Sums& s = class_sums[name];
     c.objects = s.count;
     fill(s, &c.mean_iou, &c.recall, &c.covering, &c.mean_over_segmentation);
+    const auto u = under.find(name);
+    c.mean_under_segmentation = u == under.end() ? kNaN : u->second.first / u->second.second;
   }
-  fill(all, &out.mean_iou, &out.recall, &out.covering, &out.mean_over_segmentation);
+  out.all.objects = all.count;
+  fill(all, &out.all.mean_iou, &out.all.recall, &out.all.covering,
+       &out.all.mean_over_segmentation);
   double under_sum = 0.0;
   int spanning = 0;
   for (const RegionScore& r : out.regions) {
@@ -212,7 +226,7 @@ RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
     under_sum += r.under_segmentation;
     ++spanning;
   }
-  out.mean_under_segmentation = MeanOr(under_sum, spanning);
+  out.all.mean_under_segmentation = MeanOr(under_sum, spanning);
   return out;
 }
 

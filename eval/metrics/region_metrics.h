@@ -92,13 +92,19 @@ struct RegionScore {
   int under_segmentation = 0;
 };
 
+// The scores of one class of objects, or of all of them: the one metric type every row of
+// lineseg.results and every golden is read from. NaN where undefined (no object; for
+// mean_under_segmentation: no region spanning an object of the class).
 struct ClassScore {
   int objects = 0;         // scored objects of the class
   int excluded_small = 0;  // objects of the class below the minimum area
   double mean_iou = 0.0;
-  double recall = 0.0;
+  double recall = 0.0;     // at recall_min_iou
   double covering = 0.0;
   double mean_over_segmentation = 0.0;
+  // Per class: over the regions matched to an object of the class; for all objects: over
+  // the regions spanning at least one scored object (see above).
+  double mean_under_segmentation = 0.0;
 };
 
 struct RegionScores {
@@ -107,15 +113,9 @@ struct RegionScores {
   // Always holds floor, ceiling, wall and door, plus every other class that has a scored
   // object; sorted by name.
   std::map<std::string, ClassScore> classes;
-  int scored_objects = 0;
-  int excluded_small_objects = 0;
+  ClassScore all;  // every scored object (all.objects scored, all.excluded_small excluded)
   int excluded_other_objects = 0;
   int matched_regions = 0;
-  double mean_iou = 0.0;
-  double recall = 0.0;
-  double covering = 0.0;
-  double mean_over_segmentation = 0.0;
-  double mean_under_segmentation = 0.0;
 };
 
 // Throws Error when the options fail Check() or ids repeat.

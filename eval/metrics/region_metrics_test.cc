@@ -23,14 +23,14 @@ TEST(ScoreRegions, IdenticalPolygonsScorePerfectly) {
   const std::vector<PredictedRegion> pred{{7, Rect(0, 0, 100, 200)},
                                           {8, Rect(0, 200, 384, 288)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
-  ASSERT_EQ(s.scored_objects, 2);
+  ASSERT_EQ(s.all.objects, 2);
   EXPECT_EQ(s.objects[0].matched_region_id, 8);
   EXPECT_EQ(s.objects[1].matched_region_id, 7);
-  EXPECT_NEAR(s.mean_iou, 1.0, kIouTolerance);
-  EXPECT_DOUBLE_EQ(s.recall, 1.0);
-  EXPECT_NEAR(s.covering, 1.0, kIouTolerance);
-  EXPECT_DOUBLE_EQ(s.mean_over_segmentation, 1.0);
-  EXPECT_DOUBLE_EQ(s.mean_under_segmentation, 1.0);
+  EXPECT_NEAR(s.all.mean_iou, 1.0, kIouTolerance);
+  EXPECT_DOUBLE_EQ(s.all.recall, 1.0);
+  EXPECT_NEAR(s.all.covering, 1.0, kIouTolerance);
+  EXPECT_DOUBLE_EQ(s.all.mean_over_segmentation, 1.0);
+  EXPECT_DOUBLE_EQ(s.all.mean_under_segmentation, 1.0);
   EXPECT_NEAR(s.classes.at("floor").mean_iou, 1.0, kIouTolerance);
   EXPECT_EQ(s.classes.at("door").objects, 0);
   EXPECT_TRUE(std::isnan(s.classes.at("door").mean_iou));
@@ -43,7 +43,7 @@ TEST(ScoreRegions, ObjectSplitInTwoHalvesIsOverSegmented) {
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   EXPECT_EQ(s.objects[0].over_segmentation, 2);
   EXPECT_NEAR(s.objects[0].matched_iou, 0.5, kIouTolerance);
-  EXPECT_NEAR(s.covering, 0.5, kIouTolerance);
+  EXPECT_NEAR(s.all.covering, 0.5, kIouTolerance);
   // Recall at IoU >= 0.5: 0.5 is at the threshold; Clipper's rounding may land on
   // either side of it, so the test does not depend on it. One region stays unmatched.
   EXPECT_EQ(s.matched_regions, 1);
@@ -57,17 +57,17 @@ TEST(ScoreRegions, OneRegionOverTwoObjectsIsUnderSegmented) {
   const std::vector<PredictedRegion> pred{{5, Rect(0, 0, 100, 100)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   EXPECT_EQ(s.regions[0].under_segmentation, 2);
-  EXPECT_DOUBLE_EQ(s.mean_under_segmentation, 2.0);
+  EXPECT_DOUBLE_EQ(s.all.mean_under_segmentation, 2.0);
   // The single region goes to the wall (IoU 0.6 > 0.4); the door is unmatched and scores 0.
   EXPECT_EQ(s.objects[0].matched_region_id, 5);
   EXPECT_NEAR(s.objects[0].matched_iou, 0.6, kIouTolerance);
   EXPECT_EQ(s.objects[1].matched_region_id, -1);
   EXPECT_DOUBLE_EQ(s.objects[1].matched_iou, 0.0);
   EXPECT_NEAR(s.objects[1].best_iou, 0.4, kIouTolerance);
-  EXPECT_NEAR(s.mean_iou, 0.3, kIouTolerance);
-  EXPECT_DOUBLE_EQ(s.recall, 0.5);
+  EXPECT_NEAR(s.all.mean_iou, 0.3, kIouTolerance);
+  EXPECT_DOUBLE_EQ(s.all.recall, 0.5);
   // Covering: (6000 * 0.6 + 4000 * 0.4) / 10000 = 0.52 (best IoU, not one-to-one).
-  EXPECT_NEAR(s.covering, 0.52, kIouTolerance);
+  EXPECT_NEAR(s.all.covering, 0.52, kIouTolerance);
   // The region lies mostly (60%) inside the wall, not inside the door.
   EXPECT_EQ(s.objects[0].over_segmentation, 1);
   EXPECT_EQ(s.objects[1].over_segmentation, 0);
@@ -78,7 +78,7 @@ TEST(ScoreRegions, PartialOverlapGivesTheExactIoU) {
   const RegionScores s = ScoreRegions({{1, "door", Rect(0, 0, 100, 100)}},
                                       {{1, Rect(50, 0, 150, 100)}}, RegionMetricOptions());
   EXPECT_NEAR(s.objects[0].matched_iou, 1.0 / 3.0, kIouTolerance);
-  EXPECT_DOUBLE_EQ(s.recall, 0.0);
+  EXPECT_DOUBLE_EQ(s.all.recall, 0.0);
 }
 
 TEST(ScoreRegions, HolesAreHonoured) {
@@ -102,19 +102,19 @@ TEST(ScoreRegions, SmallAndOtherObjectsAreExcludedAndCounted) {
   const std::vector<PredictedRegion> pred{{1, Rect(0, 0, 100, 100)}};
   RegionMetricOptions options;
   RegionScores s = ScoreRegions(gt, pred, options);
-  EXPECT_EQ(s.scored_objects, 1);
-  EXPECT_EQ(s.excluded_small_objects, 1);
+  EXPECT_EQ(s.all.objects, 1);
+  EXPECT_EQ(s.all.excluded_small, 1);
   EXPECT_EQ(s.excluded_other_objects, 1);
   EXPECT_EQ(s.objects[1].excluded, "small");
   EXPECT_EQ(s.objects[2].excluded, "other");
   EXPECT_EQ(s.classes.at("door").excluded_small, 1);
   EXPECT_EQ(s.classes.count("other"), 0u);
-  EXPECT_NEAR(s.mean_iou, 1.0, kIouTolerance);
+  EXPECT_NEAR(s.all.mean_iou, 1.0, kIouTolerance);
 
   options.include_other = true;
   options.min_object_area_px2 = 50.0;
   s = ScoreRegions(gt, pred, options);
-  EXPECT_EQ(s.scored_objects, 3);
+  EXPECT_EQ(s.all.objects, 3);
   EXPECT_EQ(s.classes.at("other").objects, 1);
   EXPECT_DOUBLE_EQ(s.classes.at("other").mean_iou, 0.0);  // the one region went to the wall
 }
@@ -130,16 +130,16 @@ TEST(ScoreRegions, MatchingIsOneToOneAndMaximisesTheTotal) {
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   EXPECT_EQ(s.objects[0].matched_region_id, 0);
   EXPECT_EQ(s.objects[1].matched_region_id, 1);
-  EXPECT_NEAR(s.mean_iou, (2.0 / 3.0 + 1.0) / 2.0, kIouTolerance);
+  EXPECT_NEAR(s.all.mean_iou, (2.0 / 3.0 + 1.0) / 2.0, kIouTolerance);
 }
 
 TEST(ScoreRegions, NoRegionsScoresZero) {
   const RegionScores s =
       ScoreRegions({{1, "floor", Rect(0, 0, 100, 100)}}, {}, RegionMetricOptions());
-  EXPECT_DOUBLE_EQ(s.mean_iou, 0.0);
-  EXPECT_DOUBLE_EQ(s.recall, 0.0);
-  EXPECT_DOUBLE_EQ(s.covering, 0.0);
-  EXPECT_TRUE(std::isnan(s.mean_under_segmentation));
+  EXPECT_DOUBLE_EQ(s.all.mean_iou, 0.0);
+  EXPECT_DOUBLE_EQ(s.all.recall, 0.0);
+  EXPECT_DOUBLE_EQ(s.all.covering, 0.0);
+  EXPECT_TRUE(std::isnan(s.all.mean_under_segmentation));
 }
 
 TEST(ScoreRegions, RejectsBadOptionsAndRepeatedIds) {

@@ -12,6 +12,7 @@
 #include "scenegen/groundtruth/groundtruth.h"
 #include "scenegen/render/renderer.h"
 #include "scenegen/scene/scene.h"
+#include "scenegen/scene/scene_facts.h"
 
 namespace lineseg::eval {
 namespace {
@@ -39,16 +40,48 @@ Json WithOverrides(Json normalized, const std::vector<std::string>& overrides,
   return normalized;
 }
 
-// Throws Error listing the valid axes unless `axis` is one of SweepAxes().
-void CheckSweepAxis(const std::string& axis) {
-  const std::vector<std::string>& axes = SweepAxes();
-  if (std::find(axes.begin(), axes.end(), axis) != axes.end()) return;
-  std::string valid;
-  for (const std::string& a : axes) valid += (valid.empty() ? "" : ", ") + a;
-  throw Error("unknown sweep axis '" + axis + "' (valid: " + valid + ")");
-}
+struct AxisName {
+  SweepAxis axis;
+  const char* name;
+};
+constexpr AxisName kAxisNames[] = {
+    {SweepAxis::kNone, "none"},
+    {SweepAxis::kExposure, "exposure"},
+    {SweepAxis::kColorTemperature, "color_temperature"},
+    {SweepAxis::kLamps, "lamps"},
+    {SweepAxis::kLampIntensity, "lamp_intensity"},
+    {SweepAxis::kSun, "sun"},
+    {SweepAxis::kSunIntensity, "sun_intensity"},
+    {SweepAxis::kFloorGloss, "floor_gloss"},
+    {SweepAxis::kNoise, "noise"},
+};
 
 }  // namespace
+
+const char* SweepAxisName(SweepAxis axis) {
+  for (const AxisName& a : kAxisNames)
+    if (a.axis == axis) return a.name;
+  return "?";
+}
+
+SweepAxis ParseSweepAxis(const std::string& name) {
+  std::string valid;
+  for (const SweepAxis a : SweepAxes()) {
+    if (name == SweepAxisName(a)) return a;
+    valid += (valid.empty() ? "" : ", ") + std::string(SweepAxisName(a));
+  }
+  throw Error("unknown sweep axis '" + name + "' (valid: " + valid + ")");
+}
+
+const std::vector<SweepAxis>& SweepAxes() {
+  static const std::vector<SweepAxis> axes = [] {
+    std::vector<SweepAxis> v;
+    for (const AxisName& a : kAxisNames)
+      if (a.axis != SweepAxis::kNone) v.push_back(a.axis);
+    return v;
+  }();
+  return axes;
+}
 
 bool SuiteSpec::Check(std::string* error) const {
   if (random_count < 0) {
@@ -95,15 +128,9 @@ std::vector<FrameSpec> SuiteFrames(const SuiteSpec& suite) {
 }
 
 std::string FrameDirName(const FrameSpec& frame) {
-  if (frame.sweep == "none") return frame.scene;
-  return frame.sweep + "_" + FormatValue(frame.sweep_value) + "/" + frame.scene;
-}
-
-const std::vector<std::string>& SweepAxes() {
-  static const std::vector<std::string> axes = {"exposure", "color_temperature", "lamps",
-                                                "lamp_intensity", "sun", "sun_intensity",
-                                                "floor_gloss", "noise"};
-  return axes;
+  if (frame.sweep == SweepAxis::kNone) return frame.scene;
+  return std::string(SweepAxisName(frame.sweep)) + "_" + FormatValue(frame.sweep_value) + "/" +
+         frame.scene;
 }
 
 std::vector<Sweep> DefaultSweeps(bool quick) {
@@ -112,28 +139,32 @@ std::vector<Sweep> DefaultSweeps(bool quick) {
   // Log-spaced from 0.1 to 4: 0.1 * 40^(i / (n - 1)).
   for (int i = 0; i < n; ++i) exposure.push_back(0.1 * std::pow(40.0, double(i) / (n - 1)));
   if (quick) {
-    return {{"exposure", exposure},         {"color_temperature", {2500, 5000, 9000}},
-            {"lamps", {0, 3, 8}},           {"lamp_intensity", {0.25, 1, 4}},
-            {"sun", {0, 1}},                {"sun_intensity", {0.25, 1, 4}},
-            {"floor_gloss", {0, 0.5, 1}},   {"noise", {0, 0.03, 0.08}}};
+    return {{SweepAxis::kExposure, exposure},
+            {SweepAxis::kColorTemperature, {2500, 5000, 9000}},
+            {SweepAxis::kLamps, {0, 3, 8}},
+            {SweepAxis::kLampIntensity, {0.25, 1, 4}},
+            {SweepAxis::kSun, {0, 1}},
+            {SweepAxis::kSunIntensity, {0.25, 1, 4}},
+            {SweepAxis::kFloorGloss, {0, 0.5, 1}},
+            {SweepAxis::kNoise, {0, 0.03, 0.08}}};
   }
-  return {{"exposure", exposure},
-          {"color_temperature", {2500, 3500, 4500, 5500, 6500, 7500, 9000}},
-          {"lamps", {0, 1, 2, 4, 6, 8}},
-          {"lamp_intensity", {0.25, 0.5, 1, 2, 4}},
-          {"sun", {0, 1}},
-          {"sun_intensity", {0.25, 0.5, 1, 2, 4}},
-          {"floor_gloss", {0, 0.25, 0.5, 0.75, 1}},
-          {"noise", {0, 0.01, 0.02, 0.04, 0.08}}};
+  return {{SweepAxis::kExposure, exposure},
+          {SweepAxis::kColorTemperature, {2500, 3500, 4500, 5500, 6500, 7500, 9000}},
+          {SweepAxis::kLamps, {0, 1, 2, 4, 6, 8}},
+          {SweepAxis::kLampIntensity, {0.25, 0.5, 1, 2, 4}},
+          {SweepAxis::kSun, {0, 1}},
+          {SweepAxis::kSunIntensity, {0.25, 0.5, 1, 2, 4}},
+          {SweepAxis::kFloorGloss, {0, 0.25, 0.5, 0.75, 1}},
+          {SweepAxis::kNoise, {0, 0.01, 0.02, 0.04, 0.08}}};
 }
 
-std::vector<std::string> SweepOverrides(const std::string& axis, double value,
+std::vector<std::string> SweepOverrides(SweepAxis axis, double value,
                                         const Json& scene) {
   auto set = [](const std::string& key, const Json& v) { return key + "=" + v.dump(); };
-  if (axis == "exposure")
+  if (axis == SweepAxis::kExposure)
     return {set("lighting.exposure", scene["lighting"]["exposure"].get<double>() * value)};
-  if (axis == "color_temperature") return {set("lighting.color_temperature_k", value)};
-  if (axis == "lamps") {
+  if (axis == SweepAxis::kColorTemperature) return {set("lighting.color_temperature_k", value)};
+  if (axis == SweepAxis::kLamps) {
     if (value < 0 || value != std::floor(value))
       throw Error("sweep lamps: the lamp count must be a whole number >= 0, got " +
                   FormatValue(value));
@@ -142,29 +173,31 @@ std::vector<std::string> SweepOverrides(const std::string& axis, double value,
     return {set("geometry.lamps.enabled", true), set("geometry.lamps.spacing_m", spacing),
             set("geometry.lamps.first_m", spacing / 2)};
   }
-  if (axis == "lamp_intensity")
+  if (axis == SweepAxis::kLampIntensity)
     return {set("lighting.lamp_intensity",
                 scene["lighting"]["lamp_intensity"].get<double>() * value)};
-  if (axis == "sun") return {set("lighting.sun.enabled", value != 0)};
-  if (axis == "sun_intensity")
+  if (axis == SweepAxis::kSun) return {set("lighting.sun.enabled", value != 0)};
+  if (axis == SweepAxis::kSunIntensity)
     return {set("lighting.sun.enabled", true),
             set("lighting.sun.intensity",
                 scene["lighting"]["sun"]["intensity"].get<double>() * value)};
-  if (axis == "floor_gloss") return {set("materials.floor.gloss", value)};
-  if (axis == "noise") return {set("effects.shot_noise", value)};
-  CheckSweepAxis(axis);
-  throw Error("SweepOverrides: no mapping for sweep axis '" + axis + "'");
+  if (axis == SweepAxis::kFloorGloss) return {set("materials.floor.gloss", value)};
+  if (axis == SweepAxis::kNoise) return {set("effects.shot_noise", value)};
+  throw Error("SweepOverrides: sweep axis '" + std::string(SweepAxisName(axis)) +
+              "' has no scene fields");
 }
 
 std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Sweep& sweep) {
   std::vector<FrameSpec> out;
   for (double v : sweep.values) {
     for (const FrameSpec& b : base) {
-      if (b.sweep != "none") throw Error("ExpandSweep: frame " + b.scene + " is already swept");
+      if (b.sweep != SweepAxis::kNone)
+        throw Error("ExpandSweep: frame " + b.scene + " is already swept");
       FrameSpec f = b;
       f.sweep = sweep.axis;
       f.sweep_value = v;
-      const std::string where = b.scene + " (sweep " + sweep.axis + "=" + FormatValue(v) + ")";
+      const std::string where =
+          b.scene + " (sweep " + SweepAxisName(sweep.axis) + "=" + FormatValue(v) + ")";
       f.scene_json = WithOverrides(b.scene_json, SweepOverrides(sweep.axis, v, b.scene_json),
                                    b.scene, where);
       out.push_back(std::move(f));
@@ -173,36 +206,24 @@ std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Swe
   return out;
 }
 
-bool SweepActsOn(const std::string& axis, const Json& normalized_scene) {
-  CheckSweepAxis(axis);
-  const Json& geometry = normalized_scene.at("geometry");
-  if (axis == "lamp_intensity") return geometry.at("lamps").at("enabled").get<bool>();
-  if (axis != "sun" && axis != "sun_intensity") return true;
-  const Json& sun = normalized_scene.at("lighting").at("sun");
-  const double az = sun.at("azimuth_deg").get<double>() * std::numbers::pi / 180.0;
-  // Components of the horizontal direction towards the sun along +x and +y; the elevation
-  // (1..89 deg, never 90) only scales both by cos(el) > 0.
-  // A sun parallel to a wall does not enter through it. cos(90 deg) evaluates to 6e-17, not
-  // 0; any azimuth a scene can state off the wall's plane (0.001 deg) gives at least 1.7e-5.
-  constexpr double kParallel = 1e-9;
-  const double towards_x = std::cos(az), towards_y = std::sin(az);
-  for (const Json& window : geometry.at("windows")) {
-    const std::string wall = window.at("wall").get<std::string>();
-    if ((wall == "left" && towards_y > kParallel) || (wall == "right" && towards_y < -kParallel) ||
-        (wall == "end" && towards_x > kParallel))
-      return true;
-  }
-  return false;
+bool SweepActsOn(SweepAxis axis, const Json& normalized_scene) {
+  if (axis == SweepAxis::kNone) throw Error("SweepActsOn: no sweep axis");
+  if (axis != SweepAxis::kLampIntensity && axis != SweepAxis::kSun &&
+      axis != SweepAxis::kSunIntensity)
+    return true;
+  const scenegen::Scene scene = scenegen::SceneFromJson(normalized_scene, "sweep", "sweep");
+  if (axis == SweepAxis::kLampIntensity) return scene.geometry.lamps;
+  return scenegen::SunCanEnter(scene);
 }
 
-std::vector<FrameSpec> SweepBaseFrames(const std::string& axis,
+std::vector<FrameSpec> SweepBaseFrames(SweepAxis axis,
                                        const std::vector<FrameSpec>& plain, int max_scenes) {
   std::vector<FrameSpec> base;
   for (const FrameSpec& frame : plain) {
     if (max_scenes >= 0 && static_cast<int>(base.size()) >= max_scenes) break;
-    if (frame.sweep != "none")
+    if (frame.sweep != SweepAxis::kNone)
       throw Error("SweepBaseFrames: frame " + frame.scene + " is already swept (" +
-                  frame.sweep + ")");
+                  SweepAxisName(frame.sweep) + ")");
     if (SweepActsOn(axis, frame.scene_json)) base.push_back(frame);
   }
   return base;

@@ -34,10 +34,31 @@ class Renderer;
 
 namespace lineseg::eval {
 
+// The illumination sweep axes (issue 6), one lighting axis at a time; kNone for a plain
+// frame. Their names (RESULTS_SCHEMA.md) are SweepAxisName's.
+enum class SweepAxis {
+  kNone,
+  kExposure,
+  kColorTemperature,
+  kLamps,
+  kLampIntensity,
+  kSun,
+  kSunIntensity,
+  kFloorGloss,
+  kNoise,
+};
+// "none", "exposure", "color_temperature", "lamps", "lamp_intensity", "sun",
+// "sun_intensity", "floor_gloss", "noise".
+const char* SweepAxisName(SweepAxis axis);
+// The axis of a name (not "none"); throws Error listing the valid names.
+SweepAxis ParseSweepAxis(const std::string& name);
+// Every axis but kNone, in the order above.
+const std::vector<SweepAxis>& SweepAxes();
+
 struct FrameSpec {
-  std::string scene;            // scene name (file stem or random_<seed>_<index>)
-  std::string sweep = "none";   // sweep axis (RESULTS_SCHEMA.md), "none" for a plain run
-  double sweep_value = 0.0;     // the axis value (0 for "none")
+  std::string scene;                     // scene name (file stem or random_<seed>_<index>)
+  SweepAxis sweep = SweepAxis::kNone;    // the frame's sweep axis
+  double sweep_value = 0.0;              // the axis value (0 for kNone)
   nlohmann::json scene_json;    // normalized, overrides applied
 };
 
@@ -73,38 +94,30 @@ std::string FrameDirName(const FrameSpec& frame);
 //   floor_gloss       materials.floor.gloss = value                        (0 .. 1)
 //   noise             effects.shot_noise = value
 struct Sweep {
-  std::string axis;
+  SweepAxis axis = SweepAxis::kNone;
   std::vector<double> values;
 };
-const std::vector<std::string>& SweepAxes();
 // The issue's sweeps: exposure 0.1..4 (7 log steps), colour temperature 2500..9000 K,
 // lamps 0..8, lamp strength 0.25..4, sun off/on, sun strength 0.25..4, floor gloss 0..1,
 // noise 0..0.08. `quick`: 3 values per axis.
 std::vector<Sweep> DefaultSweeps(bool quick);
 // The --set assignments that put `value` of `axis` on a normalized scene. Throws Error for an
 // unknown axis (listing the valid ones) or a value the scene field cannot take.
-std::vector<std::string> SweepOverrides(const std::string& axis, double value,
+std::vector<std::string> SweepOverrides(SweepAxis axis, double value,
                                         const nlohmann::json& normalized_scene);
 // Each base frame at each value of the sweep (base frames' sweep must be "none").
 std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Sweep& sweep);
 
 // Whether sweeping `axis` can change the image of a normalized scene; a sweep over a scene
-// where it cannot is a flat curve that measures nothing. With the sun direction
-// d = (cos el cos az, cos el sin az, sin el) towards the sun (scenes/README.md), sunlight
-// enters the closed corridor only through a hole in a wall whose outward normal n has
-// n . d > 0 (branches and the rooms behind open doors are closed boxes):
-//   sun, sun_intensity  a window in the left wall (n = +y) with sin(az) > 0, in the right
-//                       wall (n = -y) with sin(az) < 0, or in the end wall (n = +x) with
-//                       cos(az) > 0. The scene's own azimuth counts (the sweeps switch the
-//                       sun on and scale it, they do not move it). An open end towards the
-//                       sun does not count: it lights a sliver at the far end (open_end.json
-//                       with azimuth 20: 0.1% of the pixels change, sunlight.json: 8.6%).
+// where it cannot is a flat curve that measures nothing. scenegen answers from the typed
+// scene (scenegen/scene/scene_facts.h):
+//   sun, sun_intensity  SunCanEnter: a window whose wall faces the scene's own sun azimuth
+//                       (the sweeps switch the sun on and scale it, they do not move it).
 //   lamp_intensity      geometry.lamps.enabled (it scales the lamps' light only).
 //   every other axis    always (exposure, colour temperature, lamp count, floor gloss and
 //                       noise act on every lit corridor).
-// Necessary, not sufficient: a sunlit patch can still lie outside the camera's view.
-// Throws Error for an unknown axis.
-bool SweepActsOn(const std::string& axis, const nlohmann::json& normalized_scene);
+// Throws Error for kNone.
+bool SweepActsOn(SweepAxis axis, const nlohmann::json& normalized_scene);
 
 // The base frames of one sweep axis: the first `max_scenes` frames of `plain` (all of them
 // when max_scenes < 0) on which the axis acts (SweepActsOn), in suite order. So every axis
@@ -112,7 +125,7 @@ bool SweepActsOn(const std::string& axis, const nlohmann::json& normalized_scene
 // the axis changes the image: with the default suite the sun axes sweep sunlight (its only
 // scene with windows) whatever the first scenes are. Empty when no frame of `plain` is
 // acted on (the caller says so and leaves the axis out). `plain` frames must be unswept.
-std::vector<FrameSpec> SweepBaseFrames(const std::string& axis,
+std::vector<FrameSpec> SweepBaseFrames(SweepAxis axis,
                                        const std::vector<FrameSpec>& plain, int max_scenes);
 
 // ---- Rendered frames ----------------------------------------------------------------------

@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "eval/metrics/timing.h"
+#include "scenegen/scene/scene.h"
+#include "scenegen/scene/scene_facts.h"
 #include "segmenter/pipeline/segmentation_io.h"
 
 namespace lineseg::eval {
@@ -38,11 +40,11 @@ std::string RelativeTo(const fs::path& p, const fs::path& base) {
 
 Json Number(double v) { return std::isfinite(v) ? Json(RoundTo(v, 6)) : Json(nullptr); }
 
-Json ClassJson(const ClassMetrics& c) {
-  return {{"n_objects", c.n_objects}, {"n_excluded", c.n_excluded},
+Json ClassJson(const ClassScore& c) {
+  return {{"n_objects", c.objects}, {"n_excluded", c.excluded_small},
           {"mean_iou", Number(c.mean_iou)}, {"covering", Number(c.covering)},
-          {"recall_50", Number(c.recall_50)}, {"over_seg", Number(c.over_seg)},
-          {"under_seg", Number(c.under_seg)}};
+          {"recall_50", Number(c.recall)}, {"over_seg", Number(c.mean_over_segmentation)},
+          {"under_seg", Number(c.mean_under_segmentation)}};
 }
 
 std::string Csv(double v, int decimals = 6) {
@@ -63,22 +65,13 @@ double LightingValue(const Json& lighting, const std::vector<std::string>& path)
 }
 
 // gt.json's effective lighting plus the values the results rows carry that are scene
-// fields rather than lighting: the lamp count (build_world.cc places lamps at
-// x = first_m + k spacing_m while x + length_m / 2 <= corridor length - 0.1 m), the floor's
-// gloss and the sensor noise.
+// fields rather than lighting: the lamp count (as scenegen builds them,
+// scenegen/scene/scene_facts.h), the floor's gloss and the sensor noise.
 Json FrameLighting(const PreparedFrame& frame) {
   Json l = frame.gt.lighting;
   const Json& s = frame.spec.scene_json;
-  const Json& lamps = s["geometry"]["lamps"];
-  int count = 0;
-  if (lamps["enabled"].get<bool>()) {
-    const double length = s["geometry"]["length_m"].get<double>();
-    const double half = lamps["length_m"].get<double>() / 2;
-    for (double x = lamps["first_m"].get<double>(); x + half <= length - 0.1;
-         x += lamps["spacing_m"].get<double>())
-      ++count;
-  }
-  l["lamp_count"] = count;
+  const scenegen::Scene scene = scenegen::SceneFromJson(s, frame.spec.scene, frame.spec.scene);
+  l["lamp_count"] = static_cast<int>(scenegen::LampCentres(scene).size());
   // gt.json omits the sun's values when it is off; the rows carry the scene's setting.
   if (!l["sun"].contains("intensity")) l["sun"]["intensity"] = s["lighting"]["sun"]["intensity"];
   l["floor_gloss"] = s["materials"]["floor"]["gloss"];
@@ -120,41 +113,18 @@ MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segme
   out.regions = ScoreRegions(objects, regions, options.regions);
   const RegionScores& rs = out.regions;
 
-  // Under-segmentation per class: over the regions matched to an object of that class.
-  std::map<int, std::string> class_of;
-  for (const ObjectScore& o : rs.objects) class_of[o.id] = o.class_name;
-  std::map<std::string, std::pair<double, int>> under;  // class -> (sum, count)
-  for (const RegionScore& r : rs.regions) {
-    if (r.matched_object_id < 0) continue;
-    auto& u = under[class_of[r.matched_object_id]];
-    u.first += r.under_segmentation;
-    ++u.second;
-  }
   for (const std::string& c : kResultClasses) {
-    ClassMetrics m;
+    ClassScore m;
     if (c == "all") {
-      m.n_objects = rs.scored_objects;
-      m.n_excluded = rs.excluded_small_objects;
-      m.mean_iou = rs.mean_iou;
-      m.covering = rs.covering;
-      m.recall_50 = rs.recall;
-      m.over_seg = rs.mean_over_segmentation;
-      m.under_seg = rs.mean_under_segmentation;
+      m = rs.all;
     } else {
       const auto it = rs.classes.find(c);
-      if (it != rs.classes.end()) {
-        const ClassScore& cs = it->second;
-        m.n_objects = cs.objects;
-        m.n_excluded = cs.excluded_small;
-        m.mean_iou = cs.mean_iou;
-        m.covering = cs.covering;
-        m.recall_50 = cs.recall;
-        m.over_seg = cs.mean_over_segmentation;
-      }
-      const auto u = under.find(c);
-      m.under_seg = u == under.end() ? kNaN : u->second.first / u->second.second;
+      if (it != rs.classes.end()) m = it->second;
     }
-    if (m.n_objects == 0) m.mean_iou = m.covering = m.recall_50 = m.over_seg = m.under_seg = kNaN;
+    if (m.objects == 0) {
+      m.mean_iou = m.covering = m.recall = m.mean_over_segmentation =
+          m.mean_under_segmentation = kNaN;
+    }
     out.classes[c] = m;
   }
   out.has_lines = has_lines;
@@ -250,7 +220,7 @@ Json ResultsToJson(const SuiteResult& result) {
       methods[name] = jm;
     }
     frames.push_back({{"scene", f.spec.scene},
-                      {"sweep", f.spec.sweep},
+                      {"sweep", SweepAxisName(f.spec.sweep)},
                       {"sweep_value", f.spec.sweep_value},
                       {"lighting", f.lighting},
                       {"image", f.image},
@@ -288,14 +258,14 @@ std::string ResultsToCsv(const SuiteResult& result) {
                                                   Csv(m.lines.Precision()) + "," + Csv(m.lines.F())
                                             : ",,";
       for (const std::string& c : kResultClasses) {
-        const ClassMetrics& cm = m.classes.at(c);
+        const ClassScore& cm = m.classes.at(c);
         std::ostringstream t;
-        t << f.spec.sweep << "," << Csv(f.spec.sweep_value) << "," << f.spec.scene << "," << name
-          << "," << c << "," << cm.n_objects << "," << cm.n_excluded << "," << Csv(cm.mean_iou)
-          << "," << Csv(cm.covering) << "," << Csv(cm.recall_50) << "," << Csv(cm.over_seg) << ","
-          << Csv(cm.under_seg) << "," << lines << "," << m.n_regions << "," << m.n_lines << ","
+        t << SweepAxisName(f.spec.sweep) << "," << Csv(f.spec.sweep_value) << "," << f.spec.scene << "," << name
+          << "," << c << "," << cm.objects << "," << cm.excluded_small << "," << Csv(cm.mean_iou)
+          << "," << Csv(cm.covering) << "," << Csv(cm.recall) << "," << Csv(cm.mean_over_segmentation) << ","
+          << Csv(cm.mean_under_segmentation) << "," << lines << "," << m.n_regions << "," << m.n_lines << ","
           << timing << "," << lighting;
-        rows.push_back({f.spec.sweep, f.spec.sweep_value, f.spec.scene, name, c, t.str()});
+        rows.push_back({SweepAxisName(f.spec.sweep), f.spec.sweep_value, f.spec.scene, name, c, t.str()});
       }
     }
   }
@@ -327,7 +297,7 @@ std::string FormatSummaryTable(const SuiteResult& result) {
     for (const FrameResult& f : result.frames) {
       const MethodFrameResult& r = f.methods.at(m);
       for (const auto& [c, cm] : r.classes) {
-        if (cm.n_objects == 0) continue;
+        if (cm.objects == 0) continue;
         iou[c].first += cm.mean_iou;
         ++iou[c].second;
       }

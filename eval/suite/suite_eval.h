@@ -19,7 +19,7 @@
 #include "eval/metrics/line_metrics.h"
 #include "eval/metrics/region_metrics.h"
 #include "eval/suite/frames.h"
-#include "eval/suite/methods.h"
+#include "eval/suite/method_params.h"
 #include "scenegen/groundtruth/gt_io.h"
 #include "segmenter/pipeline/pipeline.h"
 
@@ -43,15 +43,11 @@ struct EvalOptions {
   bool Check(std::string* error) const;
 };
 
-// One results row's metrics (RESULTS_SCHEMA.md); NaN where undefined (no object).
-struct ClassMetrics {
-  int n_objects = 0, n_excluded = 0;
-  double mean_iou = 0, covering = 0, recall_50 = 0, over_seg = 0, under_seg = 0;
-};
-
 struct MethodFrameResult {
   RegionScores regions;
-  std::map<std::string, ClassMetrics> classes;  // kResultClasses
+  // One per kResultClasses: regions.classes' and regions.all (for "all"), the metrics of a
+  // results row (RESULTS_SCHEMA.md).
+  std::map<std::string, ClassScore> classes;
   bool has_lines = true;
   LineScores lines;
   int n_regions = 0, n_lines = 0;

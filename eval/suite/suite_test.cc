@@ -57,10 +57,10 @@ TEST(ScoreSegmentation, TruthScoresOneAndEmptyScoresZero) {
   const MethodFrameResult r = ScoreSegmentation(gt, FromTruth(gt), true, options);
   for (const char* c : {"floor", "wall", "door", "all"}) {
     EXPECT_NEAR(r.classes.at(c).mean_iou, 1.0, 1e-9) << c;
-    EXPECT_NEAR(r.classes.at(c).recall_50, 1.0, 1e-9) << c;
+    EXPECT_NEAR(r.classes.at(c).recall, 1.0, 1e-9) << c;
   }
-  EXPECT_EQ(r.classes.at("all").n_objects, 3);
-  EXPECT_EQ(r.classes.at("ceiling").n_objects, 0);
+  EXPECT_EQ(r.classes.at("all").objects, 3);
+  EXPECT_EQ(r.classes.at("ceiling").objects, 0);
   EXPECT_TRUE(std::isnan(r.classes.at("ceiling").mean_iou));
   EXPECT_NEAR(r.lines.Recall(), 1.0, 1e-9);
   EXPECT_NEAR(r.lines.Precision(), 1.0, 1e-9);
@@ -84,10 +84,10 @@ TEST(ScoreSegmentation, SmallObjectsAreExcludedAndCounted) {
   EvalOptions options;
   options.regions.min_object_area_px2 = 1000;  // the 800 px^2 door is excluded
   const MethodFrameResult r = ScoreSegmentation(gt, FromTruth(gt), true, options);
-  EXPECT_EQ(r.classes.at("door").n_objects, 0);
-  EXPECT_EQ(r.classes.at("door").n_excluded, 1);
-  EXPECT_EQ(r.classes.at("all").n_excluded, 1);
-  EXPECT_EQ(r.classes.at("all").n_objects, 2);
+  EXPECT_EQ(r.classes.at("door").objects, 0);
+  EXPECT_EQ(r.classes.at("door").excluded_small, 1);
+  EXPECT_EQ(r.classes.at("all").excluded_small, 1);
+  EXPECT_EQ(r.classes.at("all").objects, 2);
 }
 
 TEST(Methods, NamesAndParams) {

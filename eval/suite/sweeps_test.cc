@@ -36,7 +36,7 @@ Json CorridorJson(const std::string& window_wall, double azimuth_deg) {
 
 Json Normalized(const Json& raw) { return scenegen::NormalizeSceneJson(raw, "test scene"); }
 
-bool SunActs(const Json& raw) { return SweepActsOn("sun", Normalized(raw)); }
+bool SunActs(const Json& raw) { return SweepActsOn(ParseSweepAxis("sun"), Normalized(raw)); }
 
 TEST(SweepActsOn, SunNeedsAWindowInAWallFacingTheSun) {
   EXPECT_FALSE(SunActs(CorridorJson("", 90)));  // closed corridor: the sun never enters
@@ -61,20 +61,20 @@ TEST(SweepActsOn, SunNeedsAWindowInAWallFacingTheSun) {
   EXPECT_FALSE(SunActs(CorridorJson("end", 90)));
   EXPECT_FALSE(SunActs(CorridorJson("right", 180)));
   // The sun strength axis follows the same rule.
-  EXPECT_TRUE(SweepActsOn("sun_intensity", Normalized(CorridorJson("left", 90))));
-  EXPECT_FALSE(SweepActsOn("sun_intensity", Normalized(CorridorJson("left", -90))));
+  EXPECT_TRUE(SweepActsOn(ParseSweepAxis("sun_intensity"), Normalized(CorridorJson("left", 90))));
+  EXPECT_FALSE(SweepActsOn(ParseSweepAxis("sun_intensity"), Normalized(CorridorJson("left", -90))));
 }
 
 TEST(SweepActsOn, LampStrengthNeedsLampsOtherAxesAlwaysAct) {
   Json dark = CorridorJson("", 90);
   dark["geometry"]["lamps"]["enabled"] = false;
-  EXPECT_FALSE(SweepActsOn("lamp_intensity", Normalized(dark)));
-  EXPECT_TRUE(SweepActsOn("lamp_intensity", Normalized(CorridorJson("", 90))));
+  EXPECT_FALSE(SweepActsOn(ParseSweepAxis("lamp_intensity"), Normalized(dark)));
+  EXPECT_TRUE(SweepActsOn(ParseSweepAxis("lamp_intensity"), Normalized(CorridorJson("", 90))));
   for (const std::string axis :
        {"exposure", "color_temperature", "lamps", "floor_gloss", "noise"})
-    EXPECT_TRUE(SweepActsOn(axis, Normalized(dark))) << axis;  // lamps: it switches them on
+    EXPECT_TRUE(SweepActsOn(ParseSweepAxis(axis), Normalized(dark))) << axis;  // lamps: it switches them on
   try {
-    SweepActsOn("sunshine", Normalized(dark));
+    ParseSweepAxis("sunshine");
     FAIL() << "no error for an unknown axis";
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("unknown sweep axis 'sunshine' (valid: exposure, "));
@@ -84,10 +84,10 @@ TEST(SweepActsOn, LampStrengthNeedsLampsOtherAxesAlwaysAct) {
 TEST(SweepOverrides, SunStrengthScalesTheScenesOwnSun) {
   Json sunny = CorridorJson("left", 90);
   sunny["lighting"]["sun"]["intensity"] = 4.0;
-  EXPECT_THAT(SweepOverrides("sun_intensity", 2.0, Normalized(sunny)),
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("sun_intensity"), 2.0, Normalized(sunny)),
               ElementsAre("lighting.sun.enabled=true", "lighting.sun.intensity=8.0"));
   // Without a sun of its own a scene has the field's default strength, 3.
-  EXPECT_THAT(SweepOverrides("sun_intensity", 0.5, Normalized(CorridorJson("", 90))),
+  EXPECT_THAT(SweepOverrides(ParseSweepAxis("sun_intensity"), 0.5, Normalized(CorridorJson("", 90))),
               ElementsAre("lighting.sun.enabled=true", "lighting.sun.intensity=1.5"));
 }
 
@@ -115,7 +115,7 @@ std::vector<std::string> Scenes(const std::vector<FrameSpec>& frames) {
 
 Sweep QuickSweep(const std::string& axis) {
   for (const Sweep& s : DefaultSweeps(/*quick=*/true))
-    if (s.axis == axis) return s;
+    if (s.axis == ParseSweepAxis(axis)) return s;
   throw Error("no quick sweep " + axis);
 }
 
@@ -125,24 +125,24 @@ TEST(SweepBaseFrames, WindowlessFirstScenesStillGiveASunSweepOnAWindowedScene) {
   const std::vector<FrameSpec> plain = SuiteFrames(suite);
   ASSERT_EQ(plain.size(), 5u);
   // Axes that act everywhere keep the first K scenes, as before.
-  EXPECT_THAT(Scenes(SweepBaseFrames("exposure", plain, 2)), ElementsAre("a_closed", "b_closed"));
-  EXPECT_EQ(SweepBaseFrames("noise", plain, -1).size(), 5u);
+  EXPECT_THAT(Scenes(SweepBaseFrames(ParseSweepAxis("exposure"), plain, 2)), ElementsAre("a_closed", "b_closed"));
+  EXPECT_EQ(SweepBaseFrames(ParseSweepAxis("noise"), plain, -1).size(), 5u);
   // The sun axes: the first K scenes with a window facing the sun, skipping the shaded one.
-  EXPECT_THAT(Scenes(SweepBaseFrames("sun", plain, 2)),
+  EXPECT_THAT(Scenes(SweepBaseFrames(ParseSweepAxis("sun"), plain, 2)),
               ElementsAre("d_sunny_window", "e_sunny_window"));
-  EXPECT_THAT(Scenes(SweepBaseFrames("sun_intensity", plain, 1)), ElementsAre("d_sunny_window"));
-  EXPECT_THAT(Scenes(SweepBaseFrames("sun", plain, -1)),
+  EXPECT_THAT(Scenes(SweepBaseFrames(ParseSweepAxis("sun_intensity"), plain, 1)), ElementsAre("d_sunny_window"));
+  EXPECT_THAT(Scenes(SweepBaseFrames(ParseSweepAxis("sun"), plain, -1)),
               ElementsAre("d_sunny_window", "e_sunny_window"));
   // Every frame of the expanded sun sweeps comes from a scene with a window, with the sun
   // switched on or off as the value says.
   for (const std::string axis : {"sun", "sun_intensity"}) {
     const Sweep sweep = QuickSweep(axis);
-    const std::vector<FrameSpec> frames = ExpandSweep(SweepBaseFrames(axis, plain, 2), sweep);
+    const std::vector<FrameSpec> frames = ExpandSweep(SweepBaseFrames(ParseSweepAxis(axis), plain, 2), sweep);
     ASSERT_EQ(frames.size(), 2 * sweep.values.size()) << axis;
     for (const FrameSpec& f : frames) {
       EXPECT_FALSE(f.scene_json["geometry"]["windows"].empty()) << axis << " " << f.scene;
       EXPECT_EQ(f.scene_json["lighting"]["sun"]["enabled"].get<bool>(),
-                axis == "sun_intensity" || f.sweep_value != 0)
+                axis == std::string("sun_intensity") || f.sweep_value != 0)
           << axis << "=" << f.sweep_value << " " << f.scene;
     }
   }
@@ -152,11 +152,11 @@ TEST(SweepBaseFrames, NoSceneTheAxisActsOnGivesNoBaseAndSweptFramesAreRefused) {
   SuiteSpec suite;
   suite.scenes_dir = WriteSuite("shaded", /*with_sunny_windows=*/false);
   const std::vector<FrameSpec> plain = SuiteFrames(suite);
-  EXPECT_TRUE(SweepBaseFrames("sun", plain, -1).empty());
-  EXPECT_TRUE(SweepBaseFrames("sun_intensity", plain, 2).empty());
-  EXPECT_EQ(SweepBaseFrames("exposure", plain, -1).size(), 3u);
+  EXPECT_TRUE(SweepBaseFrames(ParseSweepAxis("sun"), plain, -1).empty());
+  EXPECT_TRUE(SweepBaseFrames(ParseSweepAxis("sun_intensity"), plain, 2).empty());
+  EXPECT_EQ(SweepBaseFrames(ParseSweepAxis("exposure"), plain, -1).size(), 3u);
   const std::vector<FrameSpec> swept = ExpandSweep({plain[0]}, QuickSweep("exposure"));
-  EXPECT_THROW(SweepBaseFrames("exposure", swept, -1), Error);
+  EXPECT_THROW(SweepBaseFrames(ParseSweepAxis("exposure"), swept, -1), Error);
 }
 
 // The default suite, as `lineseg report --quick` sees it: its first two scenes have no
@@ -169,7 +169,7 @@ TEST(SweepBaseFrames, DefaultSuiteSunSweepsAWindowedScene) {
   ASSERT_GE(plain.size(), 2u);
   EXPECT_TRUE(plain[0].scene_json["geometry"]["windows"].empty()) << plain[0].scene;
   EXPECT_TRUE(plain[1].scene_json["geometry"]["windows"].empty()) << plain[1].scene;
-  const std::vector<FrameSpec> base = SweepBaseFrames("sun", plain, 2);
+  const std::vector<FrameSpec> base = SweepBaseFrames(ParseSweepAxis("sun"), plain, 2);
   ASSERT_FALSE(base.empty()) << "no scene of scenes/ lets the sun in";
   // The suite's scenes with windows, in name order.
   ASSERT_EQ(base.size(), 2u);

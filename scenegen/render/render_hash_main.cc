@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "scenegen/render/renderer.h"
-#include "scenegen/render/test_worlds.h"
+#include "scenegen/testing/test_worlds.h"
 
 namespace {
 

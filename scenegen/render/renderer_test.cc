@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/geometry.h"
 #include "core/polygon_ops.h"
-#include "scenegen/render/test_worlds.h"
+#include "scenegen/testing/test_worlds.h"
 
 namespace lineseg::scenegen {
 namespace {

@@ -249,12 +249,6 @@ std::string Num2Str(double v) {
   return s.str();
 }
 
-std::string RangeText(const FieldSpec& f) {
-  std::string r = "[" + Num2Str(f.min) + ", " + Num2Str(f.max) + "]";
-  if (!f.unit.empty() && f.type != FieldType::kColor) r += " " + f.unit;
-  return r;
-}
-
 Json NormalizeNode(const Json* in, const Node& node, const std::string& path,
                    const std::string& where);
 
@@ -264,51 +258,7 @@ Json NormalizeLeaf(const Json* in, const FieldSpec& f, const std::string& path,
     if (f.default_value.is_null()) throw Error(where + ": missing required field '" + path + "'");
     return f.default_value;
   }
-  const Json& v = *in;
-  auto bad = [&](const std::string& expected) {
-    return Error(where + ": " + path + " = " + v.dump() + " is invalid: expected " + expected);
-  };
-  switch (f.type) {
-    case FieldType::kNumber:
-    case FieldType::kInteger: {
-      if (!v.is_number()) throw bad(f.type == FieldType::kInteger ? "an integer" : "a number");
-      const double d = v.get<double>();
-      if (f.type == FieldType::kInteger && d != std::floor(d)) throw bad("an integer");
-      if (!(d >= f.min && d <= f.max)) {
-        throw Error(where + ": " + path + " = " + v.dump() + " is out of range " + RangeText(f));
-      }
-      if (f.type == FieldType::kInteger) return Json(static_cast<int64_t>(d));
-      return Json(d);
-    }
-    case FieldType::kBool:
-      if (!v.is_boolean()) throw bad("true or false");
-      return v;
-    case FieldType::kString:
-      if (!v.is_string()) throw bad("a string");
-      return v;
-    case FieldType::kEnum: {
-      std::string choices;
-      for (const std::string& c : f.choices) choices += (choices.empty() ? "" : ", ") + c;
-      if (!v.is_string() ||
-          std::find(f.choices.begin(), f.choices.end(), v.get<std::string>()) == f.choices.end()) {
-        throw bad("one of " + choices);
-      }
-      return v;
-    }
-    case FieldType::kColor: {
-      if (!v.is_array() || v.size() != 3) throw bad("[r, g, b] with components in [0, 1]");
-      for (const Json& c : v) {
-        if (!c.is_number() || c.get<double>() < f.min || c.get<double>() > f.max) {
-          throw Error(where + ": " + path + " = " + v.dump() +
-                      " is out of range: each component must be in " + RangeText(f));
-        }
-      }
-      return v;
-    }
-    case FieldType::kList:
-      break;
-  }
-  return v;
+  return CheckOptionValue(f, *in, path, where);
 }
 
 Json NormalizeNode(const Json* in, const Node& node, const std::string& path,
@@ -384,29 +334,7 @@ const std::vector<FieldSpec>& SceneFields() {
   return fields;
 }
 
-std::string FieldTableMarkdown() {
-  std::string out = "| field | type | unit | default | range / choices | meaning |\n";
-  out += "|---|---|---|---|---|---|\n";
-  for (const FieldSpec& f : SceneFields()) {
-    std::string type, range;
-    switch (f.type) {
-      case FieldType::kNumber: type = "number"; range = "[" + Num2Str(f.min) + ", " + Num2Str(f.max) + "]"; break;
-      case FieldType::kInteger: type = "integer"; range = "[" + Num2Str(f.min) + ", " + Num2Str(f.max) + "]"; break;
-      case FieldType::kBool: type = "bool"; range = "true, false"; break;
-      case FieldType::kString: type = "string"; break;
-      case FieldType::kEnum:
-        type = "string";
-        for (const std::string& c : f.choices) range += (range.empty() ? "" : ", ") + c;
-        break;
-      case FieldType::kColor: type = "[r,g,b]"; range = "each in [0, 1]"; break;
-      case FieldType::kList: type = "list"; break;
-    }
-    const std::string def = f.default_value.is_null() ? "required" : f.default_value.dump();
-    out += "| `" + f.path + "` | " + type + " | " + f.unit + " | `" + def + "` | " + range +
-           " | " + f.doc + " |\n";
-  }
-  return out;
-}
+std::string FieldTableMarkdown() { return OptionTableMarkdown(SceneFields()); }
 
 nlohmann::json NormalizeSceneJson(const nlohmann::json& raw, const std::string& where) {
   return NormalizeNode(&raw, SchemaRoot(), "", where);

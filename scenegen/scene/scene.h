@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "scenegen/world/world.h"
 
 namespace lineseg::scenegen {
@@ -105,17 +106,10 @@ struct Scene {
 
 // ---- The field registry -------------------------------------------------------------------
 
-enum class FieldType { kNumber, kInteger, kBool, kString, kEnum, kColor, kList };
-
-struct FieldSpec {
-  std::string path;             // "geometry.width_m"; list items: "geometry.doors[].width_m"
-  FieldType type = FieldType::kNumber;
-  nlohmann::json default_value;  // null: required (list items only)
-  double min = 0, max = 0;      // kNumber, kInteger; every component of kColor
-  std::vector<std::string> choices;  // kEnum
-  std::string unit;             // "m", "deg", "K", "px", "" for none
-  std::string doc;
-};
+// Scene fields are options like any other (core/option_table.h): path, type, default,
+// range, unit, meaning; paths like "geometry.width_m", list items "geometry.doors[].width_m".
+using FieldType = OptionType;
+using FieldSpec = OptionSpec;
 
 const std::vector<FieldSpec>& SceneFields();
 // The registry as a Markdown table (the one in scenes/README.md between the field markers).

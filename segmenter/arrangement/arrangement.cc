@@ -7,8 +7,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/disjoint_sets.h"
 #include "core/error.h"
-#include "segmenter/regions/disjoint_sets.h"
 
 namespace lineseg {
 

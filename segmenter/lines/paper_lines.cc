@@ -3,16 +3,13 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/timer.h"
 
 namespace lineseg {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using Clock = SteadyClock;
 
 }  // namespace
 

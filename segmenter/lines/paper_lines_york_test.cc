@@ -1,43 +1,45 @@
 // Accuracy of the paper's line detector on the York Urban training photos (label
-// `accuracy`; skipped when the dataset is absent). Metric: lines/york_test_util.h.
+// `accuracy`; skipped when the dataset is absent). Metric: the project's one line-coverage
+// metric, eval/metrics/line_metrics.h (exact, length-weighted, 2 px / 5 deg as in the York
+// README), on the dataset as eval/datasets/line_dataset.h reads it — the same numbers
+// `lineseg eval lines --lines paper` prints. (A test may use a higher layer's code; the
+// library may not.)
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "core/image_io.h"
+#include "eval/datasets/line_dataset.h"
+#include "eval/metrics/line_metrics.h"
 #include "segmenter/lines/paper_lines.h"
-#include "segmenter/lines/york_test_util.h"
 
 namespace lineseg {
 namespace {
 
-// Coverage tolerances of the York README: 2 px, 5°.
-constexpr double kMaxDistancePx = 2.0;
-constexpr double kMaxAngleDeg = 5.0;
-
 // Floors earned by measurement with the default options (segmenter/README.md,
-// "Stages 1-5: lines": recall 0.811, precision 0.363 on the 51 images), a little below
+// "Stages 1-5: lines": recall 0.808, precision 0.365 on the 51 images), a little below
 // the measured values so that harmless changes (rounding, OpenCV versions) do not fail.
 // EDLines reaches recall 0.80, precision 0.35 in the same metric.
 constexpr double kMinRecall = 0.79;
 constexpr double kMinPrecision = 0.34;
 
 TEST(PaperLinesYork, RecallAndPrecisionFloors) {
-  const std::vector<testing::YorkImage> images = testing::ListYorkImages(LINESEG_YORK_DIR);
-  if (images.empty()) GTEST_SKIP() << "York Urban data not found at " << LINESEG_YORK_DIR;
-  const PaperLineOptions options;
-  testing::CoverageSums recall, precision;
-  for (const testing::YorkImage& image : images) {
-    const LineDetection d = DetectPaperLinesInImage(ReadImage(image.image_path), options);
-    testing::AddCoverage(image.truth, d.segments, kMaxDistancePx, kMaxAngleDeg, &recall);
-    testing::AddCoverage(d.segments, image.truth, kMaxDistancePx, kMaxAngleDeg, &precision);
+  if (!std::filesystem::is_directory(LINESEG_YORK_DIR)) {
+    GTEST_SKIP() << "York Urban data not found at " << LINESEG_YORK_DIR;
   }
-  const double r = recall.Ratio(), p = precision.Ratio();
-  std::printf("York Urban (%zu images): recall %.3f precision %.3f F %.3f\n", images.size(), r,
-              p, 2 * p * r / (p + r));
-  EXPECT_GE(r, kMinRecall);
-  EXPECT_GE(p, kMinPrecision);
+  const std::vector<LineDatasetImage> images = ReadLineDataset(LINESEG_YORK_DIR);
+  const PaperLineOptions options;
+  LineScores sums;
+  for (const LineDatasetImage& image : images) {
+    const LineDetection d = DetectPaperLinesInImage(ReadImage(image.image_path), options);
+    sums += ScoreLines(image.lines, d.segments, LineMatchOptions{});
+  }
+  std::printf("York Urban (%zu images): recall %.3f precision %.3f F %.3f\n", images.size(),
+              sums.Recall(), sums.Precision(), sums.F());
+  EXPECT_GE(sums.Recall(), kMinRecall);
+  EXPECT_GE(sums.Precision(), kMinPrecision);
 }
 
 }  // namespace

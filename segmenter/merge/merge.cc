@@ -6,8 +6,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/disjoint_sets.h"
 #include "core/error.h"
-#include "segmenter/regions/disjoint_sets.h"
 
 namespace lineseg {
 

@@ -1,71 +1,44 @@
 #include "segmenter/pipeline/options_io.h"
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include "core/error.h"
+#include "core/option_table.h"
 
 namespace lineseg {
 namespace {
 
 using Json = nlohmann::json;
 
-struct Field {
-  std::string section, key;
-  std::function<Json()> get;
-  std::function<void(const Json&, const std::string&)> set;
-};
+constexpr double kInf = kUnbounded;
+constexpr bool kOpenBelow = true;  // the range excludes its minimum
 
-template <typename T>
-Field Number(const char* section, const char* key, T* value) {
-  return {section, key, [value] { return Json(*value); },
-          [value](const Json& j, const std::string& where) {
-            if (!j.is_number()) throw Error(where + " must be a number, got " + j.dump());
-            if constexpr (std::is_integral_v<T>) {
-              if (!j.is_number_integer() && j.get<double>() != static_cast<T>(j.get<double>())) {
-                throw Error(where + " must be an integer, got " + j.dump());
-              }
-              *value = static_cast<T>(j.get<double>());
-            } else {
-              *value = j.get<T>();
-            }
-          }};
+BoundOption Number(const char* section, const char* key, auto* value, double min, double max,
+                   const char* unit, const char* doc, bool min_exclusive = false) {
+  return BindNumber(std::string(section) + "." + key, value, min, max, unit, doc, min_exclusive);
 }
-
-Field Bool(const char* section, const char* key, bool* value) {
-  return {section, key, [value] { return Json(*value); },
-          [value](const Json& j, const std::string& where) {
-            if (!j.is_boolean()) throw Error(where + " must be true or false, got " + j.dump());
-            *value = j.get<bool>();
-          }};
+BoundOption Bool(const char* section, const char* key, bool* value, const char* doc) {
+  return BindBool(std::string(section) + "." + key, value, doc);
 }
-
 template <typename E>
-Field Enum(const char* section, const char* key, E* value,
-           std::vector<std::pair<E, std::string>> names) {
-  return {section, key,
-          [value, names] {
-            for (const auto& [e, n] : names) {
-              if (e == *value) return Json(n);
-            }
-            return Json("?");
-          },
-          [value, names](const Json& j, const std::string& where) {
-            std::string allowed;
-            for (const auto& [e, n] : names) {
-              if (j.is_string() && j.get<std::string>() == n) {
-                *value = e;
-                return;
-              }
-              allowed += (allowed.empty() ? "\"" : ", \"") + n + "\"";
-            }
-            throw Error(where + " must be one of " + allowed + ", got " + j.dump());
-          }};
+BoundOption Enum(const char* section, const char* key, E* value,
+                 std::vector<std::pair<E, std::string>> names, const char* doc) {
+  return BindEnum(std::string(section) + "." + key, value, std::move(names), doc);
 }
 
-std::vector<Field> Fields(PaperSegmenterOptions* o) {
+std::string SectionOf(const OptionSpec& spec) { return spec.path.substr(0, spec.path.find('.')); }
+std::string KeyOf(const OptionSpec& spec) { return spec.path.substr(spec.path.find('.') + 1); }
+
+// Every option of the pipeline, in the order of the stages. The ranges are the stages'
+// Check() ranges (a test holds both to each other); cross-field rules (high >= low, snap <
+// merge distance, ...) stay in Check().
+}  // namespace
+
+std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* o) {
   PreprocessOptions& pre = o->lines.preprocess;
   EdgeOptions& ed = o->lines.edges;
   ThinningOptions& th = o->lines.thinning;
@@ -76,85 +49,118 @@ std::vector<Field> Fields(PaperSegmenterOptions* o) {
   MergeOptions& me = o->polygons.merge;
   ObjectsOptions& ob = o->polygons.objects;
   return {
-      Number("preprocess", "smoothing_sigma_px", &pre.smoothing_sigma_px),
-      Bool("preprocess", "smooth_yuv", &pre.smooth_yuv),
+      Number("preprocess", "smoothing_sigma_px", &pre.smoothing_sigma_px, 0, 10, "px",
+             "Gaussian smoothing of the grey image before Canny (0: none)"),
+      Bool("preprocess", "smooth_yuv", &pre.smooth_yuv,
+           "smooth the YUV image of the homogeneity test too"),
       Enum("edges", "mode", &ed.mode,
            {{CannyThresholdMode::kAbsolute, "absolute"},
-            {CannyThresholdMode::kMedianRelative, "median_relative"}}),
-      Number("edges", "low_threshold", &ed.low_threshold),
-      Number("edges", "high_threshold", &ed.high_threshold),
-      Number("edges", "low_ratio", &ed.low_ratio),
-      Number("edges", "high_ratio", &ed.high_ratio),
-      Number("edges", "min_low_threshold", &ed.min_low_threshold),
-      Number("edges", "aperture_size", &ed.aperture_size),
-      Bool("edges", "l2_gradient", &ed.l2_gradient),
-      Bool("thinning", "remove_staircase", &th.remove_staircase),
-      Number("thinning", "max_rounds", &th.max_rounds),
-      Number("chains", "curvature_span_points", &ch.curvature_span_points),
-      Number("chains", "max_string_height_px", &ch.max_string_height_px),
-      Number("chains", "min_length_points", &ch.min_length_points),
+            {CannyThresholdMode::kMedianRelative, "median_relative"}},
+           "Canny thresholds: absolute levels, or ratios of the median gradient"),
+      Number("edges", "low_threshold", &ed.low_threshold, 0, kInf, "",
+             "absolute mode: Canny's low hysteresis threshold (gradient magnitude)"),
+      Number("edges", "high_threshold", &ed.high_threshold, 0, kInf, "",
+             "absolute mode: Canny's high threshold (>= low_threshold)"),
+      Number("edges", "low_ratio", &ed.low_ratio, 0, kInf, "",
+             "median_relative mode: low = max(min_low_threshold, low_ratio * median)",
+             kOpenBelow),
+      Number("edges", "high_ratio", &ed.high_ratio, 0, kInf, "",
+             "median_relative mode: high = high_ratio * median (>= low_ratio)", kOpenBelow),
+      Number("edges", "min_low_threshold", &ed.min_low_threshold, 0, kInf, "",
+             "median_relative mode: floor of the low threshold"),
+      Number("edges", "aperture_size", &ed.aperture_size, 3, 7, "",
+             "Sobel aperture: 3, 5 or 7"),
+      Bool("edges", "l2_gradient", &ed.l2_gradient,
+           "gradient magnitude as the L2 norm (else L1)"),
+      Bool("thinning", "remove_staircase", &th.remove_staircase,
+           "after Golay L, remove the 4-connected staircase pixels"),
+      Number("thinning", "max_rounds", &th.max_rounds, 1, kInf, "",
+             "upper bound on thinning rounds (each removes at least one pixel)"),
+      Number("chains", "curvature_span_points", &ch.curvature_span_points, 3, 50, "points",
+             "span s of the string-height curvature test"),
+      Number("chains", "max_string_height_px", &ch.max_string_height_px, 0, 10, "px",
+             "a chain ends before a point lifting the string height above this", kOpenBelow),
+      Number("chains", "min_length_points", &ch.min_length_points, 2, 100000, "points",
+             "shorter chains are dropped"),
       Enum("fit", "method", &fit.method,
            {{LineFitMethod::kTotalLeastSquares, "total_least_squares"},
-            {LineFitMethod::kTwoForm, "two_form"}}),
-      Bool("fit", "split_chains", &fit.split_chains),
-      Number("fit", "split_max_distance_px", &fit.split_max_distance_px),
-      Number("fit", "min_points", &fit.min_points),
-      Bool("fit", "merge_collinear", &fit.merge_collinear),
-      Number("fit", "merge_max_angle_deg", &fit.merge_max_angle_deg),
-      Number("fit", "merge_max_offset_px", &fit.merge_max_offset_px),
-      Number("fit", "merge_max_gap_px", &fit.merge_max_gap_px),
-      Number("fit", "merge_max_rms_px", &fit.merge_max_rms_px),
-      Number("fit", "merge_min_support", &fit.merge_min_support),
-      Number("fit", "min_length_px", &fit.min_length_px),
-      Number("arrangement", "merge_distance_px", &ar.merge_distance_px),
-      Number("arrangement", "snap_distance_px", &ar.snap_distance_px),
-      Number("arrangement", "min_support_fraction", &ar.min_support_fraction),
-      Number("arrangement", "min_segment_length_px", &ar.min_segment_length_px),
-      Bool("arrangement", "split_crossings", &ar.split_crossings),
-      Number("homogeneity", "weight_y", &ho.weight_y),
-      Number("homogeneity", "weight_u", &ho.weight_u),
-      Number("homogeneity", "weight_v", &ho.weight_v),
-      Number("homogeneity", "k", &ho.k),
-      Number("homogeneity", "sigma_scale", &ho.sigma_scale),
-      Number("homogeneity", "min_homogeneity", &ho.min_homogeneity),
-      Number("homogeneity", "min_pixels", &ho.min_pixels),
-      Number("merge", "weight_y", &me.weight_y),
-      Number("merge", "weight_u", &me.weight_u),
-      Number("merge", "weight_v", &me.weight_v),
-      Number("merge", "max_colour_distance", &me.max_colour_distance),
-      Bool("merge", "compare_region_means", &me.compare_region_means),
-      Number("objects", "min_region_pixels", &ob.min_region_pixels),
-      Number("objects", "collinear_tolerance_px", &ob.collinear_tolerance_px),
-      Bool("pipeline", "validate", &o->polygons.validate),
-      Number("pipeline", "max_megapixels", &o->max_megapixels),
+            {LineFitMethod::kTwoForm, "two_form"}},
+           "line fit: total least squares, or the paper's two-form fit"),
+      Bool("fit", "split_chains", &fit.split_chains,
+           "trim and Douglas-Peucker-split chains whose fit is off"),
+      Number("fit", "split_max_distance_px", &fit.split_max_distance_px, 0, 100, "px",
+             "split while a point is farther than this from the chord", kOpenBelow),
+      Number("fit", "min_points", &fit.min_points, 2, 100000, "points",
+             "pieces with fewer points are dropped"),
+      Bool("fit", "merge_collinear", &fit.merge_collinear, "merge collinear segments"),
+      Number("fit", "merge_max_angle_deg", &fit.merge_max_angle_deg, 0, 45, "deg",
+             "merge: directions differ by at most this"),
+      Number("fit", "merge_max_offset_px", &fit.merge_max_offset_px, 0, 50, "px",
+             "merge: every endpoint within this of the other's line"),
+      Number("fit", "merge_max_gap_px", &fit.merge_max_gap_px, 0, 10000, "px",
+             "merge: gap along the line at most this"),
+      Number("fit", "merge_max_rms_px", &fit.merge_max_rms_px, 0, 50, "px",
+             "merge: rms distance of the merged fit at most this", kOpenBelow),
+      Number("fit", "merge_min_support", &fit.merge_min_support, 0, 1, "",
+             "merge: points per pixel of merged length at least this"),
+      Number("fit", "min_length_px", &fit.min_length_px, 0, 100000, "px",
+             "segments shorter than this are dropped after merging"),
+      Number("arrangement", "merge_distance_px", &ar.merge_distance_px, 0, 10, "px",
+             "lines this close everywhere in the image are one line", kOpenBelow),
+      Number("arrangement", "snap_distance_px", &ar.snap_distance_px, 0, 10, "px",
+             "crossings this close are one vertex (< merge_distance_px)", kOpenBelow),
+      Number("arrangement", "min_support_fraction", &ar.min_support_fraction, 0, 1, "",
+             "an edge is supported when this fraction of it lies on a detected segment",
+             kOpenBelow),
+      Number("arrangement", "min_segment_length_px", &ar.min_segment_length_px, 0, kInf, "px",
+             "shorter segments are not extended (0: all are)"),
+      Bool("arrangement", "split_crossings", &ar.split_crossings,
+           "split edges that cross without a shared vertex (planar at every knot)"),
+      Number("homogeneity", "weight_y", &ho.weight_y, 0, kInf, "", "weight of Y in sigma_w"),
+      Number("homogeneity", "weight_u", &ho.weight_u, 0, kInf, "", "weight of U in sigma_w"),
+      Number("homogeneity", "weight_v", &ho.weight_v, 0, kInf, "", "weight of V in sigma_w"),
+      Number("homogeneity", "k", &ho.k, 0, kInf, "", "H of a constant face", kOpenBelow),
+      Number("homogeneity", "sigma_scale", &ho.sigma_scale, 0, 255, "grey levels",
+             "sigma_0: the spread at which H falls to k / 2", kOpenBelow),
+      Number("homogeneity", "min_homogeneity", &ho.min_homogeneity, 0, kInf, "",
+             "a face is kept when H >= this (<= k)"),
+      Number("homogeneity", "min_pixels", &ho.min_pixels, 1, kInf, "pixels",
+             "faces with fewer pixels are never kept"),
+      Number("merge", "weight_y", &me.weight_y, 0, kInf, "", "weight of Y in the colour distance"),
+      Number("merge", "weight_u", &me.weight_u, 0, kInf, "", "weight of U in the colour distance"),
+      Number("merge", "weight_v", &me.weight_v, 0, kInf, "", "weight of V in the colour distance"),
+      Number("merge", "max_colour_distance", &me.max_colour_distance, 0, 500, "grey levels",
+             "adjacent faces merge when their colour distance is at most this"),
+      Bool("merge", "compare_region_means", &me.compare_region_means,
+           "compare the merged regions' means (else the two faces')"),
+      Number("objects", "min_region_pixels", &ob.min_region_pixels, 0, kInf, "pixels",
+             "regions with fewer pixels are dropped"),
+      Number("objects", "collinear_tolerance_px", &ob.collinear_tolerance_px, 0, 1, "px",
+             "outline vertices this close to their neighbours' chord are dropped"),
+      Bool("pipeline", "validate", &o->polygons.validate,
+           "validate every arrangement (a failure is reported in the output)"),
+      Number("pipeline", "max_megapixels", &o->max_megapixels, 0.01, 100, "MP",
+             "larger images are downscaled first (output in input coordinates)"),
   };
 }
 
+namespace {
+
+std::vector<BoundOption> Fields(PaperSegmenterOptions* o) { return BindSegmenterOptions(o); }
+
 void SetField(PaperSegmenterOptions* options, const std::string& section, const std::string& key,
               const Json& value, const std::string& where) {
-  std::vector<Field> fields = Fields(options);
-  bool section_known = false;
-  std::string keys;
-  for (Field& f : fields) {
-    if (f.section != section) continue;
-    section_known = true;
-    if (f.key == key) {
-      f.set(value, where);
+  const std::vector<BoundOption> fields = Fields(options);
+  std::string sections;
+  for (const BoundOption& f : fields) {
+    if (SectionOf(f.spec) == section) {
+      SetBoundOption(fields, section + "." + key, value, where);
       return;
     }
-    keys += (keys.empty() ? "" : ", ") + f.key;
+    if (sections.find(SectionOf(f.spec)) == std::string::npos)
+      sections += (sections.empty() ? "" : ", ") + SectionOf(f.spec);
   }
-  if (!section_known) {
-    std::string sections;
-    for (const Field& f : fields) {
-      if (sections.find(f.section) == std::string::npos) {
-        sections += (sections.empty() ? "" : ", ") + f.section;
-      }
-    }
-    throw Error(where + ": unknown section \"" + section + "\" (known: " + sections + ")");
-  }
-  throw Error(where + ": unknown option \"" + section + "." + key + "\" (known in " + section +
-              ": " + keys + ")");
+  throw Error(where + ": unknown section \"" + section + "\" (known: " + sections + ")");
 }
 
 void CheckOrThrow(const PaperSegmenterOptions& options, const std::string& where) {
@@ -164,10 +170,15 @@ void CheckOrThrow(const PaperSegmenterOptions& options, const std::string& where
 
 }  // namespace
 
+std::vector<OptionSpec> SegmenterOptionSpecs() {
+  PaperSegmenterOptions defaults;
+  return SpecsOf(Fields(&defaults));
+}
+
 Json OptionsToJson(const PaperSegmenterOptions& options) {
   PaperSegmenterOptions copy = options;
   Json j = Json::object();
-  for (const Field& f : Fields(&copy)) j[f.section][f.key] = f.get();
+  for (const BoundOption& f : Fields(&copy)) j[SectionOf(f.spec)][KeyOf(f.spec)] = f.get();
   return j;
 }
 
@@ -178,7 +189,7 @@ void ApplyOptionsJson(const Json& j, const std::string& where, PaperSegmenterOpt
       throw Error(where + "." + section + " must be an object of options, got " + values.dump());
     }
     for (const auto& [key, value] : values.items()) {
-      SetField(options, section, key, value, where + "." + section + "." + key);
+      SetField(options, section, key, value, where);
     }
   }
   CheckOrThrow(*options, where);
@@ -195,7 +206,7 @@ void ApplyOptionAssignment(const std::string& assignment, PaperSegmenterOptions*
   const std::string text = assignment.substr(eq + 1);
   Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded()) value = text;
-  SetField(options, section, key, value, "--set " + section + "." + key);
+  SetField(options, section, key, value, "--set");
   CheckOrThrow(*options, "--set " + assignment);
 }
 

@@ -11,9 +11,18 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/option_table.h"
 #include "segmenter/pipeline/pipeline.h"
 
 namespace lineseg {
+
+// The table of every option: path "section.key", type, default (PaperSegmenterOptions{}'s),
+// range, unit and meaning (core/option_table.h). A value read from JSON or --set is checked
+// against it (the common message), then the whole struct by its Check() (cross-field rules).
+// `lineseg segment --list-params` prints it.
+std::vector<OptionSpec> SegmenterOptionSpecs();
+// The same table bound to the fields of `options` (which must outlive it).
+std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* options);
 
 // Every option in effect.
 nlohmann::json OptionsToJson(const PaperSegmenterOptions& options);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/timer.h"
 #include "segmenter/pipeline/options_io.h"
 
 namespace lineseg {
@@ -25,11 +26,7 @@ bool PaperSegmenterOptions::Check(std::string* error) const {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = SteadyClock;
 
 void ScaleRing(double s, Ring* ring) {
   for (Vec2& p : *ring) p = (p + Vec2(0.5, 0.5)) * s - Vec2(0.5, 0.5);

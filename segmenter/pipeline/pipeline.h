@@ -36,7 +36,7 @@ struct Timing {  // milliseconds, wall clock
   double preprocess = 0, edges = 0, lines = 0, intersections = 0, polygons = 0,
          homogeneity = 0, merge = 0, total = 0;
   // Stages of other methods (the region baselines' "segment", "regions"), written after the
-  // standard keys in this order (segmenter/baselines/methods.h).
+  // standard keys in this order (baselines/registry/registry.h).
   std::vector<std::pair<std::string, double>> extra;
 };
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
@@ -125,6 +127,38 @@ TEST(OptionsIo, RoundTripsAndNamesBadOptions) {
   EXPECT_EQ(back.lines.fit.method, LineFitMethod::kTwoForm);
   EXPECT_THROW(ApplyOptionAssignment("arrangement.snap_distance_px=5", &back), Error);
   EXPECT_THROW(ApplyOptionAssignment("nonsense", &back), Error);
+}
+
+// The table's ranges are the stages' Check() ranges: a value just outside a finite bound
+// (set on the struct directly, past the table) fails Check(), and the defaults pass.
+TEST(OptionsIo, TheTableRangesAreTheChecksRanges) {
+  PaperSegmenterOptions defaults;
+  std::string error;
+  ASSERT_TRUE(defaults.Check(&error)) << error;
+  for (const OptionSpec& spec : SegmenterOptionSpecs()) {
+    if (spec.type != OptionType::kNumber && spec.type != OptionType::kInteger) continue;
+    const double step = spec.type == OptionType::kInteger ? 1.0 : 1e-6;
+    std::vector<double> outside;
+    if (std::isfinite(spec.min)) outside.push_back(spec.min_exclusive ? spec.min : spec.min - step);
+    if (std::isfinite(spec.max)) outside.push_back(spec.max + step);
+    for (const double v : outside) {
+      PaperSegmenterOptions o;
+      for (const BoundOption& b : BindSegmenterOptions(&o))
+        if (b.spec.path == spec.path) b.set(nlohmann::json(v));
+      EXPECT_FALSE(o.Check(&error)) << spec.path << " = " << v << " passes Check()";
+      // ...and the table refuses it with the common message.
+      PaperSegmenterOptions t;
+      const std::string section = spec.path.substr(0, spec.path.find('.'));
+      const std::string key = spec.path.substr(spec.path.find('.') + 1);
+      try {
+        ApplyOptionsJson({{section, {{key, v}}}}, "p.json", &t);
+        ADD_FAILURE() << spec.path << " = " << v << " accepted";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("p.json: " + spec.path + " = "), std::string::npos)
+            << e.what();
+      }
+    }
+  }
 }
 
 TEST(SegmentationIo, WritesAndReadsBackEveryField) {

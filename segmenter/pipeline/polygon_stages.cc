@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/timer.h"
 
 namespace lineseg {
 
@@ -12,11 +13,6 @@ bool PolygonStagesOptions::Check(std::string* error) const {
 }
 
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-      .count();
-}
 
 }  // namespace
 
@@ -29,11 +25,11 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
                 std::to_string(yuv.type()));
   }
   PolygonStagesResult r;
-  auto t = std::chrono::steady_clock::now();
+  auto t = SteadyClock::now();
   r.arrangement = BuildArrangement(lines, yuv.cols, yuv.rows, options.arrangement);
   r.ms_intersections = MsSince(t);
 
-  t = std::chrono::steady_clock::now();
+  t = SteadyClock::now();
   r.faces = BuildFaces(&r.arrangement);
   if (options.validate) {
     ValidateOptions v;
@@ -42,11 +38,11 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   }
   r.ms_polygons = MsSince(t);
 
-  t = std::chrono::steady_clock::now();
+  t = SteadyClock::now();
   r.homogeneity = TestHomogeneity(r.arrangement, r.faces, yuv, options.homogeneity);
   r.ms_homogeneity = MsSince(t);
 
-  t = std::chrono::steady_clock::now();
+  t = SteadyClock::now();
   r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
   r.regions = BuildObjects(r.arrangement, r.faces, r.homogeneity.stats, r.merge, options.objects);
   r.ms_merge = MsSince(t);

@@ -1,0 +1,182 @@
+#include "eval/report/report.h"
+
+#include <opencv2/core.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/image_io.h"
+#include "core/json_io.h"
+#include "core/process.h"
+#include "core/version.h"
+#include "eval/suite/frames.h"
+#include "eval/suite/suite_eval.h"
+#include "scenegen/render/renderer.h"
+#include "segmenter/pipeline/panels.h"
+#include "segmenter/pipeline/pipeline.h"
+
+namespace lineseg::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The panels make_report.py takes in order: edges, thinned+chains, lines, intersections,
+// faces, objects (reports/README.md, --panels).
+const std::vector<std::string>& ReportPanelNames() {
+  static const std::vector<std::string> names = {"edges", "chains", "lines",
+                                                 "intersections", "faces", "objects"};
+  return names;
+}
+
+// Runs the paper's method on `image_path` and writes its Fig. 6 panels to
+// panels_dir/<name>.png; returns the six files in make_report.py's order.
+std::vector<fs::path> WritePanels(const fs::path& image_path, const fs::path& panels_dir) {
+  const cv::Mat image = ReadImage(image_path);
+  SegmentationDebug debug;
+  SegmentImage(image, PaperSegmenterOptions{}, &debug);
+  fs::create_directories(panels_dir);
+  std::vector<fs::path> files;
+  const auto panels = RenderStagePanels(debug);
+  for (const std::string& name : ReportPanelNames()) {
+    bool found = false;
+    for (const auto& [panel_name, panel] : panels) {
+      if (panel_name != name) continue;
+      files.push_back(panels_dir / (name + ".png"));
+      WriteImage(files.back(), panel);
+      found = true;
+    }
+    if (!found) throw Error("RenderStagePanels gave no '" + name + "' panel");
+  }
+  return files;
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
+
+}  // namespace
+
+bool ReportOptions::Check(std::string* error) const {
+  std::string e;
+  if (out_dir.empty()) e = "no report folder (--out)";
+  else if (gallery < 0 || gallery > 12) e = "--gallery must be in 0..12, got " + std::to_string(gallery);
+  else if (sweep_scenes < -1) e = "--sweep-scenes must be >= 0 (or -1 for all), got " + std::to_string(sweep_scenes);
+  else if (python.empty() || report_script.empty()) e = "no interpreter or report script given";
+  if (e.empty()) return true;
+  if (error) *error = e;
+  return false;
+}
+
+int MakeReport(const ReportOptions& args, fs::path* index_html) {
+  std::string error;
+  if (!args.Check(&error)) throw Error(error);
+  EvalOptions options;
+  options.methods = args.methods;
+  options.write_segmentations = args.gallery > 0;
+  if (!options.Check(&error)) throw Error("--methods: " + error);
+  SuiteSpec suite;
+  // Neither --suite nor --random: the default suite of this source tree.
+  suite.scenes_dir = args.scenes_dir.empty() && args.random_count == 0
+                         ? args.default_scenes_dir
+                         : args.scenes_dir;
+  suite.random_count = args.random_count;
+  suite.random_seed = args.seed;
+  const std::vector<FrameSpec> suite_frames = SuiteFrames(suite);
+  std::vector<FrameSpec> plain = suite_frames;
+  if (args.quick && plain.size() > 2) plain.resize(2);
+  // Each axis sweeps the first K suite scenes it changes (SweepBaseFrames): the sun axes
+  // need a window facing the sun, which the first scenes may lack.
+  const int max_base = args.quick ? 2 : args.sweep_scenes;
+  std::vector<FrameSpec> frames = plain;
+  std::vector<std::string> swept_scenes, left_out;
+  for (const Sweep& sweep : DefaultSweeps(args.quick)) {
+    const std::vector<FrameSpec> base =
+        SweepBaseFrames(sweep.axis, suite_frames, max_base);
+    if (base.empty()) left_out.push_back(SweepAxisName(sweep.axis));
+    for (const FrameSpec& b : base)
+      if (std::find(swept_scenes.begin(), swept_scenes.end(), b.scene) == swept_scenes.end())
+        swept_scenes.push_back(b.scene);
+    for (FrameSpec& f : ExpandSweep(base, sweep)) frames.push_back(std::move(f));
+  }
+  if (!left_out.empty() && !args.quiet) {
+    std::string axes;
+    for (const std::string& a : left_out) axes += (axes.empty() ? "" : ", ") + a;
+    std::fprintf(stderr,
+                 "lineseg report: note: no scene of the suite is changed by the %s sweep "
+                 "(the sun needs a window in a wall facing it, lamp strength needs lamps), so "
+                 "it is left out\n",
+                 axes.c_str());
+  }
+
+  const fs::path out(args.out_dir);
+  const fs::path eval_dir = out / "eval";
+  EnsureWritableDirectory(out);
+  EnsureWritableDirectory(eval_dir);
+  const bool progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
+  if (progress)
+    std::fprintf(stderr, "lineseg report: %zu frames (%zu plain, %zu scenes swept) x %zu methods\n",
+                 frames.size(), plain.size(), swept_scenes.size(), options.methods.size());
+  cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
+  SuiteResult result = EvaluateFrames(
+      frames, out / "frames", eval_dir, options, [&](int done, int total) {
+        if (progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
+        if (progress && done == total) std::fprintf(stderr, "\n");
+      });
+  cv::setNumThreads(-1);
+  result.suite = suite.scenes_dir.empty() ? "random" : suite.scenes_dir.string();
+  if (args.random_count > 0)
+    result.suite += " + random " + std::to_string(args.random_count) + " seed " +
+                    std::to_string(args.seed);
+  if (args.quick) result.suite += " (--quick)";
+  result.software["lineseg"] = kVersion;
+  // Every frame reused: no GL context was made; make one to name the renderer anyway.
+  if (result.software.value("gl_renderer", "").empty()) {
+    scenegen::Renderer renderer;
+    result.software["gl_renderer"] = renderer.GlRenderer();
+    result.software["gl_version"] = renderer.GlVersion();
+  }
+  WriteJsonFile(eval_dir / "results.json", ResultsToJson(result));
+  WriteFileAtomic(eval_dir / "results.csv", ResultsToCsv(result));
+  if (!args.quiet) std::printf("%s", FormatSummaryTable(result).c_str());
+
+  const FrameResult& first = result.frames.front();
+  const fs::path first_image = fs::path(first.image).is_absolute()
+                                   ? fs::path(first.image)
+                                   : eval_dir / first.image;
+  if (progress) std::fprintf(stderr, "  Fig. 6 panels of %s\n", first.spec.scene.c_str());
+  const std::vector<fs::path> panels = WritePanels(first_image, out / "panels");
+
+  std::vector<std::string> argv = {args.python, args.report_script.string(),
+                                   "--results", eval_dir.string(),
+                                   "--out", out.string(),
+                                   "--frames-root", eval_dir.string(),
+                                   "--gallery", std::to_string(args.gallery),
+                                   "--methods", Joined(args.methods),
+                                   "--panels-title", "Fig. 6 stages: " + first.spec.scene,
+                                   "--quiet",
+                                   "--panels"};
+  for (const fs::path& p : panels) argv.push_back(p.string());
+  if (progress) std::fprintf(stderr, "  plots and index.html (reports/make_report.py)\n");
+  const int code = RunProcess(argv, {"MPLCONFIGDIR=" + (out / ".mplconfig").string()});
+  if (code != 0) {
+    std::fprintf(stderr,
+                 "lineseg report: error: %s %s failed with exit code %d%s; results are in %s\n",
+                 argv[0].c_str(), argv[1].c_str(), code,
+                 code == 3 ? " (the interpreter lacks matplotlib/numpy/jinja2)"
+                 : code == 2 ? " (bad input, see its message above)"
+                             : "",
+                 eval_dir.c_str());
+    return code == 0 ? 1 : code;
+  }
+  if (index_html) *index_html = fs::absolute(out / "index.html").lexically_normal();
+  return 0;
+}
+
+
+}  // namespace lineseg::eval

@@ -1,0 +1,55 @@
+#include "eval/suite/method_params.h"
+
+#include "baselines/registry/registry.h"
+#include "core/error.h"
+
+namespace lineseg::eval {
+namespace {
+
+// The options of an evaluation method, with its overrides applied.
+MethodOptions OptionsOf(const std::string& method, const MethodParams& params) {
+  MethodOptions options = MethodOptionsFor(method);
+  const auto it = params.overrides.find(method);
+  if (it != params.overrides.end())
+    for (const std::string& a : it->second) ApplyMethodOptionAssignment(a, &options);
+  std::string error;
+  if (!options.Check(&error)) throw Error(method + ": " + error);
+  return options;
+}
+
+}  // namespace
+
+std::vector<std::string> EvalMethodNames() {
+  std::vector<std::string> names;
+  for (const MethodEntry& m : MethodRegistry()) names.push_back(m.name);
+  return names;
+}
+
+bool IsMethodName(const std::string& name) { return FindMethod(name) != nullptr; }
+
+bool MethodHasLines(const std::string& name) {
+  const MethodEntry* m = FindMethod(name);
+  return m && m->HasLines();
+}
+
+void AddMethodParam(const std::string& argument, MethodParams* params) {
+  const size_t eq = argument.find('=');
+  const size_t colon = eq == std::string::npos ? std::string::npos : argument.rfind(':', eq);
+  if (colon == std::string::npos)
+    throw Error("--param '" + argument +
+                "': expected method:section.key=value, e.g. paper:edges.high_threshold=400");
+  const std::string method = argument.substr(0, colon);
+  if (!IsMethodName(method))
+    throw Error("--param '" + argument + "': unknown method '" + method + "'");
+  params->overrides[method].push_back(argument.substr(colon + 1));
+}
+
+nlohmann::json MethodParamsJson(const std::string& method, const MethodParams& params) {
+  return MethodOptionsToJson(OptionsOf(method, params));
+}
+
+Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params) {
+  return SegmentImageWithMethod(bgr, OptionsOf(method, params));
+}
+
+}  // namespace lineseg::eval

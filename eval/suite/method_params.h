@@ -1,0 +1,44 @@
+#pragma once
+// The methods `lineseg eval` compares are the registry's (baselines/registry/registry.h:
+// paper, issa, felzenszwalb, meanshift, lines:<source>), each run by SegmentImageWithMethod
+// into a lineseg.segmentation/1 result. Every method sees the paper's stage-1
+// preprocessing (same grey and YUV images), so the comparison is between the methods
+// proper. Pixel methods produce no lines (their line metrics are left out).
+//
+// This file holds what eval adds: per-method parameter overrides.
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "segmenter/pipeline/pipeline.h"
+
+namespace lineseg::eval {
+
+// The registry's method names, in table order.
+std::vector<std::string> EvalMethodNames();
+bool IsMethodName(const std::string& name);
+// Pixel methods produce no line segments (MethodEntry::HasLines).
+bool MethodHasLines(const std::string& name);
+
+// Parameter overrides per method, "section.key=value" as `lineseg segment --set` takes them
+// (ApplyMethodOptionAssignment: the paper pipeline's sections, and "issa.<key>",
+// "felzenszwalb.<key>", "meanshift.<key>", "lsd.<key>", ... for the baselines).
+struct MethodParams {
+  std::map<std::string, std::vector<std::string>> overrides;  // method -> assignments
+};
+
+// Parses "method:section.key=value" (e.g. "paper:edges.high_threshold=400") into `params`. Throws
+// Error naming the argument when the method is unknown or the form is wrong.
+void AddMethodParam(const std::string& argument, MethodParams* params);
+
+// Every option in effect for `method` after the overrides, as JSON (for results.json and
+// goldens). Throws Error naming the key on an unknown or out-of-range option.
+nlohmann::json MethodParamsJson(const std::string& method, const MethodParams& params);
+
+// Runs `method` on a BGR frame. Throws Error on an unknown method or bad parameters.
+Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params);
+
+}  // namespace lineseg::eval
