@@ -31,6 +31,8 @@ lineseg_add_library(segmenter_polygon_stages
   DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter arrangement
   SOURCES arrangement/arrangement_test.cc DEPS lineseg_segmenter_arrangement)
+lineseg_add_test(segmenter arrangement_steps
+  SOURCES arrangement/arrangement_steps_test.cc DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter polygons
   SOURCES polygons/polygons_test.cc DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter homogeneity
