@@ -23,7 +23,7 @@ lineseg_add_test(segmenter lines_york SOURCES lines/paper_lines_york_test.cc
 
 # Stages 6-10 (arrangement, polygons, homogeneity, merge, objects).
 lineseg_add_library(segmenter_arrangement
-  SOURCES arrangement/arrangement.cc polygons/polygons.cc
+  SOURCES arrangement/arrangement.cc arrangement/validate.cc polygons/polygons.cc
   DEPS lineseg_core)
 lineseg_add_library(segmenter_polygon_stages
   SOURCES homogeneity/homogeneity.cc merge/merge.cc objects/objects.cc
@@ -33,6 +33,8 @@ lineseg_add_test(segmenter arrangement
   SOURCES arrangement/arrangement_test.cc DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter arrangement_steps
   SOURCES arrangement/arrangement_steps_test.cc DEPS lineseg_segmenter_arrangement)
+lineseg_add_test(segmenter arrangement_validate
+  SOURCES arrangement/validate_test.cc DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter polygons
   SOURCES polygons/polygons_test.cc DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter homogeneity
