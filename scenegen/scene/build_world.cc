@@ -141,242 +141,172 @@ struct WallItems {
   std::vector<std::pair<double, double>> extents;  // s-extents of doors/openings/windows
 };
 
-}  // namespace
+using Intervals = std::vector<std::pair<double, double>>;
 
-World BuildWorld(const Scene& scene) {
-  const auto& g = scene.geometry;
-  const double W = g.width_m, H = g.height_m, L = g.length_m, hw = W / 2;
-  const double tb = g.baseboard ? g.baseboard_depth_m : 0.0;
-  const double hb = g.baseboard ? g.baseboard_height_m : 0.0;
-  Builder b;
-  World& world = b.world;
+// [a, c] minus the intervals `cut` (any order, may overlap), in order.
+Intervals Subtract(double a, double c, Intervals cut) {
+  std::sort(cut.begin(), cut.end());
+  Intervals out;
+  double s = a;
+  for (const auto& [c0, c1] : cut) {
+    if (c0 > s) out.push_back({s, std::min(c0, c)});
+    s = std::max(s, c1);
+  }
+  if (s < c) out.push_back({s, c});
+  return out;
+}
 
-  const int m_floor = b.AddMaterial(ToMaterial(scene.materials.floor, scene.materials.floor.color));
-  const int m_walls = b.AddMaterial(ToMaterial(scene.materials.walls, scene.materials.walls.color));
-  const int m_ceiling =
-      b.AddMaterial(ToMaterial(scene.materials.ceiling, scene.materials.ceiling.color));
-  const int m_frames = b.AddMaterial(ToMaterial(scene.materials.frames, scene.materials.frames.color));
-  const int m_base =
-      b.AddMaterial(ToMaterial(scene.materials.baseboards, scene.materials.baseboards.color));
-  const int m_rooms = b.AddMaterial(ToMaterial(scene.materials.rooms, scene.materials.rooms.color));
-
-  const WallFrame left{{0, hw, 0}, {1, 0, 0}, {0, -1, 0}};
-  const WallFrame right{{0, -hw, 0}, {1, 0, 0}, {0, 1, 0}};
-  const WallFrame end{{L, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
-  const WallFrame start{{0, 0, 0}, {0, 1, 0}, {1, 0, 0}};
-  auto frame_of = [&](WallSide s) -> const WallFrame& {
-    return s == WallSide::kLeft ? left : s == WallSide::kRight ? right : end;
-  };
-  auto index_of = [](WallSide s) { return s == WallSide::kLeft ? 0 : s == WallSide::kRight ? 1 : 2; };
-
-  const int floor_id = b.Object(ObjectClass::kFloor, "floor");
-  const int ceiling_id = b.Object(ObjectClass::kCeiling, "ceiling");
-  const int left_id = b.Object(ObjectClass::kWall, "wall_left");
-  const int right_id = b.Object(ObjectClass::kWall, "wall_right");
-  const int end_id = g.end_wall ? b.Object(ObjectClass::kWall, "wall_end") : 0;
-  const int start_id = b.Object(ObjectClass::kWall, "wall_start");
+// Builds the world of one scene, part by part. The order of the calls in BuildWorld is the
+// order of the objects, faces, edges, materials and lights in the World (ids are assigned in
+// order, and files list them so).
+class CorridorBuilder : public Builder {
+ public:
+  // Adds the six structural materials and the floor, ceiling and wall objects.
+  explicit CorridorBuilder(const Scene& scene)
+      : scene_(scene),
+        g_(scene.geometry),
+        W_(g_.width_m),
+        H_(g_.height_m),
+        L_(g_.length_m),
+        hw_(W_ / 2),
+        tb_(g_.baseboard ? g_.baseboard_depth_m : 0.0),
+        hb_(g_.baseboard ? g_.baseboard_height_m : 0.0),
+        left_{{0, hw_, 0}, {1, 0, 0}, {0, -1, 0}},
+        right_{{0, -hw_, 0}, {1, 0, 0}, {0, 1, 0}},
+        end_{{L_, 0, 0}, {0, 1, 0}, {-1, 0, 0}},
+        start_{{0, 0, 0}, {0, 1, 0}, {1, 0, 0}} {
+    const auto& m = scene.materials;
+    m_floor_ = AddMaterial(ToMaterial(m.floor, m.floor.color));
+    m_walls_ = AddMaterial(ToMaterial(m.walls, m.walls.color));
+    m_ceiling_ = AddMaterial(ToMaterial(m.ceiling, m.ceiling.color));
+    m_frames_ = AddMaterial(ToMaterial(m.frames, m.frames.color));
+    m_base_ = AddMaterial(ToMaterial(m.baseboards, m.baseboards.color));
+    m_rooms_ = AddMaterial(ToMaterial(m.rooms, m.rooms.color));
+    floor_id_ = Object(ObjectClass::kFloor, "floor");
+    ceiling_id_ = Object(ObjectClass::kCeiling, "ceiling");
+    left_id_ = Object(ObjectClass::kWall, "wall_left");
+    right_id_ = Object(ObjectClass::kWall, "wall_right");
+    end_id_ = g_.end_wall ? Object(ObjectClass::kWall, "wall_end") : 0;
+    start_id_ = Object(ObjectClass::kWall, "wall_start");
+    CollectWallItems();
+  }
 
   // Floor and ceiling of the main corridor.
-  b.FlatRect(floor_id, m_floor, left, 0, L, 0, W, 0, true);
-  b.FlatRect(ceiling_id, m_ceiling, left, 0, L, 0, W, H, false);
-
-  WallItems items[3];  // left, right, end
-  for (const DoorSpec& d : g.doors) {
-    const double half = d.width_m / 2 + d.frame_width_m;
-    items[index_of(d.wall)].holes.push_back(
-        {d.position_m - half, d.position_m + half, 0, d.height_m + d.frame_width_m});
-    items[index_of(d.wall)].extents.push_back({d.position_m - half, d.position_m + half});
-  }
-  for (const OpeningSpec& o : g.openings) {
-    items[index_of(o.wall)].holes.push_back(
-        {o.position_m - o.width_m / 2, o.position_m + o.width_m / 2, 0, H});
-    items[index_of(o.wall)].extents.push_back(
-        {o.position_m - o.width_m / 2, o.position_m + o.width_m / 2});
-  }
-  for (const WindowSpec& w : g.windows) {
-    items[index_of(w.wall)].holes.push_back({w.position_m - w.width_m / 2,
-                                             w.position_m + w.width_m / 2, w.sill_m,
-                                             w.sill_m + w.height_m});
-    items[index_of(w.wall)].extents.push_back(
-        {w.position_m - w.width_m / 2, w.position_m + w.width_m / 2});
+  void AddFloorAndCeiling() {
+    FlatRect(floor_id_, m_floor_, left_, 0, L_, 0, W_, 0, true);
+    FlatRect(ceiling_id_, m_ceiling_, left_, 0, L_, 0, W_, H_, false);
   }
 
-  // Wall planes with their holes.
-  for (const Rect& r : SubtractHoles({0, L, 0, H}, items[0].holes)) b.WallRect(left_id, m_walls, left, r, 0);
-  for (const Rect& r : SubtractHoles({0, L, 0, H}, items[1].holes)) b.WallRect(right_id, m_walls, right, r, 0);
-  if (g.end_wall) {
-    for (const Rect& r : SubtractHoles({-hw, hw, 0, H}, items[2].holes)) b.WallRect(end_id, m_walls, end, r, 0);
-  }
-  b.WallRect(start_id, m_walls, start, {-hw, hw, 0, H}, 0);
-
-  // Main corners and the open end.
-  const double corner_z0 = hb;
-  bool branch_at_end[2] = {false, false};
-  for (const OpeningSpec& o : g.openings) {
-    if (o.position_m + o.width_m / 2 >= L - 1e-9) branch_at_end[index_of(o.wall)] = true;
-  }
-  for (int side = 0; side < 2; ++side) {
-    const double y = side == 0 ? hw : -hw;
-    b.Edge({0, y, corner_z0}, {0, y, H}, "wall-wall");
-    if (g.end_wall && !branch_at_end[side]) b.Edge({L, y, corner_z0}, {L, y, H}, "wall-wall");
-    if (!g.end_wall) b.Edge({L, y, 0}, {L, y, H}, "opening");
-  }
-  if (!g.end_wall) {
-    b.Edge({L, -hw, 0}, {L, hw, 0}, "opening");
-    b.Edge({L, -hw, H}, {L, hw, H}, "opening");
-  }
-
-  // Wall-floor and wall-ceiling edges: along each wall, interrupted where the floor or the
-  // ceiling continues through the wall (openings, door thresholds). Where a baseboard
-  // stands, the floor's visible boundary is the baseboard's front bottom edge (d = tb).
-  struct Span {
-    double s0, s1;
-    bool frame;  // on a door frame: no baseboard there
-  };
-  // [lo, hi]: the wall's span (ceiling line); [line_lo, line_hi]: the floor line's span;
-  // returns the baseboard runs within [line_lo, line_hi] minus door frames and gaps.
-  auto wall_lines = [&](const WallFrame& w, double lo, double hi, WallSide side, double line_lo,
-                        double line_hi) {
-    std::vector<std::pair<double, double>> gaps, frames;
-    for (const DoorSpec& d : g.doors) {
-      if (d.wall != side) continue;
-      gaps.push_back({d.position_m - d.width_m / 2, d.position_m + d.width_m / 2});
-      frames.push_back({d.position_m - d.width_m / 2 - d.frame_width_m, d.position_m - d.width_m / 2});
-      frames.push_back({d.position_m + d.width_m / 2, d.position_m + d.width_m / 2 + d.frame_width_m});
+  // Wall planes with the holes of their doors, openings and windows.
+  void AddWallPlanes() {
+    for (const Rect& r : SubtractHoles({0, L_, 0, H_}, items_[0].holes)) {
+      WallRect(left_id_, m_walls_, left_, r, 0);
     }
-    for (const OpeningSpec& o : g.openings) {
-      if (o.wall == side) gaps.push_back({o.position_m - o.width_m / 2, o.position_m + o.width_m / 2});
+    for (const Rect& r : SubtractHoles({0, L_, 0, H_}, items_[1].holes)) {
+      WallRect(right_id_, m_walls_, right_, r, 0);
     }
-    // Ceiling line: everything but openings.
-    std::vector<std::pair<double, double>> ceiling_gaps;
-    for (const OpeningSpec& o : g.openings) {
-      if (o.wall == side) ceiling_gaps.push_back({o.position_m - o.width_m / 2, o.position_m + o.width_m / 2});
-    }
-    auto subtract = [](double a, double c, std::vector<std::pair<double, double>> cut) {
-      std::sort(cut.begin(), cut.end());
-      std::vector<std::pair<double, double>> out;
-      double s = a;
-      for (const auto& [c0, c1] : cut) {
-        if (c0 > s) out.push_back({s, std::min(c0, c)});
-        s = std::max(s, c1);
+    if (g_.end_wall) {
+      for (const Rect& r : SubtractHoles({-hw_, hw_, 0, H_}, items_[2].holes)) {
+        WallRect(end_id_, m_walls_, end_, r, 0);
       }
-      if (s < c) out.push_back({s, c});
-      return out;
-    };
-    for (const auto& [s0, s1] : subtract(lo, hi, ceiling_gaps)) {
-      b.Edge(w.At(s0, H, 0), w.At(s1, H, 0), "wall-ceiling");
     }
-    std::vector<std::pair<double, double>> cut = gaps;
-    cut.insert(cut.end(), frames.begin(), frames.end());
-    // Baseboard runs (the wall minus door frames and gaps) and the frame pieces.
-    for (const auto& [s0, s1] : subtract(line_lo, line_hi, cut)) {
-      b.Edge(w.At(s0, 0, tb), w.At(s1, 0, tb), "wall-floor");
+    WallRect(start_id_, m_walls_, start_, {-hw_, hw_, 0, H_}, 0);
+  }
+
+  // Main corners (wall-wall, above the baseboards) and the edges of an open end.
+  void AddCorners() {
+    bool branch_at_end[2] = {false, false};
+    for (const OpeningSpec& o : g_.openings) {
+      if (o.position_m + o.width_m / 2 >= L_ - 1e-9) branch_at_end[IndexOf(o.wall)] = true;
     }
-    for (const auto& [s0, s1] : frames) {
-      if (s1 > s0) b.Edge(w.At(s0, 0, 0), w.At(s1, 0, 0), "wall-floor");
+    for (int side = 0; side < 2; ++side) {
+      const double y = side == 0 ? hw_ : -hw_;
+      Edge({0, y, hb_}, {0, y, H_}, "wall-wall");
+      if (g_.end_wall && !branch_at_end[side]) Edge({L_, y, hb_}, {L_, y, H_}, "wall-wall");
+      if (!g_.end_wall) Edge({L_, y, 0}, {L_, y, H_}, "opening");
     }
-    return subtract(side == WallSide::kEnd ? line_lo : lo, side == WallSide::kEnd ? line_hi : hi, cut);
-  };
-  // Side baseboards run the whole length; the end and start walls' baseboards stop at the
-  // side baseboards' front faces, so that no two baseboard boxes intersect.
-  const int base_ids[4] = {
-      g.baseboard ? b.Object(ObjectClass::kOther, "baseboard_left") : 0,
-      g.baseboard ? b.Object(ObjectClass::kOther, "baseboard_right") : 0,
-      g.baseboard && g.end_wall ? b.Object(ObjectClass::kOther, "baseboard_end") : 0,
-      g.baseboard ? b.Object(ObjectClass::kOther, "baseboard_start") : 0};
-  auto baseboard = [&](int id, const WallFrame& w, const std::vector<std::pair<double, double>>& runs,
-                       double lo, double hi, bool closed_lo, bool closed_hi) {
-    if (!g.baseboard) return;
-    for (const auto& [s0, s1] : runs) {
-      b.WallRect(id, m_base, w, {s0, s1, 0, hb}, tb);
-      b.FlatRect(id, m_base, w, s0, s1, 0, tb, hb, true);
-      if (!(closed_lo && s0 <= lo + 1e-9)) b.SideRect(id, m_base, w, s0, 0, hb, 0, tb, false);
-      if (!(closed_hi && s1 >= hi - 1e-9)) b.SideRect(id, m_base, w, s1, 0, hb, 0, tb, true);
+    if (!g_.end_wall) {
+      Edge({L_, -hw_, 0}, {L_, hw_, 0}, "opening");
+      Edge({L_, -hw_, H_}, {L_, hw_, H_}, "opening");
     }
-  };
-  {
-    const double side_hi = g.end_wall ? L - tb : L;
-    const auto runs_l = wall_lines(left, 0, L, WallSide::kLeft, tb, side_hi);
-    baseboard(base_ids[0], left, runs_l, 0, L, true, g.end_wall);
-    const auto runs_r = wall_lines(right, 0, L, WallSide::kRight, tb, side_hi);
-    baseboard(base_ids[1], right, runs_r, 0, L, true, g.end_wall);
-    if (g.end_wall) {
-      const auto runs_e = wall_lines(end, -hw, hw, WallSide::kEnd, -hw + tb, hw - tb);
-      baseboard(base_ids[2], end, runs_e, -hw + tb, hw - tb, true, true);
+  }
+
+  // Wall-floor and wall-ceiling edges of every wall and the baseboards. Side baseboards run
+  // the whole length; the end and start walls' baseboards stop at the side baseboards' front
+  // faces, so that no two baseboard boxes intersect.
+  void AddWallLinesAndBaseboards() {
+    const int base_ids[4] = {
+        g_.baseboard ? Object(ObjectClass::kOther, "baseboard_left") : 0,
+        g_.baseboard ? Object(ObjectClass::kOther, "baseboard_right") : 0,
+        g_.baseboard && g_.end_wall ? Object(ObjectClass::kOther, "baseboard_end") : 0,
+        g_.baseboard ? Object(ObjectClass::kOther, "baseboard_start") : 0};
+    const double side_hi = g_.end_wall ? L_ - tb_ : L_;
+    const Intervals runs_l = WallLines(left_, 0, L_, WallSide::kLeft, tb_, side_hi);
+    Baseboard(base_ids[0], left_, runs_l, 0, L_, true, g_.end_wall);
+    const Intervals runs_r = WallLines(right_, 0, L_, WallSide::kRight, tb_, side_hi);
+    Baseboard(base_ids[1], right_, runs_r, 0, L_, true, g_.end_wall);
+    if (g_.end_wall) {
+      const Intervals runs_e = WallLines(end_, -hw_, hw_, WallSide::kEnd, -hw_ + tb_, hw_ - tb_);
+      Baseboard(base_ids[2], end_, runs_e, -hw_ + tb_, hw_ - tb_, true, true);
     }
     // Start wall: nothing on it.
-    std::vector<std::pair<double, double>> runs_s = {{-hw + tb, hw - tb}};
-    if (g.baseboard) {
-      b.Edge(start.At(-hw + tb, 0, tb), start.At(hw - tb, 0, tb), "wall-floor");
+    if (g_.baseboard) {
+      Edge(start_.At(-hw_ + tb_, 0, tb_), start_.At(hw_ - tb_, 0, tb_), "wall-floor");
     } else {
-      b.Edge(start.At(-hw, 0, 0), start.At(hw, 0, 0), "wall-floor");
+      Edge(start_.At(-hw_, 0, 0), start_.At(hw_, 0, 0), "wall-floor");
     }
-    b.Edge(start.At(-hw, H, 0), start.At(hw, H, 0), "wall-ceiling");
-    baseboard(base_ids[3], start, runs_s, -hw + tb, hw - tb, true, true);
+    Edge(start_.At(-hw_, H_, 0), start_.At(hw_, H_, 0), "wall-ceiling");
+    Baseboard(base_ids[3], start_, {{-hw_ + tb_, hw_ - tb_}}, -hw_ + tb_, hw_ - tb_, true, true);
   }
 
-  // Side branches.
-  for (size_t i = 0; i < g.openings.size(); ++i) {
-    const OpeningSpec& o = g.openings[i];
-    const WallFrame& w = frame_of(o.wall);
+  // Side branch i: floor, ceiling, near/far/back walls and their edges.
+  void AddBranch(size_t i) {
+    const OpeningSpec& o = g_.openings[i];
+    const WallFrame& w = FrameOf(o.wall);
     const double a = o.position_m - o.width_m / 2, c = o.position_m + o.width_m / 2, D = o.depth_m;
-    const bool at_end = c >= L - 1e-9;
+    const bool at_end = c >= L_ - 1e-9;
     const std::string name = "branch_" + std::to_string(i);
-    b.FlatRect(floor_id, m_floor, w, a, c, -D, 0, 0, true);
-    b.FlatRect(ceiling_id, m_ceiling, w, a, c, -D, 0, H, false);
-    const int near_id = b.Object(ObjectClass::kWall, name + "_near");
-    b.SideRect(near_id, m_walls, w, a, 0, H, -D, 0, true);
-    const int far_id = at_end && g.end_wall ? end_id : b.Object(ObjectClass::kWall, name + "_far");
-    if (!(at_end && !g.end_wall)) b.SideRect(far_id, m_walls, w, c, 0, H, -D, 0, false);
-    const int back_id = b.Object(ObjectClass::kWall, name + "_end");
-    b.WallRect(back_id, m_walls, w, {a, c, 0, H}, -D);
-    b.Edge(w.At(a, corner_z0, 0), w.At(a, H, 0), "opening");
-    if (!at_end) b.Edge(w.At(c, corner_z0, 0), w.At(c, H, 0), "opening");
+    FlatRect(floor_id_, m_floor_, w, a, c, -D, 0, 0, true);
+    FlatRect(ceiling_id_, m_ceiling_, w, a, c, -D, 0, H_, false);
+    const int near_id = Object(ObjectClass::kWall, name + "_near");
+    SideRect(near_id, m_walls_, w, a, 0, H_, -D, 0, true);
+    const int far_id =
+        at_end && g_.end_wall ? end_id_ : Object(ObjectClass::kWall, name + "_far");
+    if (!(at_end && !g_.end_wall)) SideRect(far_id, m_walls_, w, c, 0, H_, -D, 0, false);
+    const int back_id = Object(ObjectClass::kWall, name + "_end");
+    WallRect(back_id, m_walls_, w, {a, c, 0, H_}, -D);
+    Edge(w.At(a, hb_, 0), w.At(a, H_, 0), "opening");
+    if (!at_end) Edge(w.At(c, hb_, 0), w.At(c, H_, 0), "opening");
     for (double s : {a, c}) {
-      if (s == c && at_end && !g.end_wall) continue;
-      b.Edge(w.At(s, 0, 0), w.At(s, 0, -D), "wall-floor");
-      b.Edge(w.At(s, H, 0), w.At(s, H, -D), "wall-ceiling");
-      b.Edge(w.At(s, 0, -D), w.At(s, H, -D), "wall-wall");
+      if (s == c && at_end && !g_.end_wall) continue;
+      Edge(w.At(s, 0, 0), w.At(s, 0, -D), "wall-floor");
+      Edge(w.At(s, H_, 0), w.At(s, H_, -D), "wall-ceiling");
+      Edge(w.At(s, 0, -D), w.At(s, H_, -D), "wall-wall");
     }
-    b.Edge(w.At(a, 0, -D), w.At(c, 0, -D), "wall-floor");
-    b.Edge(w.At(a, H, -D), w.At(c, H, -D), "wall-ceiling");
-    if (at_end && !g.end_wall) {
-      b.Edge(w.At(c, 0, 0), w.At(c, 0, -D), "opening");
-      b.Edge(w.At(c, H, 0), w.At(c, H, -D), "opening");
-      b.Edge(w.At(c, 0, -D), w.At(c, H, -D), "opening");
+    Edge(w.At(a, 0, -D), w.At(c, 0, -D), "wall-floor");
+    Edge(w.At(a, H_, -D), w.At(c, H_, -D), "wall-ceiling");
+    if (at_end && !g_.end_wall) {
+      Edge(w.At(c, 0, 0), w.At(c, 0, -D), "opening");
+      Edge(w.At(c, H_, 0), w.At(c, H_, -D), "opening");
+      Edge(w.At(c, 0, -D), w.At(c, H_, -D), "opening");
     }
   }
 
-  // Doors: frame trim + reveals (one "other" object), threshold (floor), leaf (door), and
+  // Door i: frame trim + reveals (one "other" object), threshold (floor), leaf (door), and
   // for an open door the room behind it.
-  const int m_door_base = static_cast<int>(world.materials.size());
-  for (size_t i = 0; i < g.doors.size(); ++i) {
-    const DoorSpec& d = g.doors[i];
-    const WallFrame& w = frame_of(d.wall);
-    const double s0 = d.position_m - d.width_m / 2, s1 = d.position_m + d.width_m / 2;
-    const double h = d.height_m, fw = d.frame_width_m, r = d.recess_m;
+  void AddDoor(size_t i) {
+    const DoorSpec& d = g_.doors[i];
     const std::string name = "door_" + std::to_string(i);
-    const int frame_id = b.Object(ObjectClass::kOther, name + "_frame");
-    b.WallRect(frame_id, m_frames, w, {s0 - fw, s0, 0, h + fw}, 0);
-    b.WallRect(frame_id, m_frames, w, {s1, s1 + fw, 0, h + fw}, 0);
-    b.WallRect(frame_id, m_frames, w, {s0, s1, h, h + fw}, 0);
-    b.SideRect(frame_id, m_frames, w, s0, 0, h, -r, 0, true);
-    b.SideRect(frame_id, m_frames, w, s1, 0, h, -r, 0, false);
-    b.FlatRect(frame_id, m_frames, w, s0, s1, -r, 0, h, false);
-    b.FlatRect(floor_id, m_floor, w, s0, s1, -r, 0, 0, true);
-    b.Edge(w.At(s0 - fw, 0, 0), w.At(s0 - fw, h + fw, 0), "door-frame");
-    b.Edge(w.At(s1 + fw, 0, 0), w.At(s1 + fw, h + fw, 0), "door-frame");
-    b.Edge(w.At(s0 - fw, h + fw, 0), w.At(s1 + fw, h + fw, 0), "door-frame");
-    b.Edge(w.At(s0, 0, -r), w.At(s0, h, -r), "door-frame");
-    b.Edge(w.At(s1, 0, -r), w.At(s1, h, -r), "door-frame");
-    b.Edge(w.At(s0, h, -r), w.At(s1, h, -r), "door-frame");
-
-    const int leaf_id = b.Object(ObjectClass::kDoor, name);
-    const int m_leaf = b.AddMaterial(ToMaterial(scene.materials.doors, d.color));
+    AddDoorFrame(d, name);
+    const int leaf_id = Object(ObjectClass::kDoor, name);
+    const int m_leaf = AddMaterial(ToMaterial(scene_.materials.doors, d.color));
+    const WallFrame& w = FrameOf(d.wall);
+    const double s0 = d.position_m - d.width_m / 2, s1 = d.position_m + d.width_m / 2;
+    const double h = d.height_m, r = d.recess_m;
     if (d.open_angle_deg <= 0) {
-      b.WallRect(leaf_id, m_leaf, w, {s0, s1, 0, h}, -r);
-      b.Edge(w.At(s0, 0, -r), w.At(s1, 0, -r), "door-frame");
-      continue;
+      WallRect(leaf_id, m_leaf, w, {s0, s1, 0, h}, -r);
+      Edge(w.At(s0, 0, -r), w.At(s1, 0, -r), "door-frame");
+      return;
     }
     const double a = d.open_angle_deg * kPi / 180;
     const double sh = d.hinge_far ? s1 : s0, dir = d.hinge_far ? -1.0 : 1.0;
@@ -385,54 +315,37 @@ World BuildWorld(const Scene& scene) {
     const dvec3 normal = dir * std::sin(a) * w.s_axis + std::cos(a) * w.inward;
     const dvec3 free = hinge + d.width_m * along;
     const std::vector<dvec3> leaf = {hinge, free, free + h * kUp, hinge + h * kUp};
-    b.Face(leaf_id, m_leaf, leaf, normal, along, kUp);
-    b.Face(leaf_id, m_leaf, leaf, -normal, along, kUp);
-    b.Edge(free, free + h * kUp, "door-frame");
-    b.Edge(hinge + h * kUp, free + h * kUp, "door-frame");
-    b.Edge(hinge, free, "door-frame");
-    // The room: wide enough for the leaf, clipped halfway to the neighbouring items on this
-    // wall and to the wall's own span so that rooms never intersect each other or branches.
-    const double lo = d.wall == WallSide::kEnd ? -hw : 0.0, hi = d.wall == WallSide::kEnd ? hw : L;
-    double rs0 = std::max(lo, s0 - 0.6), rs1 = std::min(hi, s1 + 0.6);
-    for (const auto& [e0, e1] : items[index_of(d.wall)].extents) {
-      if (e1 <= s0 - fw + 1e-9) rs0 = std::max(rs0, (e1 + s0 - fw) / 2);
-      if (e0 >= s1 + fw - 1e-9) rs1 = std::min(rs1, (e0 + s1 + fw) / 2);
-    }
-    rs0 = std::min(rs0, s0 - fw);
-    rs1 = std::max(rs1, s1 + fw);
-    const double depth = std::max(2.5, d.width_m + 0.3), d_back = -r - depth;
-    const int room_id = b.Object(ObjectClass::kOther, name + "_room");
-    b.FlatRect(room_id, m_rooms, w, rs0, rs1, d_back, -r, 0, true);
-    b.FlatRect(room_id, m_rooms, w, rs0, rs1, d_back, -r, H, false);
-    b.WallRect(room_id, m_rooms, w, {rs0, rs1, 0, H}, d_back);
-    b.SideRect(room_id, m_rooms, w, rs0, 0, H, d_back, -r, true);
-    b.SideRect(room_id, m_rooms, w, rs1, 0, H, d_back, -r, false);
+    Face(leaf_id, m_leaf, leaf, normal, along, kUp);
+    Face(leaf_id, m_leaf, leaf, -normal, along, kUp);
+    Edge(free, free + h * kUp, "door-frame");
+    Edge(hinge + h * kUp, free + h * kUp, "door-frame");
+    Edge(hinge, free, "door-frame");
+    AddDoorRoom(d, name);
   }
-  (void)m_door_base;
 
-  // Windows: a hole with reveals (one "other" object) and sky behind.
-  for (size_t i = 0; i < g.windows.size(); ++i) {
-    const WindowSpec& win = g.windows[i];
-    const WallFrame& w = frame_of(win.wall);
+  // Window i: a hole with reveals (one "other" object) and sky behind.
+  void AddWindow(size_t i) {
+    const WindowSpec& win = g_.windows[i];
+    const WallFrame& w = FrameOf(win.wall);
     const double s0 = win.position_m - win.width_m / 2, s1 = win.position_m + win.width_m / 2;
     const double z0 = win.sill_m, z1 = win.sill_m + win.height_m, t = win.depth_m;
-    const int id = b.Object(ObjectClass::kOther, "window_" + std::to_string(i));
-    b.FlatRect(id, m_frames, w, s0, s1, -t, 0, z0, true);
-    b.FlatRect(id, m_frames, w, s0, s1, -t, 0, z1, false);
-    b.SideRect(id, m_frames, w, s0, z0, z1, -t, 0, true);
-    b.SideRect(id, m_frames, w, s1, z0, z1, -t, 0, false);
+    const int id = Object(ObjectClass::kOther, "window_" + std::to_string(i));
+    FlatRect(id, m_frames_, w, s0, s1, -t, 0, z0, true);
+    FlatRect(id, m_frames_, w, s0, s1, -t, 0, z1, false);
+    SideRect(id, m_frames_, w, s0, z0, z1, -t, 0, true);
+    SideRect(id, m_frames_, w, s1, z0, z1, -t, 0, false);
     for (double dd : {0.0, -t}) {
-      b.Edge(w.At(s0, z0, dd), w.At(s1, z0, dd), "opening");
-      b.Edge(w.At(s0, z1, dd), w.At(s1, z1, dd), "opening");
-      b.Edge(w.At(s0, z0, dd), w.At(s0, z1, dd), "opening");
-      b.Edge(w.At(s1, z0, dd), w.At(s1, z1, dd), "opening");
+      Edge(w.At(s0, z0, dd), w.At(s1, z0, dd), "opening");
+      Edge(w.At(s0, z1, dd), w.At(s1, z1, dd), "opening");
+      Edge(w.At(s0, z0, dd), w.At(s0, z1, dd), "opening");
+      Edge(w.At(s1, z0, dd), w.At(s1, z1, dd), "opening");
     }
   }
 
-  // Distractors: boxes standing off the wall.
-  for (size_t i = 0; i < g.distractors.size(); ++i) {
-    const DistractorSpec& d = g.distractors[i];
-    const WallFrame& w = frame_of(d.wall);
+  // Distractor i: a box standing off the wall, with a material by its type.
+  void AddDistractor(size_t i) {
+    const DistractorSpec& d = g_.distractors[i];
+    const WallFrame& w = FrameOf(d.wall);
     MaterialSpec spec;
     spec.texture = "flat";
     spec.noise = 0.02;
@@ -443,58 +356,222 @@ World BuildWorld(const Scene& scene) {
     if (d.type == "poster") spec.gloss = 0.1;
     if (d.type == "extinguisher_box") spec.gloss = 0.5, spec.shininess = 60;
     if (d.type == "vent") spec.texture = "tiles", spec.tile_size_m = 0.04, spec.grout_width_m = 0.012;
-    const int m = b.AddMaterial(ToMaterial(spec, d.color));
-    const int id = b.Object(ObjectClass::kOther, d.type + "_" + std::to_string(i));
+    const int m = AddMaterial(ToMaterial(spec, d.color));
+    const int id = Object(ObjectClass::kOther, d.type + "_" + std::to_string(i));
     const double s0 = d.position_m - d.width_m / 2, s1 = d.position_m + d.width_m / 2;
     const double z0 = d.bottom_m, z1 = d.bottom_m + d.height_m, t = d.depth_m;
-    b.WallRect(id, m, w, {s0, s1, z0, z1}, t);
-    b.FlatRect(id, m, w, s0, s1, 0, t, z1, true);
-    b.FlatRect(id, m, w, s0, s1, 0, t, z0, false);
-    b.SideRect(id, m, w, s0, z0, z1, 0, t, false);
-    b.SideRect(id, m, w, s1, z0, z1, 0, t, true);
+    WallRect(id, m, w, {s0, s1, z0, z1}, t);
+    FlatRect(id, m, w, s0, s1, 0, t, z1, true);
+    FlatRect(id, m, w, s0, s1, 0, t, z0, false);
+    SideRect(id, m, w, s0, z0, z1, 0, t, false);
+    SideRect(id, m, w, s1, z0, z1, 0, t, true);
   }
 
   // Ceiling lamps: bright panels (emissive material) with a point light just below each.
-  const glm::vec3 lamp_rgb = ColorTemperatureToRgb(scene.lighting.color_temperature_k);
-  if (g.lamps) {
+  void AddLamps() {
+    if (!g_.lamps) return;
+    const glm::vec3 lamp_rgb = ColorTemperatureToRgb(scene_.lighting.color_temperature_k);
     Material lamp;
     lamp.albedo = glm::vec3(0.9f);
-    lamp.emission = lamp_rgb * static_cast<float>(0.8 * scene.lighting.lamp_intensity);
-    const int m_lamp = b.AddMaterial(lamp);
-    const double len = g.lamp_length_m, wid = g.lamp_width_m, th = g.lamp_thickness_m;
+    lamp.emission = lamp_rgb * static_cast<float>(0.8 * scene_.lighting.lamp_intensity);
+    const int m_lamp = AddMaterial(lamp);
+    const double len = g_.lamp_length_m, wid = g_.lamp_width_m, th = g_.lamp_thickness_m;
     int k = 0;
-    for (double x = g.lamp_first_m; x + len / 2 <= L - 0.1; x += g.lamp_spacing_m) {
+    for (double x = g_.lamp_first_m; x + len / 2 <= L_ - 0.1; x += g_.lamp_spacing_m) {
       if (x - len / 2 < 0.1) continue;
-      const int id = b.Object(ObjectClass::kOther, "lamp_" + std::to_string(k++));
+      const int id = Object(ObjectClass::kOther, "lamp_" + std::to_string(k++));
       const WallFrame across{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};  // s = x, d = y
-      const double x0 = x - len / 2, x1 = x + len / 2, z0 = H - th;
-      b.FlatRect(id, m_lamp, across, x0, x1, -wid / 2, wid / 2, z0, false);
-      b.SideRect(id, m_lamp, across, x0, z0, H, -wid / 2, wid / 2, false);
-      b.SideRect(id, m_lamp, across, x1, z0, H, -wid / 2, wid / 2, true);
-      b.Face(id, m_lamp, {{x0, wid / 2, z0}, {x1, wid / 2, z0}, {x1, wid / 2, H}, {x0, wid / 2, H}},
-             {0, 1, 0}, {1, 0, 0}, kUp);
-      b.Face(id, m_lamp, {{x0, -wid / 2, z0}, {x1, -wid / 2, z0}, {x1, -wid / 2, H}, {x0, -wid / 2, H}},
-             {0, -1, 0}, {1, 0, 0}, kUp);
+      const double x0 = x - len / 2, x1 = x + len / 2, z0 = H_ - th;
+      FlatRect(id, m_lamp, across, x0, x1, -wid / 2, wid / 2, z0, false);
+      SideRect(id, m_lamp, across, x0, z0, H_, -wid / 2, wid / 2, false);
+      SideRect(id, m_lamp, across, x1, z0, H_, -wid / 2, wid / 2, true);
+      Face(id, m_lamp, {{x0, wid / 2, z0}, {x1, wid / 2, z0}, {x1, wid / 2, H_}, {x0, wid / 2, H_}},
+           {0, 1, 0}, {1, 0, 0}, kUp);
+      Face(id, m_lamp,
+           {{x0, -wid / 2, z0}, {x1, -wid / 2, z0}, {x1, -wid / 2, H_}, {x0, -wid / 2, H_}},
+           {0, -1, 0}, {1, 0, 0}, kUp);
       PointLight light;
       light.position = {x, 0, z0 - 0.05};
       light.color = lamp_rgb;
-      light.intensity = static_cast<float>(scene.lighting.lamp_intensity);
-      light.falloff_m = static_cast<float>(scene.lighting.lamp_falloff_m);
+      light.intensity = static_cast<float>(scene_.lighting.lamp_intensity);
+      light.falloff_m = static_cast<float>(scene_.lighting.lamp_falloff_m);
       world.lights.push_back(light);
     }
   }
 
-  world.ambient = glm::vec3(static_cast<float>(scene.lighting.ambient));
-  world.background = scene.lighting.background;
-  if (scene.lighting.sun) {
-    const double az = scene.lighting.sun_azimuth_deg * kPi / 180;
-    const double el = scene.lighting.sun_elevation_deg * kPi / 180;
+  // Ambient light, background (sky) and the sun.
+  void SetSkyAndSun() {
+    const auto& l = scene_.lighting;
+    world.ambient = glm::vec3(static_cast<float>(l.ambient));
+    world.background = l.background;
+    if (!l.sun) return;
+    const double az = l.sun_azimuth_deg * kPi / 180;
+    const double el = l.sun_elevation_deg * kPi / 180;
     world.sun.enabled = true;
-    world.sun.direction = -dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-    world.sun.color = ColorTemperatureToRgb(scene.lighting.sun_color_temperature_k);
-    world.sun.intensity = static_cast<float>(scene.lighting.sun_intensity);
+    world.sun.direction =
+        -dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    world.sun.color = ColorTemperatureToRgb(l.sun_color_temperature_k);
+    world.sun.intensity = static_cast<float>(l.sun_intensity);
   }
-  return world;
+
+ private:
+  static int IndexOf(WallSide s) {
+    return s == WallSide::kLeft ? 0 : s == WallSide::kRight ? 1 : 2;
+  }
+  const WallFrame& FrameOf(WallSide s) const {
+    return s == WallSide::kLeft ? left_ : s == WallSide::kRight ? right_ : end_;
+  }
+
+  // The holes and s-extents of the doors, openings and windows of each wall.
+  void CollectWallItems() {
+    for (const DoorSpec& d : g_.doors) {
+      const double half = d.width_m / 2 + d.frame_width_m;
+      items_[IndexOf(d.wall)].holes.push_back(
+          {d.position_m - half, d.position_m + half, 0, d.height_m + d.frame_width_m});
+      items_[IndexOf(d.wall)].extents.push_back({d.position_m - half, d.position_m + half});
+    }
+    for (const OpeningSpec& o : g_.openings) {
+      items_[IndexOf(o.wall)].holes.push_back(
+          {o.position_m - o.width_m / 2, o.position_m + o.width_m / 2, 0, H_});
+      items_[IndexOf(o.wall)].extents.push_back(
+          {o.position_m - o.width_m / 2, o.position_m + o.width_m / 2});
+    }
+    for (const WindowSpec& w : g_.windows) {
+      items_[IndexOf(w.wall)].holes.push_back({w.position_m - w.width_m / 2,
+                                               w.position_m + w.width_m / 2, w.sill_m,
+                                               w.sill_m + w.height_m});
+      items_[IndexOf(w.wall)].extents.push_back(
+          {w.position_m - w.width_m / 2, w.position_m + w.width_m / 2});
+    }
+  }
+
+  // The wall-floor and wall-ceiling edges of one wall, interrupted where the floor or the
+  // ceiling continues through the wall (openings, door thresholds). Where a baseboard
+  // stands, the floor's visible boundary is the baseboard's front bottom edge (d = tb).
+  // [lo, hi]: the wall's span (ceiling line); [line_lo, line_hi]: the floor line's span.
+  // Returns the baseboard runs (the wall minus door frames and gaps; within
+  // [line_lo, line_hi] on the end wall, [lo, hi] on the sides).
+  Intervals WallLines(const WallFrame& w, double lo, double hi, WallSide side, double line_lo,
+                      double line_hi) {
+    Intervals gaps, frames, ceiling_gaps;
+    for (const DoorSpec& d : g_.doors) {
+      if (d.wall != side) continue;
+      gaps.push_back({d.position_m - d.width_m / 2, d.position_m + d.width_m / 2});
+      frames.push_back(
+          {d.position_m - d.width_m / 2 - d.frame_width_m, d.position_m - d.width_m / 2});
+      frames.push_back(
+          {d.position_m + d.width_m / 2, d.position_m + d.width_m / 2 + d.frame_width_m});
+    }
+    for (const OpeningSpec& o : g_.openings) {
+      if (o.wall == side) gaps.push_back({o.position_m - o.width_m / 2, o.position_m + o.width_m / 2});
+    }
+    // Ceiling line: everything but openings.
+    for (const OpeningSpec& o : g_.openings) {
+      if (o.wall == side) {
+        ceiling_gaps.push_back({o.position_m - o.width_m / 2, o.position_m + o.width_m / 2});
+      }
+    }
+    for (const auto& [s0, s1] : Subtract(lo, hi, ceiling_gaps)) {
+      Edge(w.At(s0, H_, 0), w.At(s1, H_, 0), "wall-ceiling");
+    }
+    Intervals cut = gaps;
+    cut.insert(cut.end(), frames.begin(), frames.end());
+    // Baseboard runs (the wall minus door frames and gaps) and the frame pieces.
+    for (const auto& [s0, s1] : Subtract(line_lo, line_hi, cut)) {
+      Edge(w.At(s0, 0, tb_), w.At(s1, 0, tb_), "wall-floor");
+    }
+    for (const auto& [s0, s1] : frames) {
+      if (s1 > s0) Edge(w.At(s0, 0, 0), w.At(s1, 0, 0), "wall-floor");
+    }
+    return Subtract(side == WallSide::kEnd ? line_lo : lo, side == WallSide::kEnd ? line_hi : hi,
+                    cut);
+  }
+
+  // The baseboard boxes of the runs on wall w: front, top and the end caps that no other
+  // baseboard closes ([lo, hi] is the span whose ends are closed when closed_lo/closed_hi).
+  void Baseboard(int id, const WallFrame& w, const Intervals& runs, double lo, double hi,
+                 bool closed_lo, bool closed_hi) {
+    if (!g_.baseboard) return;
+    for (const auto& [s0, s1] : runs) {
+      WallRect(id, m_base_, w, {s0, s1, 0, hb_}, tb_);
+      FlatRect(id, m_base_, w, s0, s1, 0, tb_, hb_, true);
+      if (!(closed_lo && s0 <= lo + 1e-9)) SideRect(id, m_base_, w, s0, 0, hb_, 0, tb_, false);
+      if (!(closed_hi && s1 >= hi - 1e-9)) SideRect(id, m_base_, w, s1, 0, hb_, 0, tb_, true);
+    }
+  }
+
+  // The frame trim and reveals of door d (one "other" object), the threshold and the
+  // frame's edges.
+  void AddDoorFrame(const DoorSpec& d, const std::string& name) {
+    const WallFrame& w = FrameOf(d.wall);
+    const double s0 = d.position_m - d.width_m / 2, s1 = d.position_m + d.width_m / 2;
+    const double h = d.height_m, fw = d.frame_width_m, r = d.recess_m;
+    const int frame_id = Object(ObjectClass::kOther, name + "_frame");
+    WallRect(frame_id, m_frames_, w, {s0 - fw, s0, 0, h + fw}, 0);
+    WallRect(frame_id, m_frames_, w, {s1, s1 + fw, 0, h + fw}, 0);
+    WallRect(frame_id, m_frames_, w, {s0, s1, h, h + fw}, 0);
+    SideRect(frame_id, m_frames_, w, s0, 0, h, -r, 0, true);
+    SideRect(frame_id, m_frames_, w, s1, 0, h, -r, 0, false);
+    FlatRect(frame_id, m_frames_, w, s0, s1, -r, 0, h, false);
+    FlatRect(floor_id_, m_floor_, w, s0, s1, -r, 0, 0, true);
+    Edge(w.At(s0 - fw, 0, 0), w.At(s0 - fw, h + fw, 0), "door-frame");
+    Edge(w.At(s1 + fw, 0, 0), w.At(s1 + fw, h + fw, 0), "door-frame");
+    Edge(w.At(s0 - fw, h + fw, 0), w.At(s1 + fw, h + fw, 0), "door-frame");
+    Edge(w.At(s0, 0, -r), w.At(s0, h, -r), "door-frame");
+    Edge(w.At(s1, 0, -r), w.At(s1, h, -r), "door-frame");
+    Edge(w.At(s0, h, -r), w.At(s1, h, -r), "door-frame");
+  }
+
+  // The room behind open door d: wide enough for the leaf, clipped halfway to the
+  // neighbouring items on this wall and to the wall's own span so that rooms never
+  // intersect each other or branches.
+  void AddDoorRoom(const DoorSpec& d, const std::string& name) {
+    const WallFrame& w = FrameOf(d.wall);
+    const double s0 = d.position_m - d.width_m / 2, s1 = d.position_m + d.width_m / 2;
+    const double fw = d.frame_width_m, r = d.recess_m;
+    const double lo = d.wall == WallSide::kEnd ? -hw_ : 0.0;
+    const double hi = d.wall == WallSide::kEnd ? hw_ : L_;
+    double rs0 = std::max(lo, s0 - 0.6), rs1 = std::min(hi, s1 + 0.6);
+    for (const auto& [e0, e1] : items_[IndexOf(d.wall)].extents) {
+      if (e1 <= s0 - fw + 1e-9) rs0 = std::max(rs0, (e1 + s0 - fw) / 2);
+      if (e0 >= s1 + fw - 1e-9) rs1 = std::min(rs1, (e0 + s1 + fw) / 2);
+    }
+    rs0 = std::min(rs0, s0 - fw);
+    rs1 = std::max(rs1, s1 + fw);
+    const double depth = std::max(2.5, d.width_m + 0.3), d_back = -r - depth;
+    const int room_id = Object(ObjectClass::kOther, name + "_room");
+    FlatRect(room_id, m_rooms_, w, rs0, rs1, d_back, -r, 0, true);
+    FlatRect(room_id, m_rooms_, w, rs0, rs1, d_back, -r, H_, false);
+    WallRect(room_id, m_rooms_, w, {rs0, rs1, 0, H_}, d_back);
+    SideRect(room_id, m_rooms_, w, rs0, 0, H_, d_back, -r, true);
+    SideRect(room_id, m_rooms_, w, rs1, 0, H_, d_back, -r, false);
+  }
+
+  const Scene& scene_;
+  const Scene::Geometry& g_;
+  // Corridor width, height, length, half width; baseboard depth and height (0 without).
+  const double W_, H_, L_, hw_, tb_, hb_;
+  const WallFrame left_, right_, end_, start_;
+  int m_floor_ = 0, m_walls_ = 0, m_ceiling_ = 0, m_frames_ = 0, m_base_ = 0, m_rooms_ = 0;
+  int floor_id_ = 0, ceiling_id_ = 0, left_id_ = 0, right_id_ = 0, end_id_ = 0, start_id_ = 0;
+  WallItems items_[3];  // left, right, end
+};
+
+}  // namespace
+
+World BuildWorld(const Scene& scene) {
+  CorridorBuilder b(scene);
+  b.AddFloorAndCeiling();
+  b.AddWallPlanes();
+  b.AddCorners();
+  b.AddWallLinesAndBaseboards();
+  for (size_t i = 0; i < scene.geometry.openings.size(); ++i) b.AddBranch(i);
+  for (size_t i = 0; i < scene.geometry.doors.size(); ++i) b.AddDoor(i);
+  for (size_t i = 0; i < scene.geometry.windows.size(); ++i) b.AddWindow(i);
+  for (size_t i = 0; i < scene.geometry.distractors.size(); ++i) b.AddDistractor(i);
+  b.AddLamps();
+  b.SetSkyAndSun();
+  return std::move(b.world);
 }
 
 Camera MakeCamera(const Scene& scene) {
