@@ -97,67 +97,73 @@ Ring ClipConvex(const Ring& subject, const Ring& clip) {
   return out.size() >= 3 ? out : Ring{};
 }
 
-GroundTruth ComputeGroundTruth(const World& world, const Camera& cam) {
-  GroundTruth gt;
-  gt.width = cam.width;
-  gt.height = cam.height;
-  gt.K << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) gt.cam_from_world(r, c) = cam.cam_from_world[c][r];
-  }
-  const Ring image = ImageRectangle(cam.width, cam.height);
+namespace {
 
-  // 1. Front-facing faces, near-clipped, projected, image-clipped.
+// Step 1 for one face: taken to camera coordinates, kept if front-facing, near-clipped,
+// projected and clipped to the image; false when nothing of it is seen (back-facing,
+// edge-on, behind the camera, outside the image or of no area).
+bool ProjectFace(const WorldFace& wf, const Camera& cam, const Ring& image, ProjectedFace* f) {
+  std::vector<dvec3> v;
+  v.reserve(wf.vertices.size());
+  for (const dvec3& p : wf.vertices) v.push_back(WorldToCamera(cam, p));
+  dvec3 n(0.0);  // Newell's normal: robust for any planar polygon
+  for (size_t i = 0; i < v.size(); ++i) n += glm::cross(v[i], v[(i + 1) % v.size()]);
+  if (glm::length(n) < 1e-15) return false;
+  n = glm::normalize(n);
+  const double offset = glm::dot(n, v[0]);
+  // Faces are one-sided (world.h), as in the GL renderer, which culls back faces. The
+  // camera (the origin here) sees the front iff it lies on the normal's side of the
+  // plane: n . (0 - v0) > 0, i.e. offset = n . v0 < 0. A face whose plane passes through
+  // the camera centre is seen edge-on and has no area.
+  if (offset > -1e-12) return false;
+  const std::vector<dvec3> clipped = ClipPolygonToNearPlane(v, cam.near_m);
+  if (clipped.size() < 3) return false;
+  Ring ring;
+  for (const dvec3& p : clipped) ring.push_back(ProjectToImage(cam, p));
+  if (SignedArea(ring) < 0) std::reverse(ring.begin(), ring.end());
+  ring = ClipConvex(ring, image);
+  if (ring.empty() || SignedArea(ring) < kMinOverlapAreaPx2) return false;
+  f->object_id = wf.object_id;
+  f->ring = std::move(ring);
+  f->min_x = f->min_y = std::numeric_limits<double>::infinity();
+  f->max_x = f->max_y = -f->min_x;
+  for (const Vec2& p : f->ring) {
+    f->min_x = std::min(f->min_x, p.x()), f->max_x = std::max(f->max_x, p.x());
+    f->min_y = std::min(f->min_y, p.y()), f->max_y = std::max(f->max_y, p.y());
+  }
+  f->normal = n;
+  f->offset = offset;
+  return true;
+}
+
+// Step 1: the seen faces, in world order.
+std::vector<ProjectedFace> ProjectFaces(const World& world, const Camera& cam,
+                                        const Ring& image) {
   std::vector<ProjectedFace> faces;
   for (const WorldFace& wf : world.faces) {
-    std::vector<dvec3> v;
-    v.reserve(wf.vertices.size());
-    for (const dvec3& p : wf.vertices) v.push_back(WorldToCamera(cam, p));
-    dvec3 n(0.0);  // Newell's normal: robust for any planar polygon
-    for (size_t i = 0; i < v.size(); ++i) n += glm::cross(v[i], v[(i + 1) % v.size()]);
-    if (glm::length(n) < 1e-15) continue;
-    n = glm::normalize(n);
-    const double offset = glm::dot(n, v[0]);
-    // Faces are one-sided (world.h), as in the GL renderer, which culls back faces. The
-    // camera (the origin here) sees the front iff it lies on the normal's side of the
-    // plane: n . (0 - v0) > 0, i.e. offset = n . v0 < 0. A face whose plane passes through
-    // the camera centre is seen edge-on and has no area.
-    if (offset > -1e-12) continue;
-    const std::vector<dvec3> clipped = ClipPolygonToNearPlane(v, cam.near_m);
-    if (clipped.size() < 3) continue;
-    Ring ring;
-    for (const dvec3& p : clipped) ring.push_back(ProjectToImage(cam, p));
-    if (SignedArea(ring) < 0) std::reverse(ring.begin(), ring.end());
-    ring = ClipConvex(ring, image);
-    if (ring.empty() || SignedArea(ring) < kMinOverlapAreaPx2) continue;
     ProjectedFace f;
-    f.object_id = wf.object_id;
-    f.ring = std::move(ring);
-    f.min_x = f.min_y = std::numeric_limits<double>::infinity();
-    f.max_x = f.max_y = -f.min_x;
-    for (const Vec2& p : f.ring) {
-      f.min_x = std::min(f.min_x, p.x()), f.max_x = std::max(f.max_x, p.x());
-      f.min_y = std::min(f.min_y, p.y()), f.max_y = std::max(f.max_y, p.y());
-    }
-    f.normal = n;
-    f.offset = offset;
-    faces.push_back(std::move(f));
+    if (ProjectFace(wf, cam, image, &f)) faces.push_back(std::move(f));
   }
+  return faces;
+}
 
-  // 2. Pairwise order over overlaps.
-  //
-  // Why one ray per overlap suffices: let faces A and B be convex, planar and not
-  // intersecting (they may touch along the boundary of at least one of them). Along the
-  // ray through a pixel p, the depth difference zA(p) - zB(p) is a continuous function
-  // over the overlap O of the two projections (both planes are in front of the camera
-  // there, and neither is seen edge-on, or its projection would have no area). It can only
-  // change sign at pixels where zA = zB, i.e. where the ray meets both planes at the same
-  // point: a point of the planes' intersection line. At such a pixel inside O that point
-  // lies in both faces (a point of a face's plane projecting inside the face's projection
-  // is in the face), so the faces would intersect. Hence the sign is constant over the
-  // interior of O and the centroid of O (inside it, O being convex) decides for all of it.
+// Step 2: in_front[i] = the faces that hide parts of face i (ascending), decided once per
+// overlapping pair.
+//
+// Why one ray per overlap suffices: let faces A and B be convex, planar and not
+// intersecting (they may touch along the boundary of at least one of them). Along the
+// ray through a pixel p, the depth difference zA(p) - zB(p) is a continuous function
+// over the overlap O of the two projections (both planes are in front of the camera
+// there, and neither is seen edge-on, or its projection would have no area). It can only
+// change sign at pixels where zA = zB, i.e. where the ray meets both planes at the same
+// point: a point of the planes' intersection line. At such a pixel inside O that point
+// lies in both faces (a point of a face's plane projecting inside the face's projection
+// is in the face), so the faces would intersect. Hence the sign is constant over the
+// interior of O and the centroid of O (inside it, O being convex) decides for all of it.
+std::vector<std::vector<int>> FacesInFront(const std::vector<ProjectedFace>& faces,
+                                           const Camera& cam) {
   const size_t nf = faces.size();
-  std::vector<std::vector<int>> in_front(nf);  // in_front[i]: faces that hide parts of i
+  std::vector<std::vector<int>> in_front(nf);
   for (size_t i = 0; i < nf; ++i) {
     for (size_t k = i + 1; k < nf; ++k) {
       const ProjectedFace& a = faces[i];
@@ -176,10 +182,15 @@ GroundTruth ComputeGroundTruth(const World& world, const Camera& cam) {
       }
     }
   }
+  return in_front;
+}
 
-  // 3. Visible parts, unioned per object.
+// Step 3: visible part of each face = its projection minus the faces in front; per object
+// the union of its faces' parts; objects sorted by id, those of no area omitted.
+std::vector<GtObject> VisibleObjects(const World& world, const std::vector<ProjectedFace>& faces,
+                                     const std::vector<std::vector<int>>& in_front) {
   std::map<int, std::vector<MultiPolygon>> parts;
-  for (size_t i = 0; i < nf; ++i) {
+  for (size_t i = 0; i < faces.size(); ++i) {
     const MultiPolygon own = {Polygon{faces[i].ring, {}}};
     if (in_front[i].empty()) {
       parts[faces[i].object_id].push_back(own);
@@ -192,73 +203,98 @@ GroundTruth ComputeGroundTruth(const World& world, const Camera& cam) {
   }
   std::map<int, ObjectClass> classes;
   for (const WorldObject& o : world.objects) classes[o.id] = o.object_class;
+  std::vector<GtObject> objects;
   for (auto& [id, pieces] : parts) {
     GtObject obj;
     obj.id = id;
     obj.object_class = classes.count(id) ? classes[id] : ObjectClass::kOther;
     obj.polygons = pieces.size() == 1 ? pieces[0] : Union(pieces);
     obj.area = Area(obj.polygons);
-    if (obj.area > kMinOverlapAreaPx2) gt.objects.push_back(std::move(obj));
+    if (obj.area > kMinOverlapAreaPx2) objects.push_back(std::move(obj));
   }
+  return objects;
+}
 
-  // 4. Lines.
+// The parameter interval [t0, t1] of pa + t dp, t in [0, 1], inside a convex ring
+// (Cyrus-Beck); false when it is empty.
+bool IntervalInside(const Ring& ring, const Vec2& pa, const Vec2& dp, double* t0, double* t1) {
+  *t0 = 0, *t1 = 1;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const Vec2& q = ring[i];
+    const Vec2 edge = ring[(i + 1) % ring.size()] - q;
+    const double num = Cross(edge, pa - q), den = Cross(edge, dp);  // inside: num + t den >= 0
+    if (std::abs(den) < 1e-15) {
+      if (num < 0) return false;
+      continue;
+    }
+    const double t = -num / den;
+    if (den > 0) *t0 = std::max(*t0, t); else *t1 = std::min(*t1, t);
+    if (*t0 >= *t1) return false;
+  }
+  return true;
+}
+
+// Step 4 for one edge: near-clipped, projected, clipped to the image, minus the parts
+// inside the projection of a face in front of it; appends the pieces of at least
+// kMinLinePx to *lines.
+void AppendVisibleLines(const StructuralEdge& e, const Camera& cam, const Ring& image,
+                        const std::vector<ProjectedFace>& faces, std::vector<GtLine>* lines) {
+  dvec3 a = WorldToCamera(cam, e.a), b = WorldToCamera(cam, e.b);
+  if (a.z < cam.near_m && b.z < cam.near_m) return;
+  if (a.z < cam.near_m) a = a + ((cam.near_m - a.z) / (b.z - a.z)) * (b - a), a.z = cam.near_m;
+  if (b.z < cam.near_m) b = b + ((cam.near_m - b.z) / (a.z - b.z)) * (a - b), b.z = cam.near_m;
+  const Vec2 pa = ProjectToImage(cam, a), pb = ProjectToImage(cam, b);
+  const Vec2 dp = pb - pa;
+  if (dp.norm() < kMinLinePx) return;
+  double lo, hi;
+  if (!IntervalInside(image, pa, dp, &lo, &hi)) return;
+  const double sx0 = std::min(pa.x(), pb.x()), sx1 = std::max(pa.x(), pb.x());
+  const double sy0 = std::min(pa.y(), pb.y()), sy1 = std::max(pa.y(), pb.y());
+  std::vector<std::pair<double, double>> hidden;
+  for (const ProjectedFace& f : faces) {
+    if (f.max_x <= sx0 || sx1 <= f.min_x || f.max_y <= sy0 || sy1 <= f.min_y) continue;
+    double t0, t1;
+    if (!IntervalInside(f.ring, pa, dp, &t0, &t1) || (t1 - t0) * dp.norm() < 1e-9) continue;
+    // Same argument as for faces: along the segment the depth order against a face can
+    // only flip where the segment crosses the face's plane inside the face.
+    const double tm = (t0 + t1) / 2;
+    const Vec2 pm = pa + tm * dp;
+    // Projective interpolation: the 3D point on a -> b that projects to pm.
+    const double s = tm * a.z / (tm * a.z + (1 - tm) * b.z);
+    const double z_edge = (1 - s) * a.z + s * b.z;
+    const double z_face = PlaneDepthAt(cam, f, pm);
+    if (z_face < z_edge * (1 - kOnFaceRelDepth)) hidden.push_back({t0, t1});
+  }
+  std::sort(hidden.begin(), hidden.end());
+  double t = lo;
+  auto emit = [&](double u0, double u1) {
+    if ((u1 - u0) * dp.norm() >= kMinLinePx) {
+      lines->push_back({{pa + u0 * dp, pa + u1 * dp}, e.kind});
+    }
+  };
+  for (const auto& [h0, h1] : hidden) {
+    if (h0 > t) emit(t, std::min(h0, hi));
+    t = std::max(t, h1);
+    if (t >= hi) break;
+  }
+  if (t < hi) emit(t, hi);
+}
+
+}  // namespace
+
+GroundTruth ComputeGroundTruth(const World& world, const Camera& cam) {
+  GroundTruth gt;
+  gt.width = cam.width;
+  gt.height = cam.height;
+  gt.K << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) gt.cam_from_world(r, c) = cam.cam_from_world[c][r];
+  }
+  const Ring image = ImageRectangle(cam.width, cam.height);
+  const std::vector<ProjectedFace> faces = ProjectFaces(world, cam, image);
+  gt.objects = VisibleObjects(world, faces, FacesInFront(faces, cam));
   for (const StructuralEdge& e : world.edges) {
-    dvec3 a = WorldToCamera(cam, e.a), b = WorldToCamera(cam, e.b);
-    if (a.z < cam.near_m && b.z < cam.near_m) continue;
-    if (a.z < cam.near_m) a = a + ((cam.near_m - a.z) / (b.z - a.z)) * (b - a), a.z = cam.near_m;
-    if (b.z < cam.near_m) b = b + ((cam.near_m - b.z) / (a.z - b.z)) * (a - b), b.z = cam.near_m;
-    const Vec2 pa = ProjectToImage(cam, a), pb = ProjectToImage(cam, b);
-    const Vec2 dp = pb - pa;
-    if (dp.norm() < kMinLinePx) continue;
-    // Parameter t in [0, 1] along pa -> pb. Inside a convex ring: Cyrus-Beck.
-    auto inside_interval = [&](const Ring& ring, double* t0, double* t1) {
-      *t0 = 0, *t1 = 1;
-      for (size_t i = 0; i < ring.size(); ++i) {
-        const Vec2& q = ring[i];
-        const Vec2 edge = ring[(i + 1) % ring.size()] - q;
-        const double num = Cross(edge, pa - q), den = Cross(edge, dp);  // inside: num + t den >= 0
-        if (std::abs(den) < 1e-15) {
-          if (num < 0) return false;
-          continue;
-        }
-        const double t = -num / den;
-        if (den > 0) *t0 = std::max(*t0, t); else *t1 = std::min(*t1, t);
-        if (*t0 >= *t1) return false;
-      }
-      return true;
-    };
-    double lo, hi;
-    if (!inside_interval(image, &lo, &hi)) continue;
-    const double sx0 = std::min(pa.x(), pb.x()), sx1 = std::max(pa.x(), pb.x());
-    const double sy0 = std::min(pa.y(), pb.y()), sy1 = std::max(pa.y(), pb.y());
-    std::vector<std::pair<double, double>> hidden;
-    for (const ProjectedFace& f : faces) {
-      if (f.max_x <= sx0 || sx1 <= f.min_x || f.max_y <= sy0 || sy1 <= f.min_y) continue;
-      double t0, t1;
-      if (!inside_interval(f.ring, &t0, &t1) || (t1 - t0) * dp.norm() < 1e-9) continue;
-      // Same argument as for faces: along the segment the depth order against a face can
-      // only flip where the segment crosses the face's plane inside the face.
-      const double tm = (t0 + t1) / 2;
-      const Vec2 pm = pa + tm * dp;
-      // Projective interpolation: the 3D point on a -> b that projects to pm.
-      const double s = tm * a.z / (tm * a.z + (1 - tm) * b.z);
-      const double z_edge = (1 - s) * a.z + s * b.z;
-      const double z_face = PlaneDepthAt(cam, f, pm);
-      if (z_face < z_edge * (1 - kOnFaceRelDepth)) hidden.push_back({t0, t1});
-    }
-    std::sort(hidden.begin(), hidden.end());
-    double t = lo;
-    auto emit = [&](double u0, double u1) {
-      if ((u1 - u0) * dp.norm() >= kMinLinePx) {
-        gt.lines.push_back({{pa + u0 * dp, pa + u1 * dp}, e.kind});
-      }
-    };
-    for (const auto& [h0, h1] : hidden) {
-      if (h0 > t) emit(t, std::min(h0, hi));
-      t = std::max(t, h1);
-      if (t >= hi) break;
-    }
-    if (t < hi) emit(t, hi);
+    AppendVisibleLines(e, cam, image, faces, &gt.lines);
   }
   return gt;
 }
