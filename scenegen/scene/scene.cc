@@ -491,149 +491,200 @@ Scene SceneFromJson(const nlohmann::json& raw, const std::string& name, const st
   return s;
 }
 
-void CheckSceneGeometry(const Scene& scene, const std::string& where) {
-  const auto& g = scene.geometry;
-  const double half_w = g.width_m / 2;
-  auto wall_span = [&](WallSide w) -> std::pair<double, double> {
-    return w == WallSide::kEnd ? std::make_pair(-half_w, half_w) : std::make_pair(0.0, g.length_m);
-  };
-  auto fail = [&](const std::string& msg) { throw Error(where + ": impossible geometry: " + msg); };
+namespace {
 
-  std::vector<WallItem> items;  // doors (with frames), openings, windows
-  for (size_t i = 0; i < g.doors.size(); ++i) {
-    const DoorSpec& d = g.doors[i];
-    const std::string p = "geometry.doors[" + std::to_string(i) + "]";
-    if (d.wall == WallSide::kEnd && !g.end_wall) {
-      fail(p + ".wall = end but geometry.end = open (there is no end wall)");
+// The checks of CheckSceneGeometry, in its order; each throws Error("<where>: impossible
+// geometry: <what>") at the first violation.
+class GeometryChecker {
+ public:
+  GeometryChecker(const Scene& scene, const std::string& where)
+      : scene_(scene), g_(scene.geometry), where_(where), half_w_(g_.width_m / 2) {}
+
+  // Doors (with frames) fit their wall and the corridor height.
+  void CheckDoors() {
+    for (size_t i = 0; i < g_.doors.size(); ++i) {
+      const DoorSpec& d = g_.doors[i];
+      const std::string p = "geometry.doors[" + std::to_string(i) + "]";
+      RequireWall(d.wall, p);
+      const double half = d.width_m / 2 + d.frame_width_m;
+      const auto [lo, hi] = WallSpan(d.wall);
+      if (2 * half > hi - lo) {
+        Fail(p + " is " + Num2Str(2 * half) + " m wide with its frame (width_m + 2 frame_width_m) "
+             "but the " + SideName(d.wall) + " wall is only " + Num2Str(hi - lo) + " m wide");
+      }
+      if (d.position_m - half < lo || d.position_m + half > hi) {
+        Fail(p + " spans s in " + Interval(d.position_m - half, d.position_m + half) +
+             " (with its frame) but the " + SideName(d.wall) + " wall spans " + Interval(lo, hi));
+      }
+      if (d.height_m + d.frame_width_m > g_.height_m) {
+        Fail(p + " is " + Num2Str(d.height_m + d.frame_width_m) +
+             " m tall with its frame (height_m + frame_width_m) but the corridor is only " +
+             Num2Str(g_.height_m) + " m tall (geometry.height_m)");
+      }
+      items_.push_back({d.wall, d.position_m - half, d.position_m + half, 0,
+                        d.height_m + d.frame_width_m, p});
     }
-    const double half = d.width_m / 2 + d.frame_width_m;
-    const auto [lo, hi] = wall_span(d.wall);
-    if (2 * half > hi - lo) {
-      fail(p + " is " + Num2Str(2 * half) + " m wide with its frame (width_m + 2 frame_width_m) "
-           "but the " + SideName(d.wall) + " wall is only " + Num2Str(hi - lo) + " m wide");
-    }
-    if (d.position_m - half < lo || d.position_m + half > hi) {
-      fail(p + " spans s in " + Interval(d.position_m - half, d.position_m + half) +
-           " (with its frame) but the " + SideName(d.wall) + " wall spans " + Interval(lo, hi));
-    }
-    if (d.height_m + d.frame_width_m > g.height_m) {
-      fail(p + " is " + Num2Str(d.height_m + d.frame_width_m) +
-           " m tall with its frame (height_m + frame_width_m) but the corridor is only " +
-           Num2Str(g.height_m) + " m tall (geometry.height_m)");
-    }
-    items.push_back({d.wall, d.position_m - half, d.position_m + half, 0,
-                     d.height_m + d.frame_width_m, p});
   }
-  for (size_t i = 0; i < g.openings.size(); ++i) {
-    const OpeningSpec& o = g.openings[i];
-    const std::string p = "geometry.openings[" + std::to_string(i) + "]";
-    const double a = o.position_m - o.width_m / 2, b = o.position_m + o.width_m / 2;
-    if (a < 0 || b > g.length_m + 1e-9) {
-      fail(p + " spans x in " + Interval(a, b) + " but the " + SideName(o.wall) +
-           " wall spans " + Interval(0, g.length_m));
+
+  // Openings (side branches) fit the corridor's length.
+  void CheckOpenings() {
+    for (size_t i = 0; i < g_.openings.size(); ++i) {
+      const OpeningSpec& o = g_.openings[i];
+      const std::string p = "geometry.openings[" + std::to_string(i) + "]";
+      const double a = o.position_m - o.width_m / 2, b = o.position_m + o.width_m / 2;
+      if (a < 0 || b > g_.length_m + 1e-9) {
+        Fail(p + " spans x in " + Interval(a, b) + " but the " + SideName(o.wall) +
+             " wall spans " + Interval(0, g_.length_m));
+      }
+      items_.push_back({o.wall, a, b, 0, g_.height_m, p});
     }
-    items.push_back({o.wall, a, b, 0, g.height_m, p});
   }
-  for (size_t i = 0; i < g.windows.size(); ++i) {
-    const WindowSpec& w = g.windows[i];
-    const std::string p = "geometry.windows[" + std::to_string(i) + "]";
-    if (w.wall == WallSide::kEnd && !g.end_wall) {
-      fail(p + ".wall = end but geometry.end = open (there is no end wall)");
+
+  // Windows fit their wall, below the ceiling and above the baseboard.
+  void CheckWindows() {
+    for (size_t i = 0; i < g_.windows.size(); ++i) {
+      const WindowSpec& w = g_.windows[i];
+      const std::string p = "geometry.windows[" + std::to_string(i) + "]";
+      RequireWall(w.wall, p);
+      const auto [lo, hi] = WallSpan(w.wall);
+      const double a = w.position_m - w.width_m / 2, b = w.position_m + w.width_m / 2;
+      if (a < lo || b > hi) {
+        Fail(p + " spans s in " + Interval(a, b) + " but the " + SideName(w.wall) +
+             " wall spans " + Interval(lo, hi));
+      }
+      if (w.sill_m + w.height_m > g_.height_m) {
+        Fail(p + " top at " + Num2Str(w.sill_m + w.height_m) + " m (sill_m + height_m) is above "
+             "the ceiling at " + Num2Str(g_.height_m) + " m");
+      }
+      if (g_.baseboard && w.sill_m < g_.baseboard_height_m) {
+        Fail(p + ".sill_m = " + Num2Str(w.sill_m) + " is below the baseboard top at " +
+             Num2Str(g_.baseboard_height_m) + " m");
+      }
+      items_.push_back({w.wall, a, b, w.sill_m, w.sill_m + w.height_m, p});
     }
-    const auto [lo, hi] = wall_span(w.wall);
-    const double a = w.position_m - w.width_m / 2, b = w.position_m + w.width_m / 2;
-    if (a < lo || b > hi) {
-      fail(p + " spans s in " + Interval(a, b) + " but the " + SideName(w.wall) + " wall spans " +
-           Interval(lo, hi));
-    }
-    if (w.sill_m + w.height_m > g.height_m) {
-      fail(p + " top at " + Num2Str(w.sill_m + w.height_m) + " m (sill_m + height_m) is above "
-           "the ceiling at " + Num2Str(g.height_m) + " m");
-    }
-    if (g.baseboard && w.sill_m < g.baseboard_height_m) {
-      fail(p + ".sill_m = " + Num2Str(w.sill_m) + " is below the baseboard top at " +
-           Num2Str(g.baseboard_height_m) + " m");
-    }
-    items.push_back({w.wall, a, b, w.sill_m, w.sill_m + w.height_m, p});
   }
+
   // Doors, openings and windows may not share any s on a wall, whatever their heights: the
   // rooms behind open doors and the window reveals would intersect.
-  auto overlap_s = [](const WallItem& x, const WallItem& y) {
-    return x.wall == y.wall && x.s0 < y.s1 && y.s0 < x.s1;
-  };
-  auto overlap = [](const WallItem& x, const WallItem& y) {
-    return x.wall == y.wall && x.s0 < y.s1 && y.s0 < x.s1 && x.z0 < y.z1 && y.z0 < x.z1;
-  };
-  for (size_t i = 0; i < items.size(); ++i) {
-    for (size_t k = i + 1; k < items.size(); ++k) {
-      if (overlap_s(items[i], items[k])) {
-        fail(items[i].path + " (s in " + Interval(items[i].s0, items[i].s1) + ") overlaps " +
-             items[k].path + " (s in " + Interval(items[k].s0, items[k].s1) + ") on the " +
-             SideName(items[i].wall) + " wall");
+  void CheckItemsApart() const {
+    for (size_t i = 0; i < items_.size(); ++i) {
+      for (size_t k = i + 1; k < items_.size(); ++k) {
+        const WallItem& x = items_[i];
+        const WallItem& y = items_[k];
+        if (x.wall == y.wall && x.s0 < y.s1 && y.s0 < x.s1) {
+          Fail(x.path + " (s in " + Interval(x.s0, x.s1) + ") overlaps " + y.path + " (s in " +
+               Interval(y.s0, y.s1) + ") on the " + SideName(x.wall) + " wall");
+        }
       }
     }
   }
-  for (size_t i = 0; i < g.distractors.size(); ++i) {
-    const DistractorSpec& d = g.distractors[i];
-    const std::string p = "geometry.distractors[" + std::to_string(i) + "]";
-    if (d.wall == WallSide::kEnd && !g.end_wall) {
-      fail(p + ".wall = end but geometry.end = open (there is no end wall)");
-    }
-    const auto [lo, hi] = wall_span(d.wall);
-    const WallItem it{d.wall, d.position_m - d.width_m / 2, d.position_m + d.width_m / 2,
-                      d.bottom_m, d.bottom_m + d.height_m, p};
-    // Keep boxes clear of the perpendicular walls' baseboards and of each other.
-    const double margin = g.baseboard ? g.baseboard_depth_m : 0.0;
-    if (it.s0 < lo + margin || it.s1 > hi - margin) {
-      fail(p + " spans s in " + Interval(it.s0, it.s1) + " but the " + SideName(d.wall) +
-           " wall spans " + Interval(lo, hi));
-    }
-    if (it.z1 > g.height_m) {
-      fail(p + " top at " + Num2Str(it.z1) + " m is above the ceiling at " +
-           Num2Str(g.height_m) + " m");
-    }
-    if (g.baseboard && it.z0 < g.baseboard_height_m) {
-      fail(p + ".bottom_m = " + Num2Str(it.z0) + " is below the baseboard top at " +
-           Num2Str(g.baseboard_height_m) + " m");
-    }
-    if (d.depth_m > (d.wall == WallSide::kEnd ? g.length_m : g.width_m) / 2) {
-      fail(p + ".depth_m = " + Num2Str(d.depth_m) + " reaches past the corridor axis");
-    }
-    for (const WallItem& other : items) {
-      if (overlap(it, other)) {
-        fail(p + " (s in " + Interval(it.s0, it.s1) + ", z in " + Interval(it.z0, it.z1) +
-             ") overlaps " + other.path + " on the " + SideName(d.wall) + " wall");
+
+  // Distractor boxes fit their wall, clear of the baseboards, the corridor axis and every
+  // item (and earlier distractor) they would overlap in s and z.
+  void CheckDistractors() {
+    for (size_t i = 0; i < g_.distractors.size(); ++i) {
+      const DistractorSpec& d = g_.distractors[i];
+      const std::string p = "geometry.distractors[" + std::to_string(i) + "]";
+      RequireWall(d.wall, p);
+      const auto [lo, hi] = WallSpan(d.wall);
+      const WallItem it{d.wall, d.position_m - d.width_m / 2, d.position_m + d.width_m / 2,
+                        d.bottom_m, d.bottom_m + d.height_m, p};
+      // Keep boxes clear of the perpendicular walls' baseboards and of each other.
+      const double margin = g_.baseboard ? g_.baseboard_depth_m : 0.0;
+      if (it.s0 < lo + margin || it.s1 > hi - margin) {
+        Fail(p + " spans s in " + Interval(it.s0, it.s1) + " but the " + SideName(d.wall) +
+             " wall spans " + Interval(lo, hi));
       }
+      if (it.z1 > g_.height_m) {
+        Fail(p + " top at " + Num2Str(it.z1) + " m is above the ceiling at " +
+             Num2Str(g_.height_m) + " m");
+      }
+      if (g_.baseboard && it.z0 < g_.baseboard_height_m) {
+        Fail(p + ".bottom_m = " + Num2Str(it.z0) + " is below the baseboard top at " +
+             Num2Str(g_.baseboard_height_m) + " m");
+      }
+      if (d.depth_m > (d.wall == WallSide::kEnd ? g_.length_m : g_.width_m) / 2) {
+        Fail(p + ".depth_m = " + Num2Str(d.depth_m) + " reaches past the corridor axis");
+      }
+      for (const WallItem& other : items_) {
+        if (other.wall == it.wall && it.s0 < other.s1 && other.s0 < it.s1 &&
+            it.z0 < other.z1 && other.z0 < it.z1) {
+          Fail(p + " (s in " + Interval(it.s0, it.s1) + ", z in " + Interval(it.z0, it.z1) +
+               ") overlaps " + other.path + " on the " + SideName(d.wall) + " wall");
+        }
+      }
+      items_.push_back(it);
     }
-    items.push_back(it);
   }
-  if (g.lamps && g.lamp_width_m > g.width_m) {
-    fail("geometry.lamps.width_m = " + Num2Str(g.lamp_width_m) +
-         " is wider than the corridor (geometry.width_m = " + Num2Str(g.width_m) + ")");
+
+  // Lamps fit across the corridor and leave room below them.
+  void CheckLamps() const {
+    if (g_.lamps && g_.lamp_width_m > g_.width_m) {
+      Fail("geometry.lamps.width_m = " + Num2Str(g_.lamp_width_m) +
+           " is wider than the corridor (geometry.width_m = " + Num2Str(g_.width_m) + ")");
+    }
+    if (g_.lamps && g_.lamp_thickness_m >= g_.height_m - 0.5) {
+      Fail("geometry.lamps.thickness_m hangs too low");
+    }
   }
-  if (g.lamps && g.lamp_thickness_m >= g.height_m - 0.5) {
-    fail("geometry.lamps.thickness_m hangs too low");
+
+  // The camera (with its near plane) is inside the corridor, off the walls, the floor, the
+  // ceiling and the lamps.
+  void CheckCamera() const {
+    const auto& c = scene_.camera;
+    const double wall_clearance = c.near_m + (g_.baseboard ? g_.baseboard_depth_m : 0.0);
+    if (c.x_m <= wall_clearance || c.x_m >= g_.length_m - (g_.end_wall ? wall_clearance : 0.0)) {
+      Fail("camera.x_m = " + Num2Str(c.x_m) + " is outside the corridor (x in " +
+           Interval(0, g_.length_m) + ", keeping camera.near_m off the walls)");
+    }
+    if (std::abs(c.y_m) >= half_w_ - wall_clearance) {
+      Fail("camera.y_m = " + Num2Str(c.y_m) + " is outside the corridor (|y| < " +
+           Num2Str(half_w_ - wall_clearance) + ")");
+    }
+    const double ceiling_clearance = g_.lamps ? g_.lamp_thickness_m + c.near_m : c.near_m;
+    if (c.height_m >= g_.height_m - ceiling_clearance) {
+      Fail("camera.height_m = " + Num2Str(c.height_m) + " is at or above the ceiling (" +
+           Num2Str(g_.height_m) + " m, less the near plane and lamps)");
+    }
+    if (c.height_m <= c.near_m + 1e-3 ||
+        (g_.baseboard && c.height_m <= g_.baseboard_height_m + 1e-3 &&
+         half_w_ - std::abs(c.y_m) < g_.baseboard_depth_m + c.near_m)) {
+      Fail("camera.height_m = " + Num2Str(c.height_m) + " is too close to the floor");
+    }
   }
-  const auto& c = scene.camera;
-  const double wall_clearance = c.near_m + (g.baseboard ? g.baseboard_depth_m : 0.0);
-  if (c.x_m <= wall_clearance || c.x_m >= g.length_m - (g.end_wall ? wall_clearance : 0.0)) {
-    fail("camera.x_m = " + Num2Str(c.x_m) + " is outside the corridor (x in " +
-         Interval(0, g.length_m) + ", keeping camera.near_m off the walls)");
+
+ private:
+  [[noreturn]] void Fail(const std::string& msg) const {
+    throw Error(where_ + ": impossible geometry: " + msg);
   }
-  if (std::abs(c.y_m) >= half_w - wall_clearance) {
-    fail("camera.y_m = " + Num2Str(c.y_m) + " is outside the corridor (|y| < " +
-         Num2Str(half_w - wall_clearance) + ")");
+  void RequireWall(WallSide wall, const std::string& path) const {
+    if (wall == WallSide::kEnd && !g_.end_wall) {
+      Fail(path + ".wall = end but geometry.end = open (there is no end wall)");
+    }
   }
-  const double ceiling_clearance = g.lamps ? g.lamp_thickness_m + c.near_m : c.near_m;
-  if (c.height_m >= g.height_m - ceiling_clearance) {
-    fail("camera.height_m = " + Num2Str(c.height_m) + " is at or above the ceiling (" +
-         Num2Str(g.height_m) + " m, less the near plane and lamps)");
+  std::pair<double, double> WallSpan(WallSide w) const {
+    return w == WallSide::kEnd ? std::make_pair(-half_w_, half_w_)
+                               : std::make_pair(0.0, g_.length_m);
   }
-  if (c.height_m <= c.near_m + 1e-3 ||
-      (g.baseboard && c.height_m <= g.baseboard_height_m + 1e-3 &&
-       half_w - std::abs(c.y_m) < g.baseboard_depth_m + c.near_m)) {
-    fail("camera.height_m = " + Num2Str(c.height_m) + " is too close to the floor");
-  }
+
+  const Scene& scene_;
+  const Scene::Geometry& g_;
+  const std::string& where_;
+  const double half_w_;
+  std::vector<WallItem> items_;  // doors (with frames), openings, windows, distractors
+};
+
+}  // namespace
+
+void CheckSceneGeometry(const Scene& scene, const std::string& where) {
+  GeometryChecker check(scene, where);
+  check.CheckDoors();
+  check.CheckOpenings();
+  check.CheckWindows();
+  check.CheckItemsApart();
+  check.CheckDistractors();
+  check.CheckLamps();
+  check.CheckCamera();
 }
 
 void ApplyOverride(nlohmann::json* normalized, const std::string& assignment) {
