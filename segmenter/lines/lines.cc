@@ -214,7 +214,257 @@ std::pair<double, double> Interval(const LineSegment& s, const Vec2& o, const Ve
   return {std::min(t0, t1), std::max(t0, t1)};
 }
 
+// The pair rule of MergeCollinearPair with cos(merge_max_angle_deg) precomputed.
+bool MergePair(const FittedSegment& a, const FittedSegment& b, const LineFitOptions& options,
+               double min_cos, FittedSegment* merged) {
+  if (std::abs(a.line.direction.dot(b.line.direction)) < min_cos) return false;
+  const double tol = options.merge_max_offset_px;
+  if (std::abs(a.line.SignedDistance(b.segment.p0)) > tol ||
+      std::abs(a.line.SignedDistance(b.segment.p1)) > tol ||
+      std::abs(b.line.SignedDistance(a.segment.p0)) > tol ||
+      std::abs(b.line.SignedDistance(a.segment.p1)) > tol) {
+    return false;
+  }
+  const Vec2& o = a.line.point;
+  const Vec2& d = a.line.direction;
+  const auto [a0, a1] = Interval(a.segment, o, d);
+  const auto [b0, b1] = Interval(b.segment, o, d);
+  if (std::max(b0 - a1, a0 - b1) > options.merge_max_gap_px) return false;
+  LineAccumulator sums = a.sums;
+  sums.Add(b.sums);
+  double ssd = 0.0;
+  const InfiniteLine line = FitLine(sums, options.method, &ssd);
+  const double rms = std::sqrt(ssd / sums.n);
+  if (rms > options.merge_max_rms_px) return false;
+  const Vec2 ends[4] = {a.segment.p0, a.segment.p1, b.segment.p0, b.segment.p1};
+  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+  for (const Vec2& e : ends) {
+    const double t = (e - line.point).dot(line.direction);
+    t_min = std::min(t_min, t);
+    t_max = std::max(t_max, t);
+  }
+  const Vec2 extent = (t_max - t_min) * line.direction;
+  const double digital_length = std::max(std::abs(extent.x()), std::abs(extent.y())) + 1.0;
+  if (sums.n < options.merge_min_support * digital_length) return false;
+  *merged = a;
+  merged->line = line;
+  merged->sums = sums;
+  merged->rms_px = rms;
+  merged->segment = {line.point + t_min * line.direction, line.point + t_max * line.direction};
+  return true;
+}
+
+double MinCos(const LineFitOptions& options) {
+  return std::cos(options.merge_max_angle_deg * std::numbers::pi / 180.0);
+}
+
+// Candidates for merging by place and direction: two segments can only merge when their
+// bounding boxes, grown by the gap and offset tolerances, overlap and their angles differ by
+// at most the angle tolerance. The grid files segments by (cell of the grown box, angle bin
+// of width >= the tolerance); a query visits the segments filed in the cells of a grown box
+// and in its own and the two neighbouring angle bins. The cells cover the bounding box of
+// the segments given to the constructor, grown by the reach; boxes outside are clamped.
+class MergeGrid {
+ public:
+  MergeGrid(const std::vector<FittedSegment>& segments, const LineFitOptions& options)
+      : reach_(options.merge_max_gap_px + options.merge_max_offset_px),
+        cell_(std::max(32.0, 2.0 * reach_)),
+        bin_width_(std::max(0.5, options.merge_max_angle_deg) * std::numbers::pi / 180.0),
+        bins_(std::max(3, static_cast<int>(std::ceil(std::numbers::pi / bin_width_)))) {
+    double max_x = -min_x_, max_y = -min_x_;
+    for (const FittedSegment& f : segments) {
+      for (const Vec2& p : {f.segment.p0, f.segment.p1}) {
+        min_x_ = std::min(min_x_, p.x());
+        min_y_ = std::min(min_y_, p.y());
+        max_x = std::max(max_x, p.x());
+        max_y = std::max(max_y, p.y());
+      }
+    }
+    const bool any = !segments.empty();
+    cols_ = any ? static_cast<int>((max_x - min_x_ + 2 * reach_) / cell_) + 1 : 0;
+    rows_ = any ? static_cast<int>((max_y - min_y_ + 2 * reach_) / cell_) + 1 : 0;
+    const size_t keys = static_cast<size_t>(cols_) * rows_ * bins_;
+    first_.assign(keys, kNone);
+    last_.assign(keys, kNone);
+  }
+
+  // The angle bin of a segment's line direction (angle in [0, pi) over the bin width).
+  int Bin(const FittedSegment& f) const {
+    double a = std::atan2(f.line.direction.y(), f.line.direction.x());
+    if (a < 0.0) a += std::numbers::pi;
+    return std::clamp(static_cast<int>(a / bin_width_), 0, bins_ - 1) % bins_;
+  }
+
+  // Empties the grid (cost: the keys used since the last Clear).
+  void Clear() {
+    for (const size_t key : used_keys_) first_[key] = last_[key] = kNone;
+    used_keys_.clear();
+    entries_.clear();
+  }
+
+  // Files segment `id` (its current extent s and angle bin) in every cell of its grown box.
+  void File(int id, const LineSegment& s, int bin) {
+    int c0, c1, r0, r1;
+    CellsOf(s, &c0, &c1, &r0, &r1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const size_t key = static_cast<size_t>(r * cols_ + c) * bins_ + bin;
+        const int e = static_cast<int>(entries_.size());
+        entries_.push_back({id, kNone});
+        if (first_[key] == kNone) {
+          used_keys_.push_back(key);
+          first_[key] = e;
+        } else {
+          entries_[last_[key]].next = e;
+        }
+        last_[key] = e;
+      }
+    }
+  }
+
+  // Calls visit(id) for every entry filed in the cells of s's grown box (row by row) under
+  // bin - 1, bin and bin + 1 (cyclically, in that order), in filing order; a segment filed
+  // in several of those cells is visited once per cell. Stops when visit returns true.
+  template <typename Visit>
+  void ForEachNear(const LineSegment& s, int bin, Visit&& visit) const {
+    int c0, c1, r0, r1;
+    CellsOf(s, &c0, &c1, &r0, &r1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        for (const int db : {bins_ - 1, 0, 1}) {
+          const size_t key = static_cast<size_t>(r * cols_ + c) * bins_ + (bin + db) % bins_;
+          for (int e = first_[key]; e != kNone; e = entries_[e].next) {
+            if (visit(entries_[e].segment)) return;
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  // The segments filed under each (cell, angle bin) key, in filing order: a list through
+  // `entries_` from first_[key] along Entry::next (last_[key] for appending, kNone ends
+  // it), so filing allocates nothing per key.
+  static constexpr int kNone = -1;
+  struct Entry {
+    int segment;
+    int next;
+  };
+
+  // Cell range [c0, c1] x [r0, r1] of a segment's grown box.
+  void CellsOf(const LineSegment& s, int* c0, int* c1, int* r0, int* r1) const {
+    const double x0 = std::min(s.p0.x(), s.p1.x()) - min_x_;
+    const double x1 = std::max(s.p0.x(), s.p1.x()) + 2 * reach_ - min_x_;
+    const double y0 = std::min(s.p0.y(), s.p1.y()) - min_y_;
+    const double y1 = std::max(s.p0.y(), s.p1.y()) + 2 * reach_ - min_y_;
+    *c0 = std::clamp(static_cast<int>(x0 / cell_), 0, cols_ - 1);
+    *c1 = std::clamp(static_cast<int>(x1 / cell_), 0, cols_ - 1);
+    *r0 = std::clamp(static_cast<int>(y0 / cell_), 0, rows_ - 1);
+    *r1 = std::clamp(static_cast<int>(y1 / cell_), 0, rows_ - 1);
+  }
+
+  double reach_, cell_, bin_width_;
+  int bins_;
+  double min_x_ = std::numeric_limits<double>::infinity(), min_y_ = min_x_;
+  int cols_ = 0, rows_ = 0;
+  std::vector<Entry> entries_;
+  std::vector<int> first_, last_;
+  std::vector<size_t> used_keys_;
+};
+
+// The merge passes over segments sorted by decreasing length (index order = length order):
+// the longer of a pair absorbs the shorter. alive[i]: not absorbed; bin[i]: the angle bin of
+// i's current line; grew[i]: i absorbed a segment in the previous pass.
+struct MergeState {
+  const LineFitOptions& options;
+  double min_cos;
+  std::vector<FittedSegment>& segments;
+  MergeGrid grid;
+  std::vector<char> alive, grew, grew_now;
+  std::vector<int> bin, seen;
+
+  MergeState(std::vector<FittedSegment>& s, const LineFitOptions& o)
+      : options(o), min_cos(MinCos(o)), segments(s), grid(s, o) {
+    const int n = static_cast<int>(s.size());
+    alive.assign(n, 1);
+    grew.assign(n, 0);
+    grew_now.assign(n, 0);
+    seen.assign(n, -1);
+    bin.resize(n);
+    for (int i = 0; i < n; ++i) bin[i] = grid.Bin(s[i]);
+  }
+
+  // Segment `longer` absorbs `shorter` if the pair rule allows; true when it did.
+  bool TryMerge(int longer, int shorter) {
+    FittedSegment merged;
+    if (!MergePair(segments[longer], segments[shorter], options, min_cos, &merged)) {
+      return false;
+    }
+    segments[longer] = merged;
+    bin[longer] = grid.Bin(segments[longer]);
+    alive[shorter] = 0;
+    grew_now[longer] = 1;
+    return true;
+  }
+
+  void StartPass() {
+    std::fill(grew_now.begin(), grew_now.end(), 0);
+    grid.Clear();
+    std::fill(seen.begin(), seen.end(), -1);
+  }
+
+  // The first pass: segments from the shortest to the longest, each queried against the
+  // shorter ones filed so far (which it absorbs), then filed itself with its box after any
+  // merges; every pair is met once. True when anything merged.
+  bool FirstPass() {
+    StartPass();
+    bool changed = false;
+    for (int i = static_cast<int>(segments.size()) - 1; i >= 0; --i) {
+      if (!alive[i]) continue;
+      grid.ForEachNear(segments[i].segment, bin[i], [&](int j) {
+        if (!alive[j] || seen[j] == i) return false;
+        seen[j] = i;
+        changed |= TryMerge(i, j);
+        return false;
+      });
+      grid.File(i, segments[i].segment, bin[i]);
+    }
+    grew.swap(grew_now);
+    return changed;
+  }
+
+  // A later pass: the test of a pair depends only on the two segments, so only pairs with
+  // a segment g that grew in the previous pass are tested again. Every live segment is
+  // filed, then each g queries around itself; the query stops when g is absorbed.
+  bool LaterPass() {
+    StartPass();
+    const int n = static_cast<int>(segments.size());
+    for (int i = 0; i < n; ++i) {
+      if (alive[i]) grid.File(i, segments[i].segment, bin[i]);
+    }
+    bool changed = false;
+    for (int g = 0; g < n; ++g) {
+      if (!alive[g] || !grew[g]) continue;
+      grid.ForEachNear(segments[g].segment, bin[g], [&](int h) {
+        if (h == g || !alive[h] || seen[h] == g) return false;
+        seen[h] = g;
+        const int longer = std::min(g, h), shorter = std::max(g, h);
+        if (!TryMerge(longer, shorter)) return false;
+        changed = true;
+        return shorter == g;
+      });
+    }
+    grew.swap(grew_now);
+    return changed;
+  }
+};
+
 }  // namespace
+
+bool MergeCollinearPair(const FittedSegment& a, const FittedSegment& b,
+                        const LineFitOptions& options, FittedSegment* merged) {
+  return MergePair(a, b, options, MinCos(options), merged);
+}
 
 std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
                                           const LineFitOptions& options) {
@@ -230,208 +480,16 @@ std::vector<FittedSegment> MergeCollinear(std::vector<FittedSegment> segments,
     drop_short(&segments);
     return segments;
   }
-
-  const double min_cos = std::cos(options.merge_max_angle_deg * std::numbers::pi / 180.0);
-  const int n = static_cast<int>(segments.size());
-  std::vector<char> alive(n, 1);
-  // Segment i (the longer, earlier one) absorbs j when the rules of LineFitOptions hold.
-  auto try_merge = [&](FittedSegment* a, const FittedSegment& b) {
-    if (std::abs(a->line.direction.dot(b.line.direction)) < min_cos) return false;
-    const double tol = options.merge_max_offset_px;
-    if (std::abs(a->line.SignedDistance(b.segment.p0)) > tol ||
-        std::abs(a->line.SignedDistance(b.segment.p1)) > tol ||
-        std::abs(b.line.SignedDistance(a->segment.p0)) > tol ||
-        std::abs(b.line.SignedDistance(a->segment.p1)) > tol) {
-      return false;
+  // A segment that grows by a merge may reach new cells and turn a little: passes repeat
+  // until one merges nothing.
+  MergeState state(segments, options);
+  if (state.FirstPass()) {
+    while (state.LaterPass()) {
     }
-    const Vec2& o = a->line.point;
-    const Vec2& d = a->line.direction;
-    const auto [a0, a1] = Interval(a->segment, o, d);
-    const auto [b0, b1] = Interval(b.segment, o, d);
-    if (std::max(b0 - a1, a0 - b1) > options.merge_max_gap_px) return false;
-    LineAccumulator sums = a->sums;
-    sums.Add(b.sums);
-    double ssd = 0.0;
-    const InfiniteLine line = FitLine(sums, options.method, &ssd);
-    const double rms = std::sqrt(ssd / sums.n);
-    if (rms > options.merge_max_rms_px) return false;
-    const Vec2 ends[4] = {a->segment.p0, a->segment.p1, b.segment.p0, b.segment.p1};
-    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-    for (const Vec2& e : ends) {
-      const double t = (e - line.point).dot(line.direction);
-      t_min = std::min(t_min, t);
-      t_max = std::max(t_max, t);
-    }
-    const Vec2 extent = (t_max - t_min) * line.direction;
-    const double digital_length =
-        std::max(std::abs(extent.x()), std::abs(extent.y())) + 1.0;
-    if (sums.n < options.merge_min_support * digital_length) return false;
-    a->line = line;
-    a->sums = sums;
-    a->rms_px = rms;
-    a->segment = {line.point + t_min * line.direction, line.point + t_max * line.direction};
-    return true;
-  };
-  // Candidates by place and direction: two segments can only merge when their bounding
-  // boxes, grown by the gap and offset tolerances, overlap and their angles differ by at
-  // most the angle tolerance. Each pass files the live segments by (grid cell of the
-  // grown box, angle bin of width >= the tolerance) and compares a segment only with the
-  // segments filed in its cells and in its own and the two neighbouring angle bins. A
-  // segment that grows by a merge may reach new cells and turn a little; passes repeat
-  // until one merges nothing. The test of a pair depends only on the two segments, so
-  // after the first pass only pairs with a segment that grew in the previous pass are
-  // tested again.
-  const double reach = options.merge_max_gap_px + options.merge_max_offset_px;
-  const double cell = std::max(32.0, 2.0 * reach);
-  const double bin_width =
-      std::max(0.5, options.merge_max_angle_deg) * std::numbers::pi / 180.0;
-  const int bins = std::max(3, static_cast<int>(std::ceil(std::numbers::pi / bin_width)));
-  double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
-  double max_x = -min_x, max_y = -min_x;
-  for (const FittedSegment& f : segments) {
-    for (const Vec2& p : {f.segment.p0, f.segment.p1}) {
-      min_x = std::min(min_x, p.x());
-      min_y = std::min(min_y, p.y());
-      max_x = std::max(max_x, p.x());
-      max_y = std::max(max_y, p.y());
-    }
-  }
-  const int cols = n > 0 ? static_cast<int>((max_x - min_x + 2 * reach) / cell) + 1 : 0;
-  const int rows = n > 0 ? static_cast<int>((max_y - min_y + 2 * reach) / cell) + 1 : 0;
-  // Cell range [c0, c1] x [r0, r1] of a segment's grown box.
-  auto cells_of = [&](const LineSegment& s, int* c0, int* c1, int* r0, int* r1) {
-    const double x0 = std::min(s.p0.x(), s.p1.x()) - min_x;
-    const double x1 = std::max(s.p0.x(), s.p1.x()) + 2 * reach - min_x;
-    const double y0 = std::min(s.p0.y(), s.p1.y()) - min_y;
-    const double y1 = std::max(s.p0.y(), s.p1.y()) + 2 * reach - min_y;
-    *c0 = std::clamp(static_cast<int>(x0 / cell), 0, cols - 1);
-    *c1 = std::clamp(static_cast<int>(x1 / cell), 0, cols - 1);
-    *r0 = std::clamp(static_cast<int>(y0 / cell), 0, rows - 1);
-    *r1 = std::clamp(static_cast<int>(y1 / cell), 0, rows - 1);
-  };
-  auto compute_bin = [&](const FittedSegment& f) {
-    double a = std::atan2(f.line.direction.y(), f.line.direction.x());
-    if (a < 0.0) a += std::numbers::pi;
-    return std::clamp(static_cast<int>(a / bin_width), 0, bins - 1) % bins;
-  };
-  // bin[i]: the angle bin of segment i's current line (updated when it absorbs another).
-  std::vector<int> bin(n);
-  for (int i = 0; i < n; ++i) bin[i] = compute_bin(segments[i]);
-  const size_t keys = static_cast<size_t>(cols) * rows * bins;
-  // The segments filed under each (cell, angle bin) key, in filing order: a list through
-  // `entries` from first[key] along Entry::next (last[key] for appending, kNone ends it),
-  // so filing allocates nothing per key. Segments are visited from the shortest to the
-  // longest and each is filed after its own query, so a query sees only shorter segments,
-  // which the longer one absorbs; every pair is met once per pass.
-  constexpr int kNone = -1;
-  struct Entry {
-    int segment;
-    int next;
-  };
-  std::vector<Entry> entries;
-  std::vector<int> first(keys, kNone), last(keys, kNone);
-  std::vector<size_t> used_keys;
-  std::vector<int> seen(n, -1);
-  std::vector<char> grew(n, 0), grew_now(n, 0);
-  auto file = [&](int i) {
-    int c0, c1, r0, r1;
-    cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
-    const int b = bin[i];
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        const size_t key = static_cast<size_t>(r * cols + c) * bins + b;
-        const int e = static_cast<int>(entries.size());
-        entries.push_back({i, kNone});
-        if (first[key] == kNone) {
-          used_keys.push_back(key);
-          first[key] = e;
-        } else {
-          entries[last[key]].next = e;
-        }
-        last[key] = e;
-      }
-    }
-  };
-  bool changed = true;
-  bool first_pass = true;
-  while (changed) {
-    changed = false;
-    std::fill(grew_now.begin(), grew_now.end(), 0);
-    for (const size_t key : used_keys) first[key] = last[key] = kNone;
-    used_keys.clear();
-    entries.clear();
-    std::fill(seen.begin(), seen.end(), -1);
-    if (!first_pass) {
-      // Later passes: only pairs with a segment g that grew in the previous pass. File
-      // every live segment, then query around each g; the longer of a pair absorbs the
-      // shorter, as in the first pass.
-      for (int i = 0; i < n; ++i) {
-        if (alive[i]) file(i);
-      }
-      for (int g = 0; g < n; ++g) {
-        if (!alive[g] || !grew[g]) continue;
-        int c0, c1, r0, r1;
-        cells_of(segments[g].segment, &c0, &c1, &r0, &r1);
-        const int bin_g = bin[g];
-        for (int r = r0; r <= r1 && alive[g]; ++r) {
-          for (int c = c0; c <= c1 && alive[g]; ++c) {
-            for (const int db : {bins - 1, 0, 1}) {
-              if (!alive[g]) break;
-              const size_t key =
-                  static_cast<size_t>(r * cols + c) * bins + (bin_g + db) % bins;
-              for (int e = first[key]; e != kNone; e = entries[e].next) {
-                const int h = entries[e].segment;
-                if (h == g || !alive[h] || seen[h] == g) continue;
-                seen[h] = g;
-                const int longer = std::min(g, h), shorter = std::max(g, h);
-                if (try_merge(&segments[longer], segments[shorter])) {
-                  bin[longer] = compute_bin(segments[longer]);
-                  alive[shorter] = 0;
-                  grew_now[longer] = 1;
-                  changed = true;
-                  if (shorter == g) break;
-                }
-              }
-            }
-          }
-        }
-      }
-      grew.swap(grew_now);
-      continue;
-    }
-    first_pass = false;
-    for (int i = n - 1; i >= 0; --i) {
-      if (!alive[i]) continue;
-      int c0, c1, r0, r1;
-      cells_of(segments[i].segment, &c0, &c1, &r0, &r1);
-      const int bin_i = bin[i];
-      for (int r = r0; r <= r1; ++r) {
-        for (int c = c0; c <= c1; ++c) {
-          for (const int db : {bins - 1, 0, 1}) {
-            const size_t key = static_cast<size_t>(r * cols + c) * bins + (bin_i + db) % bins;
-            for (int e = first[key]; e != kNone; e = entries[e].next) {
-              const int j = entries[e].segment;
-              // Only segments after i (shorter) are filed: i absorbs them.
-              if (!alive[j] || seen[j] == i) continue;
-              seen[j] = i;
-              if (try_merge(&segments[i], segments[j])) {
-                bin[i] = compute_bin(segments[i]);
-                alive[j] = 0;
-                grew_now[i] = 1;
-                changed = true;
-              }
-            }
-          }
-        }
-      }
-      // File i (with its box after any merges) for the longer segments still to come.
-      file(i);
-    }
-    grew.swap(grew_now);
   }
   std::vector<FittedSegment> merged;
-  for (int i = 0; i < n; ++i) {
-    if (alive[i]) merged.push_back(segments[i]);
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+    if (state.alive[i]) merged.push_back(segments[i]);
   }
   SortByDecreasingLength(&merged);
   drop_short(&merged);

@@ -155,6 +155,12 @@ struct FittedSegment {
 std::vector<FittedSegment> FitChains(const std::vector<PointChain>& chains,
                                      const LineFitOptions& options);
 
+// The pair rule of MergeCollinear: true when a (the longer) and b may merge under the rules
+// of LineFitOptions (angle, offset, gap, rms, support), with the merged segment in *merged
+// (a's fields refit from the summed sums, the extent spanning all four ends).
+bool MergeCollinearPair(const FittedSegment& a, const FittedSegment& b,
+                        const LineFitOptions& options, FittedSegment* merged);
+
 // Merges collinear near-duplicates (see LineFitOptions), then drops segments shorter than
 // min_length_px. Deterministic: longer segments absorb shorter ones; the result is sorted
 // by decreasing length.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <Eigen/Geometry>
@@ -166,6 +167,52 @@ TEST(MergeCollinear, MergesPiecesAcrossSmallGapsOnly) {
                            options)
                 .size(),
             2u);
+}
+
+TEST(MergeCollinearPair, EachRuleRefusesOnItsOwn) {
+  LineFitOptions options;  // 2 deg, 2 px offset, 25 px gap, 1 px rms, support 0.6
+  auto fit = [&](const Vec2& a, const Vec2& b) {
+    return FitChains({DigitalSegment(a, b)}, options).at(0);
+  };
+  const FittedSegment a = fit(Vec2(10, 50), Vec2(100, 50));
+  FittedSegment merged;
+  // Collinear, 10 px gap: merged, spanning both, refit from the summed sums.
+  ASSERT_TRUE(MergeCollinearPair(a, fit(Vec2(110, 50), Vec2(150, 50)), options, &merged));
+  EXPECT_NEAR(merged.segment.Length(), 140.0, 1e-9);
+  EXPECT_EQ(merged.sums.n, a.sums.n + 41);
+  EXPECT_LT(merged.rms_px, 1e-9);
+  // Each rule alone: a 30 px gap, an offset of 3 px, an angle of 3 deg.
+  EXPECT_FALSE(MergeCollinearPair(a, fit(Vec2(130, 50), Vec2(170, 50)), options, &merged));
+  EXPECT_FALSE(MergeCollinearPair(a, fit(Vec2(20, 53), Vec2(90, 53)), options, &merged));
+  EXPECT_FALSE(MergeCollinearPair(
+      a, fit(Vec2(100, 50), Vec2(160, 50 + 60 * std::tan(3 * kPi / 180))), options, &merged));
+  // Support: across a 24 px gap, 112 points over 135 px of extent (0.83): merged with the
+  // default 0.6, refused when 0.99 is required.
+  const FittedSegment far = fit(Vec2(124, 50), Vec2(144, 50));
+  EXPECT_TRUE(MergeCollinearPair(a, far, options, &merged));
+  options.merge_min_support = 0.99;
+  EXPECT_FALSE(MergeCollinearPair(a, far, options, &merged));
+}
+
+TEST(MergeCollinear, PiecesOfOneEdgeMergeWhateverTheirOrder) {
+  // Six 30 px pieces of one line with 5 px gaps, far apart on the grid's 32 px cells: each
+  // pair of neighbours merges, and the passes repeat until the whole edge is one segment.
+  LineFitOptions options;
+  std::vector<FittedSegment> pieces;
+  for (int k = 0; k < 6; ++k) {
+    const double x0 = 10 + 35 * k;
+    pieces.push_back(FitChains({DigitalSegment(Vec2(x0, 40 + 0.1 * x0),
+                                               Vec2(x0 + 30, 40 + 0.1 * (x0 + 30)))},
+                               options)
+                         .at(0));
+  }
+  for (const bool reversed : {false, true}) {
+    std::vector<FittedSegment> input = pieces;
+    if (reversed) std::reverse(input.begin(), input.end());
+    const std::vector<FittedSegment> merged = MergeCollinear(input, options);
+    ASSERT_EQ(merged.size(), 1u) << (reversed ? "reversed" : "as given");
+    EXPECT_NEAR(merged[0].segment.Length(), 205.0 * std::hypot(1.0, 0.1), 1.5);
+  }
 }
 
 TEST(LineFitOptions, CheckNamesTheBadField) {
