@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -65,21 +64,26 @@ bool CheckLinks(const Arrangement& a, std::string* error) {
   return true;
 }
 
-// Check 2: no two vertices at the same position (sorted by (x, y), neighbours compared).
+// Check 2: no two vertices at the same position (sorted by (x, y, id), neighbours compared).
 bool CheckUniquePositions(const Arrangement& a, std::string* error) {
-  std::vector<int> order(a.NumVertices());
-  std::iota(order.begin(), order.end(), 0);
-  auto position = [&](int v) -> const Vec2& { return a.vertex(VertexId(v)).position; };
-  std::sort(order.begin(), order.end(), [&](int u, int v) {
-    const Vec2& p = position(u);
-    const Vec2& q = position(v);
-    return p.x() < q.x() || (p.x() == q.x() && (p.y() < q.y() || (p.y() == q.y() && u < v)));
-  });
-  for (size_t k = 1; k < order.size(); ++k) {
-    if (position(order[k - 1]) == position(order[k])) {
-      return Fail(error, "vertices " + std::to_string(order[k - 1]) + " and " +
-                             std::to_string(order[k]) + " at the same position " +
-                             Point(position(order[k])));
+  struct Entry {
+    double x, y;
+    int v;
+    bool operator<(const Entry& o) const {
+      return x < o.x || (x == o.x && (y < o.y || (y == o.y && v < o.v)));
+    }
+  };
+  std::vector<Entry> sorted(a.NumVertices());
+  for (int v = 0; v < a.NumVertices(); ++v) {
+    const Vec2& p = a.vertex(VertexId(v)).position;
+    sorted[v] = {p.x(), p.y(), v};
+  }
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t k = 1; k < sorted.size(); ++k) {
+    if (sorted[k - 1].x == sorted[k].x && sorted[k - 1].y == sorted[k].y) {
+      return Fail(error, "vertices " + std::to_string(sorted[k - 1].v) + " and " +
+                             std::to_string(sorted[k].v) + " at the same position " +
+                             Point(a.vertex(VertexId(sorted[k].v)).position));
     }
   }
   return true;
@@ -93,8 +97,13 @@ bool CheckVertexOrder(const Arrangement& a, std::string* error) {
   using arrangement_steps::PseudoAngle;
   const int n = a.NumHalfEdges();
   std::vector<int> degree(a.NumVertices(), 0);
-  for (int h = 0; h < n; ++h) ++degree[a.Origin(HalfEdgeId(h)).value];
-  auto angle = [&](HalfEdgeId g) { return PseudoAngle(a.DestPosition(g) - a.OriginPosition(g)); };
+  std::vector<double> angle_of(n);
+  for (int h = 0; h < n; ++h) {
+    const HalfEdgeId g(h);
+    ++degree[a.Origin(g).value];
+    angle_of[h] = PseudoAngle(a.DestPosition(g) - a.OriginPosition(g));
+  }
+  auto angle = [&](HalfEdgeId g) { return angle_of[g.value]; };
   for (int v = 0; v < a.NumVertices(); ++v) {
     auto fail = [&](const std::string& what) {
       return Fail(error, "vertex " + std::to_string(v) + " at " +

@@ -1,7 +1,7 @@
 // Stages 6-7 on real photos (label `accuracy`; skipped when the York Urban data is absent):
 // the arrangement of the paper's lines on every York training photo, at the paper's
 // 384x288 and at the photos' 640x480, must pass Validate (tiles the image rectangle with
-// convex faces, 1 px tolerance).
+// convex faces, 1 px tolerance); with split_crossings on, also its planarity check.
 
 #include <gtest/gtest.h>
 
@@ -34,8 +34,12 @@ TEST(PipelineYork, ArrangementsValidate) {
       split.split_crossings = true;
       Arrangement planar = BuildArrangement(lines, bgr.cols, bgr.rows, split);
       BuildFaces(&planar);
+      // With the split every check holds, planarity included (ValidateOptions).
+      ValidateOptions all_checks;
+      all_checks.check_planarity = true;
       std::string planar_error;
-      EXPECT_TRUE(Validate(planar, &planar_error)) << file.filename() << ": " << planar_error;
+      EXPECT_TRUE(Validate(planar, &planar_error, all_checks))
+          << file.filename() << ": " << planar_error;
       EXPECT_EQ(planar.NumVertices() - planar.NumEdges() + planar.NumFaces(), 2)
           << file.filename() << " at " << bgr.cols << "x" << bgr.rows << " (split_crossings)";
       std::string error;
