@@ -22,8 +22,9 @@ lineseg_add_test(segmenter/lines SOURCES lines/lines_test.cc lines/paper_lines_t
 lineseg_add_test(segmenter/lines SUFFIX york SOURCES lines/paper_lines_york_test.cc
   DEPS lineseg_segmenter_lines lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy TIMEOUT 300)
 
-# Stages 6-10: arrangement, convex faces, homogeneity, merge, objects.
-lineseg_add_library(segmenter_arrangement SOURCES arrangement/arrangement.cc DEPS lineseg_core)
+# Stages 6-10: arrangement (with its validator), convex faces, homogeneity, merge, objects.
+lineseg_add_library(segmenter_arrangement
+  SOURCES arrangement/arrangement.cc arrangement/validate.cc DEPS lineseg_core)
 lineseg_add_library(segmenter_polygons SOURCES polygons/polygons.cc
   DEPS lineseg_segmenter_arrangement)
 lineseg_add_library(segmenter_homogeneity SOURCES homogeneity/homogeneity.cc
@@ -31,7 +32,9 @@ lineseg_add_library(segmenter_homogeneity SOURCES homogeneity/homogeneity.cc
 lineseg_add_library(segmenter_merge SOURCES merge/merge.cc DEPS lineseg_segmenter_homogeneity)
 lineseg_add_library(segmenter_objects SOURCES objects/objects.cc DEPS lineseg_segmenter_merge)
 
-lineseg_add_test(segmenter/arrangement SOURCES arrangement/arrangement_test.cc
+lineseg_add_test(segmenter/arrangement
+  SOURCES arrangement/arrangement_test.cc arrangement/arrangement_steps_test.cc
+          arrangement/validate_test.cc
   DEPS lineseg_segmenter_polygons)
 lineseg_add_test(segmenter/polygons SOURCES polygons/polygons_test.cc
   DEPS lineseg_segmenter_polygons)
