@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 namespace {
@@ -62,6 +63,42 @@ TEST(OptionTable, ListingsShowEveryOption) {
   EXPECT_THAT(text, HasSubstr("a.x"));
   EXPECT_THAT(text, HasSubstr("[0, 2] px"));
   EXPECT_THAT(text, HasSubstr("p, q"));
+}
+
+// An options struct whose Check() is one rule a line.
+struct ExampleOptions {
+  double sigma = 1.0;
+  int count = 3;
+  double low = 1, high = 2;
+  bool Check(std::string* error) const {
+    LINESEG_OPTION_IN("example", sigma, 0.0, 10.0);
+    LINESEG_OPTION_IN_OPEN_BELOW("example", high, 0.0, 100.0);
+    LINESEG_OPTION_GE("example", count, 1);
+    LINESEG_OPTION_RULE("example", low <= high, "low <= high");
+    return true;
+  }
+};
+
+TEST(OptionChecks, EachRuleNamesTheFieldTheValueAndTheRule) {
+  std::string error;
+  ExampleOptions o;
+  EXPECT_TRUE(o.Check(&error));
+  o.sigma = 11;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.sigma = 11 must be in [0, 10]");
+  o = ExampleOptions{};
+  o.count = 0;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.count = 0 must be >= 1");
+  o = ExampleOptions{};
+  o.high = 0;
+  EXPECT_FALSE(o.Check(nullptr));  // no message wanted: still false
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.high = 0 must be in (0, 100]");
+  o = ExampleOptions{};
+  o.low = 5;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example: low <= high does not hold");
 }
 
 }  // namespace

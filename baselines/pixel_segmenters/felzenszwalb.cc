@@ -4,20 +4,15 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 bool FelzenszwalbOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (!(sigma_px >= 0.0 && sigma_px <= 20.0))
-    e << "felzenszwalb.sigma_px = " << sigma_px << " must be in [0, 20]";
-  else if (!(k > 0.0))
-    e << "felzenszwalb.k = " << k << " must be > 0";
-  else if (min_size_px < 1)
-    e << "felzenszwalb.min_size_px = " << min_size_px << " must be >= 1";
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  LINESEG_OPTION_IN("felzenszwalb", sigma_px, 0.0, 20.0);
+  LINESEG_OPTION_GT("felzenszwalb", k, 0.0);
+  LINESEG_OPTION_GE("felzenszwalb", min_size_px, 1);
+  return true;
 }
 
 cv::Mat FelzenszwalbLabels(const cv::Mat& bgr, const FelzenszwalbOptions& options) {

@@ -10,6 +10,7 @@
 
 #include "core/disjoint_sets.h"
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 namespace {
@@ -83,22 +84,13 @@ void MergeSmallRegions(const cv::Mat& filtered, int min_px, std::vector<int>* re
 }  // namespace
 
 bool MeanShiftOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (!(spatial_radius_px >= 1.0 && spatial_radius_px <= 100.0))
-    e << "meanshift.spatial_radius_px = " << spatial_radius_px << " must be in [1, 100]";
-  else if (!(colour_radius >= 1.0 && colour_radius <= 255.0))
-    e << "meanshift.colour_radius = " << colour_radius << " must be in [1, 255]";
-  else if (max_pyramid_level < 0 || max_pyramid_level > 4)
-    e << "meanshift.max_pyramid_level = " << max_pyramid_level << " must be in [0, 4]";
-  else if (max_iterations < 1 || max_iterations > 100)
-    e << "meanshift.max_iterations = " << max_iterations << " must be in [1, 100]";
-  else if (!(join_distance >= 0.0 && join_distance <= 255.0))
-    e << "meanshift.join_distance = " << join_distance << " must be in [0, 255]";
-  else if (min_region_px < 1)
-    e << "meanshift.min_region_px = " << min_region_px << " must be >= 1";
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  LINESEG_OPTION_IN("meanshift", spatial_radius_px, 1.0, 100.0);
+  LINESEG_OPTION_IN("meanshift", colour_radius, 1.0, 255.0);
+  LINESEG_OPTION_IN("meanshift", max_pyramid_level, 0, 4);
+  LINESEG_OPTION_IN("meanshift", max_iterations, 1, 100);
+  LINESEG_OPTION_IN("meanshift", join_distance, 0.0, 255.0);
+  LINESEG_OPTION_GE("meanshift", min_region_px, 1);
+  return true;
 }
 
 cv::Mat MeanShiftLabels(const cv::Mat& bgr, const MeanShiftOptions& options) {

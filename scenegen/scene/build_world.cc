@@ -3,12 +3,13 @@
 // Every solid is closed against the walls (a baseboard is a front, a top and end caps, the
 // wall behind closes it), so nothing is seen from behind from inside the corridor.
 // Touching faces share edges or meet along the boundary of at least one of them; no two
-// faces cross, which the analytic ground truth relies on (groundtruth/visibility.cc).
+// faces cross, which the analytic ground truth relies on (ComputeGroundTruth, groundtruth/groundtruth.cc).
 #include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "scenegen/scene/scene.h"
+#include "scenegen/scene/scene_facts.h"
 
 namespace lineseg::scenegen {
 namespace {
@@ -377,8 +378,7 @@ class CorridorBuilder : public Builder {
     const int m_lamp = AddMaterial(lamp);
     const double len = g_.lamp_length_m, wid = g_.lamp_width_m, th = g_.lamp_thickness_m;
     int k = 0;
-    for (double x = g_.lamp_first_m; x + len / 2 <= L_ - 0.1; x += g_.lamp_spacing_m) {
-      if (x - len / 2 < 0.1) continue;
+    for (const double x : LampCentres(scene_)) {  // the one lamp rule, scene_facts.h
       const int id = Object(ObjectClass::kOther, "lamp_" + std::to_string(k++));
       const WallFrame across{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};  // s = x, d = y
       const double x0 = x - len / 2, x1 = x + len / 2, z0 = H_ - th;

@@ -36,9 +36,9 @@ namespace lineseg {
 struct ValidateOptions {
   // A vertex may lie on the reflex side of the chord of its two neighbours by at most this
   // distance [px]. Snapping moves a vertex by up to ArrangementOptions::snap_distance_px
-  // from each of its crossings, and single-linkage clusters (a chain of crossings each
-  // within the snap distance of the next) can move it a little further, which bends a face
-  // by about that much. Typical: twice the snap distance.
+  // from each of its crossings (clusters are compact: a bounding-box diagonal of at most
+  // the snap distance, arrangement.h), which bends a face by about that much. Typical:
+  // twice the snap distance.
   double convexity_tolerance_px = 1.0;
   // |sum of bounded face areas - W*H| <= this * W*H. Vertices on the border are exact and
   // interior snapping moves shared vertices of both neighbours alike, so the sum is exact up

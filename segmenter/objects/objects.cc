@@ -6,19 +6,14 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 bool ObjectsOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (min_region_pixels < 0) {
-    e << "objects.min_region_pixels must be >= 0, got " << min_region_pixels;
-  } else if (!(collinear_tolerance_px >= 0 && collinear_tolerance_px <= 1)) {
-    e << "objects.collinear_tolerance_px must be in [0, 1], got " << collinear_tolerance_px;
-  }
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  LINESEG_OPTION_GE("objects", min_region_pixels, 0);
+  LINESEG_OPTION_IN("objects", collinear_tolerance_px, 0, 1);
+  return true;
 }
 
 namespace {

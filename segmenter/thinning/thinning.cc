@@ -4,6 +4,7 @@
 
 #include "core/binary_image.h"
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
@@ -142,10 +143,7 @@ class Thinner {
 }  // namespace
 
 bool ThinningOptions::Check(std::string* error) const {
-  if (max_rounds < 1) {
-    if (error) *error = "thinning.max_rounds = " + std::to_string(max_rounds) + " must be >= 1";
-    return false;
-  }
+  LINESEG_OPTION_GE("thinning", max_rounds, 1);
   return true;
 }
 
