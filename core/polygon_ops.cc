@@ -139,6 +139,19 @@ std::vector<LineSegment> ClipSegments(const std::vector<LineSegment>& segments,
   return out;
 }
 
+BoundingBox BoundsOf(const MultiPolygon& multi_polygon) {
+  BoundingBox b;
+  for (const Polygon& p : multi_polygon) {
+    for (const Vec2& v : p.outer) {
+      b.x0 = std::min(b.x0, v.x());
+      b.y0 = std::min(b.y0, v.y());
+      b.x1 = std::max(b.x1, v.x());
+      b.y1 = std::max(b.y1, v.y());
+    }
+  }
+  return b;
+}
+
 double IoU(const MultiPolygon& a, const MultiPolygon& b) {
   const double inter = Area(Intersection(a, b));
   const double uni = Area(a) + Area(b) - inter;

@@ -6,6 +6,7 @@
 // results are exact up to 1/kClipperScale px (1/1024 px: far below any tolerance we use,
 // and 2^10 * 1e6 px stays far inside Clipper's 2^62 range).
 
+#include <limits>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -26,6 +27,18 @@ MultiPolygon FromRings(const std::vector<Ring>& rings);
 // Parts of the open polyline segments inside (keep_inside=true) or outside the region.
 std::vector<LineSegment> ClipSegments(const std::vector<LineSegment>& segments,
                                       const MultiPolygon& region, bool keep_inside);
+
+// Axis-aligned bounding box of the outer rings, to skip Clipper calls between shapes that
+// cannot meet. The box of an empty MultiPolygon is empty (x0 > x1) and overlaps nothing.
+struct BoundingBox {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+  double x1 = -x0, y1 = -x0;
+  // Closed boxes: touching counts as overlapping.
+  bool Overlaps(const BoundingBox& b) const {
+    return x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1;
+  }
+};
+BoundingBox BoundsOf(const MultiPolygon& multi_polygon);
 
 // Intersection-over-union of two MultiPolygons; 0 when both are empty.
 double IoU(const MultiPolygon& a, const MultiPolygon& b);

@@ -22,6 +22,21 @@ TEST(PolygonOps, IntersectionAndUnionOfOverlappingSquares) {
   EXPECT_DOUBLE_EQ(IoU({}, {}), 0.0);
 }
 
+TEST(PolygonOps, BoundsOfTwoPartsAndOfNothing) {
+  const MultiPolygon two = {Polygon{{Vec2(0, 0), Vec2(2, 0), Vec2(2, 1)}, {}},
+                            Polygon{{Vec2(5, -3), Vec2(6, -3), Vec2(6, 4)}, {}}};
+  const BoundingBox b = BoundsOf(two);
+  EXPECT_EQ(b.x0, 0);
+  EXPECT_EQ(b.y0, -3);
+  EXPECT_EQ(b.x1, 6);
+  EXPECT_EQ(b.y1, 4);
+  EXPECT_TRUE(b.Overlaps(BoundsOf({Polygon{{Vec2(6, 4), Vec2(7, 4), Vec2(7, 5)}, {}}})))
+      << "a shared corner counts";
+  EXPECT_FALSE(b.Overlaps(BoundsOf({Polygon{{Vec2(6.5, 0), Vec2(7, 0), Vec2(7, 1)}, {}}})));
+  EXPECT_FALSE(BoundsOf({}).Overlaps(b)) << "the empty box overlaps nothing";
+  EXPECT_FALSE(b.Overlaps(BoundsOf({})));
+}
+
 TEST(PolygonOps, DifferenceMakesAHoleWithNegativeOrientation) {
   const MultiPolygon wall{Rect(0, 0, 10, 10)};
   const MultiPolygon door{Rect(3, 3, 6, 7)};

@@ -16,41 +16,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct Box {
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
-  double x1 = -x0, y1 = -x0;
-  bool Overlaps(const Box& b) const { return x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1; }
-};
-
-Box BoundingBox(const MultiPolygon& mp) {
-  Box b;
-  for (const Polygon& p : mp) {
-    for (const Vec2& v : p.outer) {
-      b.x0 = std::min(b.x0, v.x());
-      b.y0 = std::min(b.y0, v.y());
-      b.x1 = std::max(b.x1, v.x());
-      b.y1 = std::max(b.y1, v.y());
-    }
-  }
-  return b;
-}
-
-// A shape prepared once: normalised by Clipper (overlapping parts merged, orientation
-// fixed), so that its area is the area of the point set.
-struct Shape {
-  MultiPolygon polygons;
-  double area = 0.0;
-  Box box;
-};
-
-Shape Prepare(const MultiPolygon& mp) {
-  Shape s;
-  s.polygons = Union(mp, MultiPolygon{});
-  s.area = Area(s.polygons);
-  s.box = BoundingBox(s.polygons);
-  return s;
-}
-
 bool CheckFraction(const char* name, double value, std::ostringstream* why) {
   if (value > 0.0 && value <= 1.0) return true;
   *why << name << " must be in (0, 1], got " << value;
@@ -71,6 +36,14 @@ void RequireUniqueIds(const std::vector<T>& items, const char* what) {
 double MeanOr(double sum, int count) { return count > 0 ? sum / count : kNaN; }
 
 }  // namespace
+
+PreparedShape PrepareShape(const MultiPolygon& mp) {
+  PreparedShape s;
+  s.polygons = Union(mp, MultiPolygon{});
+  s.area = Area(s.polygons);
+  s.box = BoundsOf(s.polygons);
+  return s;
+}
 
 bool RegionMetricOptions::Check(std::string* error) const {
   std::ostringstream why;
@@ -99,14 +72,14 @@ RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
   for (const char* c : {"floor", "ceiling", "wall", "door"}) out.classes[c];
 
   // Objects that are scored, by index into `objects`.
-  std::vector<Shape> object_shapes(objects.size());
+  std::vector<PreparedShape> object_shapes(objects.size());
   std::vector<int> scored;
   out.objects.resize(objects.size());
   for (size_t k = 0; k < objects.size(); ++k) {
     ObjectScore& o = out.objects[k];
     o.id = objects[k].id;
     o.class_name = objects[k].class_name;
-    object_shapes[k] = Prepare(objects[k].polygons);
+    object_shapes[k] = PrepareShape(objects[k].polygons);
     o.area = object_shapes[k].area;
     if (o.class_name == "other" && !options.include_other) {
       o.excluded = "other";
@@ -122,10 +95,10 @@ RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
   }
   out.scored_objects = static_cast<int>(scored.size());
 
-  std::vector<Shape> region_shapes(regions.size());
+  std::vector<PreparedShape> region_shapes(regions.size());
   out.regions.resize(regions.size());
   for (size_t k = 0; k < regions.size(); ++k) {
-    region_shapes[k] = Prepare(regions[k].polygons);
+    region_shapes[k] = PrepareShape(regions[k].polygons);
     out.regions[k].id = regions[k].id;
     out.regions[k].area = region_shapes[k].area;
   }
@@ -136,9 +109,9 @@ RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
   Eigen::MatrixXd inter = Eigen::MatrixXd::Zero(n, m);
   Eigen::MatrixXd iou = Eigen::MatrixXd::Zero(n, m);
   for (int i = 0; i < n; ++i) {
-    const Shape& o = object_shapes[scored[i]];
+    const PreparedShape& o = object_shapes[scored[i]];
     for (int j = 0; j < m; ++j) {
-      const Shape& r = region_shapes[j];
+      const PreparedShape& r = region_shapes[j];
       if (!o.box.Overlaps(r.box)) continue;
       const double a = Area(Intersection(o.polygons, r.polygons));
       inter(i, j) = a;

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/polygon_ops.h"
 
 namespace lineseg {
 
@@ -117,6 +118,16 @@ struct RegionScores {
   double mean_over_segmentation = 0.0;
   double mean_under_segmentation = 0.0;
 };
+
+// A MultiPolygon as every area here is measured: normalised by Clipper (overlapping parts
+// merged, orientation fixed), so that its area is the area of its point set, with its
+// bounding box to skip pairs that cannot meet.
+struct PreparedShape {
+  MultiPolygon polygons;
+  double area = 0.0;
+  BoundingBox box;
+};
+PreparedShape PrepareShape(const MultiPolygon& mp);
 
 // Throws Error when the options fail Check() or ids repeat.
 RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
