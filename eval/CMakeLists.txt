@@ -1,5 +1,6 @@
 # eval: see ARCHITECTURE.md. Bottom to top: metrics (pure), datasets (readers), runs.
 add_subdirectory(metrics)
+add_subdirectory(oracle)
 add_subdirectory(datasets)
 add_subdirectory(bench)
 add_subdirectory(baselines)
