@@ -1,7 +1,7 @@
 // lineseg eval: scores methods against ground truth.
 //   lineseg eval --suite scenes/ [--random N --seed S] --methods paper,issa --out DIR
 //                [--repeats R] [--set key=value]... [--param method:key=value]...
-//                [--sweep AXIS [--quick]] [--frames DIR]
+//                [--sweep AXIS [--quick]] [--frames DIR] [--oracle]
 //   lineseg eval frame --gt gt.json --segmentation seg.json [--lines]
 //   lineseg eval lines --dataset DIR --lines lsd,edlines,fld,houghp [--out DIR]
 #include <CLI/CLI.hpp>
@@ -164,6 +164,9 @@ int RunEval(int argc, char** argv) {
   app.add_option("--min-area", suite.options.regions.min_object_area_px2,
                  "objects below this visible area (px^2) are excluded and counted")
       ->capture_default_str();
+  app.add_flag("--oracle", suite.options.oracle,
+               "add where the IoU is lost: the ceilings of the method's faces and the loss "
+               "decomposition of its regions (eval/README.md, \"Oracle\")");
   app.add_flag("--no-segmentations", suite.no_segmentations,
                "do not write the segmentation files");
   app.add_flag("--quiet", suite.quiet, "no progress on the terminal");

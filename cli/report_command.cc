@@ -16,7 +16,7 @@
 // tests.
 // Layout of DIR:
 //   frames/         rendered frames (reused when their scene.json matches, see frames.h)
-//   eval/           results.json, results.csv (lineseg.results/1), segmentations/
+//   eval/           results.json, results.csv (lineseg.results/2), segmentations/
 //   panels/         the Fig. 6 panels of the first plain frame (paper's method)
 //   plots/, index.html   written by reports/make_report.py
 #include <CLI/CLI.hpp>
@@ -130,6 +130,9 @@ int RunReportCommand(const ReportArgs& args) {
   eval::EvalOptions options;
   options.methods = SplitCommas(args.methods);
   options.write_segmentations = args.gallery > 0;
+  // Where the IoU is lost, on the plain suite (the sweeps would multiply its cost).
+  options.oracle = true;
+  options.oracle_sweeps = false;
   std::string error;
   if (!options.Check(&error)) throw Error("--methods: " + error);
   eval::SuiteSpec suite;

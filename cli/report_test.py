@@ -34,13 +34,16 @@ HEADER = ("sweep,sweep_value,scene,method,class,n_objects,n_excluded,mean_iou,co
           "recall_50,over_seg,under_seg,line_recall,line_precision,line_f,n_regions,n_lines,"
           "ms_total,ms_preprocess,ms_edges,ms_lines,ms_intersections,ms_polygons,"
           "ms_homogeneity,ms_merge,exposure,color_temperature_k,lamp_count,lamp_intensity,"
-          "sun_enabled,sun_intensity,floor_gloss,shot_noise,read_noise")
+          "sun_enabled,sun_intensity,floor_gloss,shot_noise,read_noise,oracle_gt_lines,"
+          "oracle_detected_lines,oracle_kept_faces,loss_holes,loss_fragments,loss_absorbed,"
+          "loss_spill")
 # reports/README.md, "What it draws": file -> (width, height).
 EXPECTED_PNGS = dict(
     [(f"iou_{axis}.png", (1200, 860)) for axis in SWEEPS] +
     [("iou_overview.png", (1600, 820)), ("line_recall.png", (1600, 820)),
      ("fps.png", (1000, 620)), ("timing_stages.png", (1200, 760)),
-     ("fig6_panels.png", (1200, 700))] +
+     ("fig6_panels.png", (1200, 700)), ("oracle_stages.png", (1200, 860)),
+     ("loss_parts.png", (1200, 760))] +
     [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS)) for m in METHODS])
 
 
@@ -65,7 +68,7 @@ class ReportQuickTest(unittest.TestCase):
         path = os.path.join(REPORT, "eval", "results.csv")
         with open(path, newline="") as f:
             lines = f.read().splitlines()
-        self.assertEqual(lines[0], "# schema=lineseg.results/1")
+        self.assertEqual(lines[0], "# schema=lineseg.results/2")
         self.assertEqual(lines[1], HEADER)
         rows = list(csv.DictReader(lines[1:]))
         self.assertEqual({r["method"] for r in rows}, set(METHODS))

@@ -1,4 +1,5 @@
-"""Reader for the evaluation results that `lineseg eval` writes (schema lineseg.results/1).
+"""Reader for the evaluation results that `lineseg eval` writes (schema lineseg.results/2;
+files of lineseg.results/1 are still read, their oracle columns as NaN).
 
 The contract is eval/RESULTS_SCHEMA.md. This module is the only place in reports/ that
 opens results files: it checks the schema line and the header of results.csv and the
@@ -12,7 +13,10 @@ import json
 import math
 import os
 
-SCHEMA = "lineseg.results/1"
+SCHEMA = "lineseg.results/2"
+# Older schemas this reader still accepts. /1 lacks the oracle columns (ORACLE_COLUMNS),
+# which read as NaN.
+OLDER_SCHEMAS = ("lineseg.results/1",)
 GT_SCHEMA = "lineseg.gt/1"
 SEGMENTATION_SCHEMA = "lineseg.segmentation/1"
 
@@ -40,6 +44,13 @@ COLUMNS = (
     ("lamp_intensity", "float"), ("sun_enabled", "int"), ("sun_intensity", "float"),
     ("floor_gloss", "float"), ("shot_noise", "float"), ("read_noise", "float"),
 )
+# Where the IoU is lost (eval/RESULTS_SCHEMA.md, "Oracle"), new in lineseg.results/2:
+# empty when the run had no --oracle, or (the ceilings) for a method without arrangement.
+ORACLE_CEILINGS = ("oracle_gt_lines", "oracle_detected_lines", "oracle_kept_faces")
+LOSS_PARTS = ("loss_holes", "loss_fragments", "loss_absorbed", "loss_spill")
+ORACLE_COLUMNS = tuple((c, "float?") for c in ORACLE_CEILINGS + LOSS_PARTS)
+COLUMNS_V1 = COLUMNS
+COLUMNS = COLUMNS_V1 + ORACLE_COLUMNS
 COLUMN_NAMES = tuple(name for name, _ in COLUMNS)
 
 
@@ -55,9 +66,10 @@ def _schema_line(path, first_line):
             f"{path}: first line must be '# schema={SCHEMA}', found {first_line.strip()!r} "
             f"(not a lineseg results CSV?)")
     found = text.split("schema=", 1)[1].strip()
-    if found != SCHEMA:
+    if found != SCHEMA and found not in OLDER_SCHEMAS:
         raise SchemaError(f"{path}: schema is '{found}', expected '{SCHEMA}' "
                           f"(written by another version of lineseg eval?)")
+    return found
 
 
 def _convert(path, line_no, column, kind, text):
@@ -96,14 +108,16 @@ def read_csv(path):
         if first == "":
             raise SchemaError(f"{path}: file is empty, expected '# schema={SCHEMA}' and a "
                               f"header")
-        _schema_line(path, first)
+        schema = _schema_line(path, first)
+        column_names = COLUMN_NAMES if schema == SCHEMA else \
+            tuple(name for name, _ in COLUMNS_V1)
         reader = csv.reader(handle)
         header = next(reader, None)
         if header is None:
             raise SchemaError(f"{path}: no header line after the schema line")
         header = [h.strip() for h in header]
-        missing = [c for c in COLUMN_NAMES if c not in header]
-        unexpected = [c for c in header if c not in COLUMN_NAMES]
+        missing = [c for c in column_names if c not in header]
+        unexpected = [c for c in header if c not in column_names]
         if missing or unexpected or len(header) != len(set(header)):
             parts = []
             if missing:
@@ -112,7 +126,7 @@ def read_csv(path):
                 parts.append("unexpected " + ", ".join(unexpected))
             if len(header) != len(set(header)):
                 parts.append("duplicated columns")
-            raise SchemaError(f"{path}:2: header does not match {SCHEMA}: "
+            raise SchemaError(f"{path}:2: header does not match {schema}: "
                               + "; ".join(parts))
         kinds = dict(COLUMNS)
         rows = []
@@ -125,6 +139,8 @@ def read_csv(path):
                                   f"{len(header)} (one per header column)")
             row = {col: _convert(path, line_no, col, kinds[col], cell.strip())
                    for col, cell in zip(header, cells)}
+            for col, _ in ORACLE_COLUMNS:
+                row.setdefault(col, math.nan)
             if row["class"] not in CLASSES + (ALL_CLASS,):
                 raise SchemaError(f"{path}:{line_no}: class '{row['class']}' is not one of "
                                   + ", ".join(CLASSES + (ALL_CLASS,)))
@@ -149,12 +165,12 @@ def _load_json(path, what):
                           f"{error.msg}") from None
 
 
-def _check_schema_field(path, data, expected):
+def _check_schema_field(path, data, expected, older=()):
     if not isinstance(data, dict):
         raise SchemaError(f"{path}: top level is a {type(data).__name__}, expected an "
                           f"object with \"schema\": \"{expected}\"")
     found = data.get("schema")
-    if found != expected:
+    if found != expected and found not in older:
         raise SchemaError(f"{path}: schema is {json.dumps(found)}, expected "
                           f"\"{expected}\"")
 
@@ -162,7 +178,7 @@ def _check_schema_field(path, data, expected):
 def read_json(path):
     """DIR/results.json as a dict, after checking its schema and top-level shape."""
     data = _load_json(path, "results JSON")
-    _check_schema_field(path, data, SCHEMA)
+    _check_schema_field(path, data, SCHEMA, OLDER_SCHEMAS)
     for key, kind in (("methods", list), ("frames", list)):
         if not isinstance(data.get(key), kind):
             raise SchemaError(f"{path}: field \"{key}\" must be a {kind.__name__}")

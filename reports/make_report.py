@@ -181,6 +181,22 @@ def make_plots(inputs, args, plot_dir):
         made.append(("sweeps", name, "Line recall against each lighting axis",
                      "Fraction of the ground-truth line length lying within 2 px of a "
                      "detected segment whose direction differs by at most 5°."))
+    oracle = summary.oracle_table(inputs.rows, inputs.methods)
+    if any(e["stages"] for m in oracle.values() for e in m.values()):
+        plots.oracle_stages(oracle, inputs.methods, colors, out("oracle_stages.png"))
+        made.append(("oracle", "oracle_stages.png", "Where the IoU is lost, stage by stage",
+                     "Mean IoU per class on the default-suite frames when every decision "
+                     "about a face is perfect (each face given to the ground-truth object "
+                     "covering most of it): on the faces of the ground-truth lines, on the "
+                     "faces of the method's own lines, on those of them stage 8 keeps; "
+                     "then the method's result. Same one-to-one matching as every IoU here."))
+    if oracle:
+        plots.loss_parts(oracle, inputs.methods, colors, out("loss_parts.png"))
+        made.append(("oracle", "loss_parts.png", "Where the result loses its IoU",
+                     "Per class, the mean IoU of the result and the parts of 1 − IoU: object "
+                     "pixels in no region (holes), in regions no object was matched to "
+                     "(fragments), in a region matched to another object (absorbed), and "
+                     "pixels of the matched region outside the object (spill)."))
     plots.fps(inputs.rows, inputs.methods, colors, out("fps.png"))
     made.append(("speed", "fps.png", "Frames per second per method",
                  "1000 / median total segmentation time of each frame, over every frame "
@@ -226,6 +242,23 @@ def timing_table(inputs):
             for stage in lineseg_results.STAGES + ("total",)]
 
 
+def oracle_rows(inputs):
+    """Rows of the "Where the IoU is lost" table: per method and class (plot order, then
+    "all"), the four stages (NaN for a method without faces) and the four loss parts."""
+    table = summary.oracle_table(inputs.rows, inputs.methods)
+    rows = []
+    for method in inputs.methods:
+        for cls in lineseg_results.CLASSES + (lineseg_results.ALL_CLASS,):
+            entry = table.get(method, {}).get(cls)
+            if entry is None:
+                continue
+            stages = entry["stages"] or [math.nan] * 3 + [entry["mean_iou"]]
+            rows.append({"method": method, "cls": cls, "frames": entry["frames"],
+                         "stages": stages,
+                         "loss": [entry["loss"][p] for p in lineseg_results.LOSS_PARTS]})
+    return rows
+
+
 def render_html(inputs, args, made, colors, plot_dir):
     import jinja2
     import style
@@ -260,6 +293,7 @@ def render_html(inputs, args, made, colors, plot_dir):
                                                           b["sweep"]))
                      for b in summary.breaking_points(inputs.rows, inputs.methods)],
         "timing": timing_table(inputs),
+        "oracle_rows": oracle_rows(inputs),
         "classes": lineseg_results.CLASSES,
         "software": sorted(software.items()),
         "gl_renderer": software.get("gl_renderer", "not recorded"),

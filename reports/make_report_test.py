@@ -11,6 +11,7 @@ import base64
 import csv
 import html.parser
 import json
+import math
 import os
 import re
 import shutil
@@ -33,14 +34,15 @@ SCRIPT = os.path.join(HERE, "make_report.py")
 TESTDATA = os.path.join(HERE, "testdata")
 PANELS = os.path.join(TESTDATA, "panels")
 
-# What the fixtures must produce: every sweep axis of lineseg.results/1 is in them, three
+# What the fixtures must produce: every sweep axis of lineseg.results/2 is in them, three
 # methods, gallery of 4 frames. Sizes are the design sizes of style.py, written out here
 # so that a change of layout that changes a size is a deliberate change of this table.
 GALLERY_ROWS = 4
 EXPECTED_PNGS = dict(
     [(f"iou_{axis}.png", (1200, 860)) for axis in lineseg_results.SWEEPS] +
     [("iou_overview.png", (1600, 820)), ("line_recall.png", (1600, 820)), ("fps.png", (1000, 620)),
-     ("timing_stages.png", (1200, 760)), ("fig6_panels.png", (1200, 700))] +
+     ("timing_stages.png", (1200, 760)), ("fig6_panels.png", (1200, 700)),
+     ("oracle_stages.png", (1200, 860)), ("loss_parts.png", (1200, 760))] +
     [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS))
      for m in ("paper", "issa", "felzenszwalb")])
 
@@ -164,7 +166,8 @@ class ReportOutputTest(unittest.TestCase):
             html = handle.read()
         self.assertIn("GL_RENDERER = llvmpipe (LLVM 15.0.6, 256 bits)", html)
         for text in ("homogeneity_threshold", "min_size", "opencv", "4.6.0",
-                     "Default suite", "All illumination sweeps", "75.121", "51.221"):
+                     "Default suite", "All illumination sweeps", "75.121", "51.221",
+                     "Where the IoU is lost"):
             self.assertIn(text, html)
         # The default-suite row of felzenszwalb has no lines: shown as a dash, not 'nan'.
         self.assertNotRegex(html, r">\s*nan\s*<")
@@ -205,6 +208,16 @@ class BadInputTest(unittest.TestCase):
         with open(self.csv, "w", encoding="utf-8") as handle:
             handle.write("\n".join(edit(lines)))
 
+    def set_json_schema(self, schema):
+        """Rewrites the schema field of the copied results.json; returns its path."""
+        path = os.path.join(self.results, "results.json")
+        with open(path, encoding="utf-8") as handle:
+            text = handle.read()
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(text.replace(f'"schema":"{lineseg_results.SCHEMA}"',
+                                      f'"schema":"{schema}"'))
+        return path
+
     def assert_refused(self, *needles):
         run = run_report(self.results, self.out, "--gallery", "0")
         self.assertEqual(run.returncode, 2, run.stderr)
@@ -213,12 +226,33 @@ class BadInputTest(unittest.TestCase):
         self.assertFalse(os.path.exists(self.out), "a refused run must write nothing")
 
     def test_csv_of_another_schema(self):
-        self.rewrite_csv(lambda lines: ["# schema=lineseg.results/2"] + lines[1:])
-        self.assert_refused(self.csv, "'lineseg.results/2'", "'lineseg.results/1'")
+        self.rewrite_csv(lambda lines: ["# schema=lineseg.results/3"] + lines[1:])
+        self.assert_refused(self.csv, "'lineseg.results/3'", "'lineseg.results/2'")
 
     def test_csv_without_schema_line(self):
         self.rewrite_csv(lambda lines: lines[1:])
-        self.assert_refused(self.csv, "first line must be '# schema=lineseg.results/1'")
+        self.assert_refused(self.csv, "first line must be '# schema=lineseg.results/2'")
+
+    def test_schema_1_files_are_still_read_without_the_oracle(self):
+        # A schema-1 results.csv is the fixture without its 7 oracle columns.
+        def as_schema_1(lines):
+            rows = list(csv.reader(lines[1:]))
+            k = rows[0].index("oracle_gt_lines")
+            return ["# schema=lineseg.results/1"] + [",".join(r[:k]) for r in rows if r]
+        self.rewrite_csv(as_schema_1)
+        self.set_json_schema("lineseg.results/1")
+        rows = lineseg_results.read_csv(self.csv)
+        self.assertTrue(all(math.isnan(r["loss_spill"]) for r in rows))
+        run = run_report(self.results, self.out, "--gallery", "0")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        plots = os.listdir(os.path.join(self.out, "plots"))
+        self.assertNotIn("oracle_stages.png", plots)
+        self.assertNotIn("loss_parts.png", plots)
+
+    def test_schema_1_header_with_oracle_columns(self):
+        self.rewrite_csv(lambda lines: ["# schema=lineseg.results/1"] + lines[1:])
+        self.assert_refused(self.csv, "header does not match lineseg.results/1",
+                            "unexpected oracle_gt_lines")
 
     def test_csv_header_missing_a_column(self):
         def drop_line_f(lines):
@@ -237,13 +271,8 @@ class BadInputTest(unittest.TestCase):
         self.assert_refused(f"{self.csv}:3:", "'n_objects' is 'seven', expected an integer")
 
     def test_json_of_another_schema(self):
-        path = os.path.join(self.results, "results.json")
-        with open(path, encoding="utf-8") as handle:
-            text = handle.read()
-        with open(path, "w", encoding="utf-8") as handle:
-            handle.write(text.replace('"schema":"lineseg.results/1"',
-                                      '"schema":"lineseg.results/0"'))
-        self.assert_refused(path, '"lineseg.results/0"', '"lineseg.results/1"')
+        path = self.set_json_schema("lineseg.results/0")
+        self.assert_refused(path, '"lineseg.results/0"', '"lineseg.results/2"')
 
     def test_missing_results_folder(self):
         shutil.rmtree(self.results)
@@ -361,6 +390,37 @@ class SummaryKnownAnswerTest(unittest.TestCase):
                           for s, e, t in (("a", 1.0, 3.0), ("b", 3.0, 5.0),
                                           ("c", 2.0, 4.0))])
         self.assertEqual(summary.stage_medians(rows, "issa"), {"edges": 2.0, "total": 4.0})
+
+    def test_oracle_table_means_each_stage_over_the_same_frames(self):
+        def door(scene, gt, det, kept, iou, loss, **extra):
+            row = {"scene": scene, "method": "paper", "class": "door", "mean_iou": iou,
+                   "oracle_gt_lines": gt, "oracle_detected_lines": det,
+                   "oracle_kept_faces": kept}
+            row.update(zip(lineseg_results.LOSS_PARTS, loss))
+            row.update(extra)
+            return row
+        rows = self.read([
+            door("a", 0.9, 0.8, 0.6, 0.4, (0.1, 0.2, 0.2, 0.1)),
+            door("b", 1.0, 0.9, 0.5, 0.3, (0.3, 0.1, 0.2, 0.1)),
+            # No door in c; a swept frame: neither counts.
+            door("c", 0.0, 0.0, 0.0, 0.0, (1, 0, 0, 0), n_objects=0),
+            door("a", 0.0, 0.0, 0.0, 0.0, (1, 0, 0, 0), sweep="exposure", sweep_value=2),
+            # A method without faces: its loss parts, no stages.
+            {"scene": "a", "method": "felzenszwalb", "class": "door", "mean_iou": 0.5,
+             **dict(zip(lineseg_results.LOSS_PARTS, (0.2, 0.1, 0.1, 0.1)))},
+            # A run without --oracle: absent.
+            {"scene": "a", "method": "issa", "class": "door", "mean_iou": 0.5},
+        ])
+        table = summary.oracle_table(rows, ["paper", "felzenszwalb", "issa"])
+        self.assertEqual(sorted(table), ["felzenszwalb", "paper"])
+        paper = table["paper"]["door"]
+        self.assertEqual(paper["frames"], 2)
+        for got, want in zip(paper["stages"], (0.95, 0.85, 0.55, 0.35)):
+            self.assertAlmostEqual(got, want)
+        self.assertAlmostEqual(paper["loss"]["loss_holes"], 0.2)
+        self.assertAlmostEqual(paper["loss"]["loss_fragments"], 0.15)
+        self.assertIsNone(table["felzenszwalb"]["door"]["stages"])
+        self.assertAlmostEqual(table["felzenszwalb"]["door"]["mean_iou"], 0.5)
 
 
 def write_minimal_json(results_dir, methods, frames):

@@ -12,7 +12,7 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 import style
 import summary
 from labels import AXES, AXIS_TITLES, PAPER_TABLE_I_MS, STAGE_LABELS, format_value
-from lineseg_results import ALL_CLASS, CLASSES, STAGES
+from lineseg_results import ALL_CLASS, CLASSES, LOSS_PARTS, STAGES
 
 def _setup_x(ax, axis, values, min_gap=0.08):
     """x axis of a sweep: log or linear scale, a tick at every swept value."""
@@ -247,4 +247,114 @@ def timing(rows, methods, colors, path):
               frameon=False)
     fig.suptitle("Time per pipeline stage (the paper's Table I, measured on this machine)")
     fig.subplots_adjust(left=0.2, right=0.98, top=0.88, bottom=0.08)
+    style.save_png(fig, path)
+
+
+ORACLE_STAGE_LABELS = ("ground-truth\nlines, all faces", "detected\nlines, all faces",
+                       "faces kept\nby stage 8", "actual\nresult")
+LOSS_LABELS = {"loss_holes": "holes (in no region)",
+               "loss_fragments": "fragments (in unmatched regions)",
+               "loss_absorbed": "absorbed (in another object's region)",
+               "loss_spill": "spill (matched region outside the object)"}
+
+
+def _class_panels(fig):
+    axes = fig.subplots(2, 2, sharey=True)
+    return list(zip(axes.flat, CLASSES)), axes
+
+
+def oracle_stages(table, methods, colors, path):
+    """Where the IoU is lost, per class: mean IoU when every per-face decision is perfect on
+    the faces of the ground-truth lines, on the method's own faces, on the faces stage 8
+    keeps, and the method's result, one line per method (eval/oracle/oracle.h). A method
+    without faces (pixel regions) is a dashed level at its result."""
+    fig = style.figure(style.SIZE_ORACLE)
+    panels, axes = _class_panels(fig)
+    xs = np.arange(len(ORACLE_STAGE_LABELS))
+    frames = set()
+    for ax, cls in panels:
+        drawn = 0
+        for method in methods:
+            entry = table.get(method, {}).get(cls)
+            if entry is None:
+                continue
+            frames.add(entry["frames"])
+            label = style.method_label(method)
+            if entry["stages"] is None:
+                ax.axhline(entry["mean_iou"], color=colors[method], linestyle="--",
+                           linewidth=1.5, label=f"{label}: result (pixel regions, no faces)")
+                continue
+            ys = entry["stages"]
+            ax.plot(xs, ys, color=colors[method], marker="o", label=label)
+            # Values of alternate methods above and below their points, so that close
+            # curves keep readable labels.
+            dy = 7 if drawn % 2 == 0 else -15
+            for x, y in zip(xs, ys):
+                ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(0, dy),
+                            ha="center", fontsize=9, color=colors[method])
+            drawn += 1
+        ax.set_title(cls)
+        ax.set_ylim(0.0, 1.08)
+        ax.set_xlim(-0.3, len(xs) - 0.7)
+        ax.set_xticks(xs, ORACLE_STAGE_LABELS, fontsize=9)
+        if not ax.lines:
+            ax.text(0.5, 0.5, f"no {cls} objects with oracle values", transform=ax.transAxes,
+                    ha="center", va="center", color="#777777")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("mean IoU with ground truth")
+    handles, labels_ = [], []
+    for ax, _ in panels:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in labels_:
+                handles.append(h)
+                labels_.append(l)
+    n = max(frames) if frames else 0
+    fig.suptitle(f"Where the IoU is lost: each face given to the object covering most of it "
+                 f"({n} frames)")
+    fig.legend(handles, labels_, loc="upper center", bbox_to_anchor=(0.5, 0.955),
+               ncol=max(1, len(handles)), frameon=False)
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.86, bottom=0.09, hspace=0.42,
+                        wspace=0.06)
+    style.save_png(fig, path)
+
+
+def loss_parts(table, methods, colors, path):
+    """The method's result per class as one bar of length 1: its mean IoU (method colour),
+    then the parts of 1 - IoU (holes, fragments, absorbed, spill; eval/oracle/oracle.h)."""
+    fig = style.figure(style.SIZE_LOSS)
+    panels, axes = _class_panels(fig)
+    shown = [m for m in methods if m in table]
+    ys = np.arange(len(shown))[::-1]
+    for ax, cls in panels:
+        for y, method in zip(ys, shown):
+            entry = table[method].get(cls)
+            if entry is None:
+                continue
+            left = entry["mean_iou"]
+            ax.barh(y, left, color=colors[method], height=0.6, zorder=2)
+            ax.text(left / 2, y, f"IoU {left:.2f}", ha="center", va="center", fontsize=9,
+                    color="white", zorder=3)
+            for part in LOSS_PARTS:
+                width = entry["loss"][part]
+                ax.barh(y, width, left=left, color=style.LOSS_COLORS[part], height=0.6,
+                        edgecolor="#777777", linewidth=0.5, zorder=2)
+                if width >= 0.06:
+                    ax.text(left + width / 2, y, f"{width:.2f}", ha="center", va="center",
+                            fontsize=8, zorder=3,
+                            color="white" if part in ("loss_absorbed", "loss_spill")
+                            else "#222222")
+                left += width
+        ax.set_title(cls)
+        ax.set_xlim(0.0, 1.0)
+        ax.set_yticks(ys, [style.method_label(m) for m in shown])
+        ax.grid(axis="y", visible=False)
+    for ax in axes[1, :]:
+        ax.set_xlabel("share of the object (sums to 1 per bar)")
+    handles = [mpatches.Patch(facecolor=style.LOSS_COLORS[p], edgecolor="#777777",
+                              label=LOSS_LABELS[p]) for p in LOSS_PARTS]
+    fig.suptitle("Where the result loses its IoU: mean over the objects of each class")
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.95), ncol=2,
+               frameon=False)
+    fig.subplots_adjust(left=0.16, right=0.98, top=0.83, bottom=0.08, hspace=0.3,
+                        wspace=0.08)
     style.save_png(fig, path)

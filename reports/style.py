@@ -22,6 +22,8 @@ SIZE_AXIS_GRID = (1600, 820)     # one metric against every axis, 2x4
 SIZE_FPS = (1000, 620)
 SIZE_TIMING = (1200, 760)
 SIZE_PANELS = (1200, 700)
+SIZE_ORACLE = (1200, 860)        # where the IoU is lost, stage by stage, 2x2 classes
+SIZE_LOSS = (1200, 760)          # the loss decomposition of the actual result, 2x2 classes
 GALLERY_WIDTH = 840
 GALLERY_ROW_HEIGHT = 330   # one worst frame: ground truth | prediction
 GALLERY_HEADER = 90        # title and legend
@@ -41,6 +43,10 @@ _KNOWN_METHOD_COLORS = {
 _EXTRA_COLORS = ("#D55E00", "#56B4E9", "#8C564B", "#F0E442", "#000000", "#7F7F7F")
 METHOD_LABELS = {"paper": "paper (lines + polygons)", "issa": "ISSA",
                  "felzenszwalb": "Felzenszwalb", "meanshift": "mean shift"}
+
+# The parts of 1 - IoU in the loss plot (eval/oracle/oracle.h), light to dark.
+LOSS_COLORS = {"loss_holes": "#F2F2F2", "loss_fragments": "#C7C7C7",
+               "loss_absorbed": "#8E8E8E", "loss_spill": "#4D4D4D"}
 
 # Reference bars (the paper's own numbers) are drawn hatched in this grey.
 REFERENCE_COLOR = "#9A9A9A"

@@ -13,7 +13,8 @@ import math
 
 import numpy as np
 
-from lineseg_results import ALL_CLASS, CLASSES, NO_SWEEP, STAGES, SWEEPS
+from lineseg_results import (ALL_CLASS, CLASSES, LOSS_PARTS, NO_SWEEP, ORACLE_CEILINGS,
+                             STAGES, SWEEPS)
 
 
 def methods_of(rows):
@@ -176,3 +177,33 @@ def worst_frames(rows, method, count):
         if len(chosen) == count:
             break
     return chosen
+
+
+# The stages of the oracle table, from the faces of the ground-truth lines to the method's
+# result (eval/README.md, "Where the IoU is lost").
+ORACLE_STAGES = ORACLE_CEILINGS + ("mean_iou",)
+
+
+def oracle_table(rows, methods):
+    """Where the IoU is lost, on the default-suite frames (sweep none): per method and class
+    (CLASSES and "all"), over the frames where the class has objects and the oracle ran,
+    {"frames": n, "stages": [mean of each ORACLE_STAGES] or None for a method without
+    faces, "loss": {part: mean} of LOSS_PARTS}. The stages are averaged over the same
+    frames, so they are comparable; the loss parts and 1 - mean IoU too. Methods or classes
+    without oracle values are absent."""
+    out = {}
+    for method in methods:
+        for cls in CLASSES + (ALL_CLASS,):
+            selected = [r for r in rows if r["method"] == method and r["class"] == cls
+                        and r["sweep"] == NO_SWEEP and r["n_objects"] > 0
+                        and _valid(r["loss_holes"])]
+            if not selected:
+                continue
+            with_faces = [r for r in selected if _valid(r["oracle_gt_lines"])]
+            entry = {"frames": len(selected), "stages": None,
+                     "loss": {p: _mean([r[p] for r in selected]) for p in LOSS_PARTS},
+                     "mean_iou": _mean([r["mean_iou"] for r in selected])}
+            if len(with_faces) == len(selected):
+                entry["stages"] = [_mean([r[s] for r in selected]) for s in ORACLE_STAGES]
+            out.setdefault(method, {})[cls] = entry
+    return out

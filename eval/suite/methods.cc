@@ -62,6 +62,10 @@ nlohmann::json MethodParamsJson(const std::string& method, const MethodParams& p
   return MethodOptionsToJson(OptionsOf(method, params));
 }
 
+MethodOptions MethodOptionsOf(const std::string& method, const MethodParams& params) {
+  return OptionsOf(method, params);
+}
+
 Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params) {
   return SegmentImageWithMethod(bgr, OptionsOf(method, params));
 }

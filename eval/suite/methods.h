@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "segmenter/baselines/methods.h"
 #include "segmenter/pipeline/pipeline.h"
 
 namespace lineseg::eval {
@@ -41,6 +42,10 @@ void AddMethodParam(const std::string& argument, MethodParams* params);
 // Every option in effect for `method` after the overrides, as JSON (for results.json and
 // goldens). Throws Error naming the key on an unknown or out-of-range option.
 nlohmann::json MethodParamsJson(const std::string& method, const MethodParams& params);
+
+// The segmenter's options for `method` with its overrides applied (what RunMethod runs).
+// Throws Error like MethodParamsJson.
+MethodOptions MethodOptionsOf(const std::string& method, const MethodParams& params);
 
 // Runs `method` on a BGR frame. Throws Error on an unknown method or bad parameters.
 Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params);

@@ -52,6 +52,72 @@ std::string Csv(double v, int decimals = 6) {
   return buf;
 }
 
+// The oracle's values of one results row (eval/RESULTS_SCHEMA.md, "Oracle"): the three
+// ceilings (NaN for a method without an arrangement) and the mean loss shares of the
+// class's objects (NaN without objects).
+struct OracleRow {
+  double gt_lines = kNaN, detected_lines = kNaN, kept_faces = kNaN;
+  LossShares loss{kNaN, kNaN, kNaN, kNaN};
+};
+
+double ClassMeanIou(const RegionScores& s, const std::string& c) {
+  return c == "all" ? s.mean_iou : s.classes.at(c).mean_iou;
+}
+
+OracleRow OracleRowOf(const FrameOracle& oracle, const std::string& c) {
+  OracleRow row;
+  if (oracle.ceilings) {
+    row.gt_lines = ClassMeanIou(oracle.ceilings->gt_lines, c);
+    row.detected_lines = ClassMeanIou(oracle.ceilings->detected_lines, c);
+    row.kept_faces = ClassMeanIou(oracle.ceilings->kept_faces, c);
+  }
+  const std::map<std::string, LossShares> loss = MeanLossByClass(oracle.loss);
+  const auto it = loss.find(c);
+  if (it != loss.end()) row.loss = it->second;
+  return row;
+}
+
+Json LossJson(const LossShares& l) {
+  if (!std::isfinite(l.holes)) return nullptr;
+  return {{"holes", Number(l.holes)}, {"fragments", Number(l.fragments)},
+          {"absorbed", Number(l.absorbed)}, {"spill", Number(l.spill)}};
+}
+
+// Adds the oracle's fields to a method's JSON (its "classes", its "objects", and
+// "oracle_faces").
+void AddOracleJson(const MethodFrameResult& m, Json* jm) {
+  const FrameOracle& oracle = *m.oracle;
+  for (auto& [c, jc] : (*jm)["classes"].items()) {
+    const OracleRow row = OracleRowOf(oracle, c);
+    jc["oracle"] = oracle.ceilings ? Json{{"gt_lines", Number(row.gt_lines)},
+                                          {"detected_lines", Number(row.detected_lines)},
+                                          {"kept_faces", Number(row.kept_faces)}}
+                                   : Json(nullptr);
+    jc["loss"] = LossJson(row.loss);
+  }
+  std::map<int, LossShares> loss_of;
+  for (const ObjectLoss& l : oracle.loss) loss_of[l.id] = l.shares;
+  Json& objects = (*jm)["objects"];
+  for (size_t k = 0; k < objects.size(); ++k) {
+    const auto it = loss_of.find(objects[k]["id"].get<int>());
+    if (it == loss_of.end()) continue;  // not scored
+    objects[k]["loss"] = LossJson(it->second);
+    if (oracle.ceilings)
+      objects[k]["oracle"] = {
+          {"gt_lines", RoundTo(oracle.ceilings->gt_lines.objects[k].matched_iou, 6)},
+          {"detected_lines", RoundTo(oracle.ceilings->detected_lines.objects[k].matched_iou, 6)},
+          {"kept_faces", RoundTo(oracle.ceilings->kept_faces.objects[k].matched_iou, 6)}};
+  }
+  (*jm)["oracle_faces"] = oracle.ceilings ? Json{{"gt_lines", oracle.ceilings->n_gt_faces},
+                                                 {"detected_lines", oracle.ceilings->n_detected_faces},
+                                                 {"kept", oracle.ceilings->n_kept_faces}}
+                                          : Json(nullptr);
+}
+
+const char* const kOracleCsvColumns =
+    "oracle_gt_lines,oracle_detected_lines,oracle_kept_faces,loss_holes,loss_fragments,"
+    "loss_absorbed,loss_spill";
+
 double LightingValue(const Json& lighting, const std::vector<std::string>& path) {
   const Json* j = &lighting;
   for (const std::string& k : path) {
@@ -111,13 +177,8 @@ bool EvalOptions::Check(std::string* error) const {
 
 MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
                                     bool has_lines, const EvalOptions& options) {
-  std::vector<GroundTruthObject> objects;
-  for (const scenegen::GtObject& o : gt.objects)
-    objects.push_back({o.id, scenegen::ObjectClassName(o.object_class), o.polygons});
-  std::vector<PredictedRegion> regions;
-  for (const SegmentedRegion& r : s.regions) regions.push_back({r.id, r.polygons});
   MethodFrameResult out;
-  out.regions = ScoreRegions(objects, regions, options.regions);
+  out.regions = ScoreRegions(MetricObjects(gt), MetricRegions(s), options.regions);
   const RegionScores& rs = out.regions;
 
   // Under-segmentation per class: over the regions matched to an object of that class.
@@ -177,6 +238,7 @@ SuiteResult EvaluateFrames(const std::vector<FrameSpec>& frames, const fs::path&
   if (frames.empty()) throw Error("no frames to evaluate");
   SuiteResult result;
   result.methods = options.methods;
+  result.oracle = options.oracle;
   for (const std::string& m : options.methods)
     result.params[m] = MethodParamsJson(m, options.params);  // bad parameters fail first
   FramePreparer preparer(frames_dir);
@@ -195,6 +257,12 @@ SuiteResult EvaluateFrames(const std::vector<FrameSpec>& frames, const fs::path&
         runs.push_back(TimingMap(s.timing_ms));
       }
       MethodFrameResult mr = ScoreSegmentation(frame.gt, s, MethodHasLines(m), options);
+      if (options.oracle && (options.oracle_sweeps || frame.spec.sweep == "none")) {
+        const MethodOptions method_options = MethodOptionsOf(m, options.params);
+        mr.oracle = ComputeFrameOracle(frame.gt, frame.image, s, mr.regions,
+                                       MethodHasLines(m) ? &method_options.paper : nullptr,
+                                       options.regions);
+      }
       for (auto& [stage, ms] : mr.timing_ms) {
         std::vector<double> samples;
         for (const auto& run : runs) samples.push_back(run.at(stage));
@@ -247,6 +315,7 @@ Json ResultsToJson(const SuiteResult& result) {
                                        {"f", RoundTo(m.lines.F(), 6)}}
                                 : Json(nullptr);
       if (!m.segmentation_file.empty()) jm["segmentation"] = m.segmentation_file;
+      if (m.oracle) AddOracleJson(m, &jm);
       methods[name] = jm;
     }
     frames.push_back({{"scene", f.spec.scene},
@@ -259,8 +328,9 @@ Json ResultsToJson(const SuiteResult& result) {
   }
   Json params = Json::object();
   for (const auto& [m, p] : result.params) params[m] = p;
-  return {{"schema", kResultsSchema}, {"suite", result.suite}, {"methods", result.methods},
-          {"params", params},         {"software", result.software}, {"frames", frames}};
+  return {{"schema", kResultsSchema}, {"suite", result.suite},     {"methods", result.methods},
+          {"params", params},         {"software", result.software}, {"oracle", result.oracle},
+          {"frames", frames}};
 }
 
 std::string ResultsToCsv(const SuiteResult& result) {
@@ -295,6 +365,10 @@ std::string ResultsToCsv(const SuiteResult& result) {
           << "," << Csv(cm.covering) << "," << Csv(cm.recall_50) << "," << Csv(cm.over_seg) << ","
           << Csv(cm.under_seg) << "," << lines << "," << m.n_regions << "," << m.n_lines << ","
           << timing << "," << lighting;
+        const OracleRow o = m.oracle ? OracleRowOf(*m.oracle, c) : OracleRow{};
+        t << "," << Csv(o.gt_lines) << "," << Csv(o.detected_lines) << "," << Csv(o.kept_faces)
+          << "," << Csv(o.loss.holes) << "," << Csv(o.loss.fragments) << ","
+          << Csv(o.loss.absorbed) << "," << Csv(o.loss.spill);
         rows.push_back({f.spec.sweep, f.spec.sweep_value, f.spec.scene, name, c, t.str()});
       }
     }
@@ -309,7 +383,9 @@ std::string ResultsToCsv(const SuiteResult& result) {
       "over_seg,under_seg,line_recall,line_precision,line_f,n_regions,n_lines,ms_total,"
       "ms_preprocess,ms_edges,ms_lines,ms_intersections,ms_polygons,ms_homogeneity,ms_merge,"
       "exposure,color_temperature_k,lamp_count,lamp_intensity,sun_enabled,sun_intensity,"
-      "floor_gloss,shot_noise,read_noise\n";
+      "floor_gloss,shot_noise,read_noise,";
+  out += kOracleCsvColumns;
+  out += "\n";
   for (const Row& r : rows) out += r.text + "\n";
   return out;
 }

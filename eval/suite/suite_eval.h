@@ -13,11 +13,13 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "eval/metrics/line_metrics.h"
 #include "eval/metrics/region_metrics.h"
+#include "eval/oracle/frame_oracle.h"
 #include "eval/suite/frames.h"
 #include "eval/suite/methods.h"
 #include "scenegen/groundtruth/gt_io.h"
@@ -25,7 +27,7 @@
 
 namespace lineseg::eval {
 
-inline constexpr const char* kResultsSchema = "lineseg.results/1";
+inline constexpr const char* kResultsSchema = "lineseg.results/2";
 // The classes of a results row; "all" = every scored object of the frame.
 inline const std::vector<std::string> kResultClasses = {"floor", "ceiling", "wall", "door",
                                                         "all"};
@@ -40,6 +42,11 @@ struct EvalOptions {
   // Write each method's segmentation of each frame to OUT/segmentations/<frame>/<method>.json
   // and reference it from results.json (the report's gallery needs them).
   bool write_segmentations = true;
+  // Where the IoU is lost (eval/oracle/): per frame, method and class the oracle ceilings
+  // of the method's faces and the loss decomposition of its regions. `oracle_sweeps`:
+  // also on the frames of a sweep (else only on sweep "none").
+  bool oracle = false;
+  bool oracle_sweeps = true;
   bool Check(std::string* error) const;
 };
 
@@ -57,6 +64,7 @@ struct MethodFrameResult {
   int n_regions = 0, n_lines = 0;
   std::map<std::string, double> timing_ms;  // total, preprocess, ... (medians)
   std::string segmentation_file;           // relative to the output folder, or ""
+  std::optional<FrameOracle> oracle;       // when EvalOptions::oracle applied to the frame
 };
 
 struct FrameResult {
@@ -67,7 +75,8 @@ struct FrameResult {
 };
 
 struct SuiteResult {
-  std::string suite;  // a label, e.g. the scenes folder
+  std::string suite;
+  bool oracle = false;  // EvalOptions::oracle  // a label, e.g. the scenes folder
   std::vector<std::string> methods;
   std::map<std::string, nlohmann::json> params;  // method -> every option in effect
   nlohmann::json software;

@@ -1,5 +1,5 @@
 // The suite harness from known answers: a segmentation equal to the ground truth scores 1,
-// the results files follow lineseg.results/1, frames are rendered once and then reused
+// the results files follow lineseg.results/2, frames are rendered once and then reused
 // exactly by the documented rule.
 #include "eval/suite/suite_eval.h"
 
@@ -163,7 +163,7 @@ TEST(EvaluateFrames, EveryMethodOnTheSameFrameAndSchemaFiles) {
   }
   EXPECT_FALSE(r.frames[0].methods.at("felzenszwalb").has_lines);
   const std::string csv = ResultsToCsv(r);
-  EXPECT_EQ(csv.rfind("# schema=lineseg.results/1\nsweep,sweep_value,scene,method,class,", 0), 0u);
+  EXPECT_EQ(csv.rfind("# schema=lineseg.results/2\nsweep,sweep_value,scene,method,class,", 0), 0u);
   // 4 methods x 5 classes rows, each with the header's number of columns.
   std::istringstream lines(csv);
   std::string line;
@@ -174,13 +174,92 @@ TEST(EvaluateFrames, EveryMethodOnTheSameFrameAndSchemaFiles) {
   while (std::getline(lines, line)) {
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
+    // Without --oracle: the 7 oracle columns, the last of each row, are empty.
+    EXPECT_THAT(line, ::testing::EndsWith(",,,,,,,"));
   }
   EXPECT_EQ(rows, 20);
   const nlohmann::json j = ResultsToJson(r);
-  EXPECT_EQ(j["schema"], "lineseg.results/1");
+  EXPECT_EQ(j["schema"], "lineseg.results/2");
+  // Without --oracle: no oracle fields.
+  EXPECT_FALSE(j["oracle"].get<bool>());
+  EXPECT_FALSE(j["frames"][0]["methods"]["paper"]["classes"]["all"].contains("oracle"));
   EXPECT_TRUE(fs::exists(dir / j["frames"][0]["image"].get<std::string>()));
   EXPECT_TRUE(fs::exists(dir / j["frames"][0]["gt"].get<std::string>()));
   EXPECT_THAT(FormatSummaryTable(r), HasSubstr("lines:lsd"));
+}
+
+// The cell of a results CSV in the row of (method, class) and column `name` ("" when
+// empty).
+std::string CsvCell(const std::string& csv, const std::string& method, const std::string& cls,
+                    const std::string& name) {
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);  // schema
+  std::getline(lines, line);  // header
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    if (!l.empty() && l.back() == ',') cells.push_back("");
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  const size_t k = std::find(header.begin(), header.end(), name) - header.begin();
+  while (std::getline(lines, line)) {
+    const std::vector<std::string> cells = split(line);
+    if (cells.at(3) == method && cells.at(4) == cls) return cells.at(k);
+  }
+  ADD_FAILURE() << "no row " << method << " " << cls;
+  return "";
+}
+
+TEST(EvaluateFrames, OracleGivesCeilingsToFaceMethodsAndTheLossToEvery) {
+  const fs::path dir = TempDir("oracle");
+  EvalOptions options;
+  options.methods = {"paper", "felzenszwalb", "lines:lsd"};
+  options.write_segmentations = false;
+  options.oracle = true;
+  const SuiteResult r = EvaluateFrames(OneRandomFrame(), dir / "frames", dir, options);
+  const auto& methods = r.frames.at(0).methods;
+  EXPECT_TRUE(methods.at("paper").oracle->ceilings.has_value());
+  EXPECT_TRUE(methods.at("lines:lsd").oracle->ceilings.has_value());
+  EXPECT_FALSE(methods.at("felzenszwalb").oracle->ceilings.has_value());
+  for (const auto& [m, mr] : methods) {
+    ASSERT_TRUE(mr.oracle.has_value()) << m;
+    // One loss per scored object, in the objects' order; its parts sum to 1 - IoU
+    // (Clipper's 1/1024 px rounding: 1e-5 on objects of at least 200 px^2).
+    size_t k = 0;
+    for (const ObjectScore& o : mr.regions.objects) {
+      if (!o.excluded.empty()) continue;
+      ASSERT_LT(k, mr.oracle->loss.size()) << m;
+      EXPECT_EQ(mr.oracle->loss[k].id, o.id);
+      EXPECT_NEAR(mr.oracle->loss[k].shares.Sum(), 1.0 - o.matched_iou, 1e-5) << m;
+      ++k;
+    }
+    EXPECT_EQ(k, mr.oracle->loss.size()) << m;
+  }
+  // The lsd ceiling is of lsd's own faces, not the paper's.
+  EXPECT_NE(methods.at("paper").oracle->ceilings->n_detected_faces,
+            methods.at("lines:lsd").oracle->ceilings->n_detected_faces);
+
+  const nlohmann::json j = ResultsToJson(r);
+  EXPECT_TRUE(j["oracle"].get<bool>());
+  const nlohmann::json& paper_all = j["frames"][0]["methods"]["paper"]["classes"]["all"];
+  EXPECT_TRUE(paper_all["oracle"]["gt_lines"].is_number());
+  EXPECT_TRUE(paper_all["loss"]["spill"].is_number());
+  const nlohmann::json& felz = j["frames"][0]["methods"]["felzenszwalb"];
+  EXPECT_TRUE(felz["classes"]["all"]["oracle"].is_null());
+  EXPECT_TRUE(felz["oracle_faces"].is_null());
+  EXPECT_TRUE(felz["classes"]["all"]["loss"]["holes"].is_number());
+
+  const std::string csv = ResultsToCsv(r);
+  EXPECT_NE(CsvCell(csv, "paper", "all", "oracle_kept_faces"), "");
+  EXPECT_EQ(CsvCell(csv, "felzenszwalb", "all", "oracle_kept_faces"), "");
+  EXPECT_NE(CsvCell(csv, "felzenszwalb", "all", "loss_fragments"), "");
+  EXPECT_EQ(CsvCell(csv, "paper", "ceiling", "loss_holes") == "",
+            methods.at("paper").classes.at("ceiling").n_objects == 0)
+      << "the loss of a class without objects is empty";
 }
 
 }  // namespace

@@ -11,6 +11,11 @@ the report has something to show and the tests have known answers:
     jitter: the paper's method loses doors in the dark and with strong noise, ISSA loses
     more under over-exposure, felzenszwalb (colour only) suffers from gloss and shadows;
   * felzenszwalb has no lines (empty line metrics) and no per-stage timing;
+  * the default-suite frames (sweep=none) carry the oracle columns, as `lineseg report`
+    writes them: ceilings that close a fixed share of each stage's headroom above the
+    result (none for felzenszwalb, which has no faces) and loss parts that sum to
+    1 - mean_iou; drawn from their own seeded generator, so the other numbers are those
+    of the schema-1 fixtures;
   * frames/<scene>/ holds image.png, gt.json and one segmentation JSON per method (shared
     by all lighting variants of the scene, a fixture simplification), panels/ six PNGs in
     the form `lineseg segment --stages` writes them.
@@ -28,7 +33,7 @@ import zlib
 
 import numpy as np
 
-SCHEMA = "lineseg.results/1"
+SCHEMA = "lineseg.results/2"
 W, H = 384, 288
 SEED = 20261214  # fixed seed of every jitter below
 
@@ -121,6 +126,29 @@ def fmt(x):
     return f"{x:.4g}"
 
 
+ORACLE_SEED = SEED + 1
+# method -> share of the headroom above the previous stage that each ceiling adds:
+# (kept faces over the result, detected lines over kept faces, ground-truth lines over
+# detected lines).
+ORACLE_HEADROOM = {"paper": (0.55, 0.45, 0.8), "issa": (0.5, 0.6, 0.85)}
+LOSS_WEIGHTS = (0.3, 0.3, 0.25, 0.15)  # holes, fragments, absorbed, spill
+
+
+def oracle_cells(rng, method, sweep, mean_iou):
+    """The 7 oracle cells of one row: 3 ceilings and 4 loss parts."""
+    if sweep != "none" or math.isnan(mean_iou):
+        return [math.nan] * 7
+    ceilings = [math.nan] * 3
+    if method in ORACLE_HEADROOM:
+        kept_share, detected_share, gt_share = ORACLE_HEADROOM[method]
+        kept = mean_iou + (1 - mean_iou) * kept_share
+        detected = kept + (1 - kept) * detected_share
+        ceilings = [detected + (1 - detected) * gt_share, detected, kept]
+    weights = [w * math.exp(rng.gauss(0.0, 0.2)) for w in LOSS_WEIGHTS]
+    loss = [(1 - mean_iou) * w / sum(weights) for w in weights]
+    return ceilings + loss
+
+
 def frames():
     yield ("none", 0.0)
     for sweep, values in SWEEP_VALUES.items():
@@ -130,10 +158,13 @@ def frames():
 
 def make_results(out):
     rng = random.Random(SEED)
+    oracle_rng = random.Random(ORACLE_SEED)
     header = ["sweep", "sweep_value", "scene", "method", "class", "n_objects", "n_excluded",
               "mean_iou", "covering", "recall_50", "over_seg", "under_seg", "line_recall",
               "line_precision", "line_f", "n_regions", "n_lines", "ms_total"] + \
-             ["ms_" + s for s in STAGE_MS["paper"]] + list(DEFAULT_LIGHTING)
+             ["ms_" + s for s in STAGE_MS["paper"]] + list(DEFAULT_LIGHTING) + \
+             ["oracle_gt_lines", "oracle_detected_lines", "oracle_kept_faces", "loss_holes",
+              "loss_fragments", "loss_absorbed", "loss_spill"]
     rows, json_frames = [], []
     for sweep, value in frames():
         for scene in SCENES:
@@ -187,6 +218,7 @@ def make_results(out):
                         "over_seg": 1.0 + rng.uniform(0.0, 0.6),
                         "under_seg": 1.0 + rng.uniform(0.0, 0.3)}
                     classes_json[cls] = {k: round(v, 4) for k, v in metrics.items()}
+                    oracle = oracle_cells(oracle_rng, method, sweep, metrics["mean_iou"])
                     rows.append([sweep, fmt(value), scene, method, cls, metrics["n_objects"],
                                  metrics["n_excluded"]] +
                                 [fmt(metrics[k]) for k in ("mean_iou", "covering",
@@ -195,7 +227,8 @@ def make_results(out):
                                 [fmt(recall), fmt(precision), fmt(line_f), n_regions,
                                  n_lines, fmt(total)] +
                                 [fmt(stage_ms[s]) for s in STAGE_MS["paper"]] +
-                                [fmt(light[k]) for k in DEFAULT_LIGHTING])
+                                [fmt(light[k]) for k in DEFAULT_LIGHTING] +
+                                [fmt(v) for v in oracle])
                 timing = {s: round(v, 4) for s, v in stage_ms.items() if not math.isnan(v)}
                 timing["total"] = round(total, 4)
                 lines = ({} if math.isnan(recall) else
