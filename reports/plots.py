@@ -273,7 +273,7 @@ def oracle_stages(table, methods, colors, path):
     xs = np.arange(len(ORACLE_STAGE_LABELS))
     frames = set()
     for ax, cls in panels:
-        drawn = 0
+        series = {}
         for method in methods:
             entry = table.get(method, {}).get(cls)
             if entry is None:
@@ -283,16 +283,20 @@ def oracle_stages(table, methods, colors, path):
             if entry["stages"] is None:
                 ax.axhline(entry["mean_iou"], color=colors[method], linestyle="--",
                            linewidth=1.5, label=f"{label}: result (pixel regions, no faces)")
-                continue
-            ys = entry["stages"]
-            ax.plot(xs, ys, color=colors[method], marker="o", label=label)
-            # Values of alternate methods above and below their points, so that close
-            # curves keep readable labels.
-            dy = 7 if drawn % 2 == 0 else -15
-            for x, y in zip(xs, ys):
-                ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(0, dy),
-                            ha="center", fontsize=9, color=colors[method])
-            drawn += 1
+            else:
+                ax.plot(xs, entry["stages"], color=colors[method], marker="o", label=label)
+                series[method] = entry["stages"]
+        # At each stage the highest value is written above its point, the others below, so
+        # that close or crossing curves keep readable labels.
+        for i, x in enumerate(xs):
+            ranked = sorted(series, key=lambda m: -series[m][i])
+            for rank, method in enumerate(ranked):
+                y = series[method][i]
+                ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points",
+                            xytext=(0, 7 if rank == 0 else -15), ha="center", fontsize=9,
+                            color=colors[method],
+                            bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none",
+                                      alpha=0.8))
         ax.set_title(cls)
         ax.set_ylim(0.0, 1.08)
         ax.set_xlim(-0.3, len(xs) - 0.7)
