@@ -4,5 +4,5 @@ lineseg_add_library(eval_oracle SOURCES oracle.cc frame_oracle.cc
   DEPS lineseg_eval_metrics lineseg_scenegen_groundtruth lineseg_segmenter_pipeline
        lineseg_core)
 
-lineseg_add_test(eval/oracle oracle SOURCES oracle_test.cc frame_oracle_test.cc
+lineseg_add_test(eval/oracle SOURCES oracle_test.cc frame_oracle_test.cc
   DEPS lineseg_eval_oracle)

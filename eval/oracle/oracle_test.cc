@@ -112,7 +112,7 @@ TEST(OracleRegions, AStraddlingFaceCostsBothObjectsExactly) {
       WallAndDoor(), {Rect(0, 0, 90, 100), Rect(90, 0, 120, 100), Rect(120, 0, 150, 100)});
   EXPECT_NEAR(s.objects[0].matched_iou, 0.9, kTolerance);
   EXPECT_NEAR(s.objects[1].matched_iou, 5.0 / 6.0, kTolerance);
-  EXPECT_NEAR(s.mean_iou, (0.9 + 5.0 / 6.0) / 2, kTolerance);
+  EXPECT_NEAR(s.all.mean_iou, (0.9 + 5.0 / 6.0) / 2, kTolerance);
 }
 
 TEST(OracleRegions, RejectedFacesAreHoles) {
@@ -188,7 +188,7 @@ TEST(MeanLossByClass, MeansPerClassSumToOneMinusTheClassMeanIou) {
   ASSERT_EQ(mean.size(), 3u);  // all, door, wall
   EXPECT_NEAR(mean.at("wall").Sum(), 1.0 - scores.classes.at("wall").mean_iou, kTolerance);
   EXPECT_NEAR(mean.at("door").Sum(), 1.0 - scores.classes.at("door").mean_iou, kTolerance);
-  EXPECT_NEAR(mean.at("all").Sum(), 1.0 - scores.mean_iou, kTolerance);
+  EXPECT_NEAR(mean.at("all").Sum(), 1.0 - scores.all.mean_iou, kTolerance);
   EXPECT_NEAR(mean.at("all").holes, 0.05, kTolerance);
 }
 
