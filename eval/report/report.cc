@@ -79,6 +79,9 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
   EvalOptions options;
   options.methods = args.methods;
   options.write_segmentations = args.gallery > 0;
+  // Where the IoU is lost, on the plain suite (the sweeps would multiply its cost).
+  options.oracle = true;
+  options.oracle_sweeps = false;
   if (!options.Check(&error)) throw Error("--methods: " + error);
   SuiteSpec suite;
   // Neither --suite nor --random: the default suite of this source tree.
