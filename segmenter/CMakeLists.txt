@@ -26,7 +26,7 @@ lineseg_add_library(segmenter_arrangement
   SOURCES arrangement/arrangement.cc polygons/polygons.cc
   DEPS lineseg_core)
 lineseg_add_library(segmenter_polygon_stages
-  SOURCES homogeneity/homogeneity.cc merge/merge.cc objects/objects.cc
+  SOURCES evidence/evidence.cc homogeneity/homogeneity.cc merge/merge.cc objects/objects.cc
           pipeline/polygon_stages.cc
   DEPS lineseg_segmenter_arrangement)
 lineseg_add_test(segmenter arrangement
@@ -37,6 +37,8 @@ lineseg_add_test(segmenter homogeneity
   SOURCES homogeneity/homogeneity_test.cc DEPS lineseg_segmenter_polygon_stages)
 lineseg_add_test(segmenter polygon_stages
   SOURCES pipeline/polygon_stages_test.cc DEPS lineseg_segmenter_polygon_stages)
+lineseg_add_test(segmenter merge
+  SOURCES merge/merge_test.cc DEPS lineseg_segmenter_polygon_stages)
 
 # The whole pipeline (stages 1-10), its options and lineseg.segmentation/1 IO, the panels.
 lineseg_add_library(segmenter_pipeline

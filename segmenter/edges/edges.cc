@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/noise.h"
 
 namespace lineseg {
 
@@ -202,10 +203,34 @@ bool EdgeOptions::Check(std::string* error) const {
     s << "edges.aperture_size = " << aperture_size << " must be 3, 5 or 7";
     return Fail(error, s.str());
   }
+  if (!(noise_low_factor >= 0.0 && noise_low_factor <= 1000.0) ||
+      !(noise_high_factor >= 0.0 && noise_high_factor <= 1000.0)) {
+    s << "edges.noise_low_factor / noise_high_factor = " << noise_low_factor << " / "
+      << noise_high_factor << " must be in [0, 1000]";
+    return Fail(error, s.str());
+  }
   return true;
 }
 
+namespace {
+
+EdgeThresholds ModeThresholds(const cv::Mat& grey, const EdgeOptions& options);
+
+}  // namespace
+
 EdgeThresholds ChooseEdgeThresholds(const cv::Mat& grey, const EdgeOptions& options) {
+  EdgeThresholds t = ModeThresholds(grey, options);
+  if (options.noise_low_factor > 0 || options.noise_high_factor > 0) {
+    const double sigma_n = EstimateNoiseSigma(grey);
+    t.low = std::max(t.low, options.noise_low_factor * sigma_n);
+    t.high = std::max({t.high, t.low, options.noise_high_factor * sigma_n});
+  }
+  return t;
+}
+
+namespace {
+
+EdgeThresholds ModeThresholds(const cv::Mat& grey, const EdgeOptions& options) {
   if (options.mode == CannyThresholdMode::kAbsolute) {
     return {options.low_threshold, options.high_threshold};
   }
@@ -243,6 +268,8 @@ EdgeThresholds ChooseEdgeThresholds(const cv::Mat& grey, const EdgeOptions& opti
                     options.high_ratio * median);
   return t;
 }
+
+}  // namespace
 
 cv::Mat DetectEdges(const cv::Mat& grey, const EdgeOptions& options) {
   std::string error;

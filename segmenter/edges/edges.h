@@ -62,6 +62,18 @@ struct EdgeOptions {
   // isotropic (the L1 norm overstates diagonal edges by up to sqrt 2); cost is small.
   bool l2_gradient = true;
 
+  // Noise floor of the thresholds (issue 11; 0 = off, the default): with sigma_n the noise
+  // of the grey image Canny sees (core/noise.h, measured after the smoothing),
+  //     low  = max(low,  noise_low_factor  * sigma_n),
+  //     high = max(high, noise_high_factor * sigma_n),
+  // applied after `mode` chose low and high. The gradient of white noise of sigma_n has
+  // a magnitude of a few sigma_n (Sobel's x response alone has standard deviation
+  // sqrt(12) sigma_n on unsmoothed noise), so a factor of about 10 for high keeps noise
+  // from starting edges; on clean frames sigma_n is 0-1 and the floor does nothing.
+  // [gradient units per grey level of noise], >= 0.
+  double noise_low_factor = 0.0;
+  double noise_high_factor = 0.0;
+
   bool Check(std::string* error) const;
 };
 

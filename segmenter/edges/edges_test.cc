@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/noise.h"
 
 namespace lineseg {
 namespace {
@@ -71,6 +72,33 @@ TEST(Edges, RelativeThresholdsFollowContrast) {
 // images that exercise every direction of the non-maximum suppression (smoothed noise,
 // a drawn disc and lines at many angles), ties (flat plateaus, repeated values), the
 // image border, and sizes down to one row or column.
+TEST(Edges, NoiseFloorRaisesTheThresholdsOfANoisyImageOnly) {
+  const cv::Mat level(120, 160, CV_16SC1, cv::Scalar(100));
+  cv::Mat noise(level.size(), CV_16SC1);
+  cv::RNG rng(3);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 6.0);
+  cv::Mat noisy;
+  cv::add(level, noise, noisy, cv::noArray(), CV_8UC1);
+  const cv::Mat clean(120, 160, CV_8UC1, cv::Scalar(100));
+  EdgeOptions o;
+  EXPECT_EQ(ChooseEdgeThresholds(noisy, o).low, 20.0);  // off by default
+  // Unsmoothed noise of sigma: each Sobel response has sd sqrt(12) sigma, so the magnitude
+  // exceeds 20 sigma with probability exp(-400 / 24) ~ 6e-8: no pixel starts an edge.
+  o.noise_low_factor = 10;
+  o.noise_high_factor = 20;
+  const double sigma_n = EstimateNoiseSigma(noisy);
+  ASSERT_NEAR(sigma_n, 6.0, 1.0);
+  const EdgeThresholds t = ChooseEdgeThresholds(noisy, o);
+  EXPECT_DOUBLE_EQ(t.low, 10 * sigma_n);
+  EXPECT_DOUBLE_EQ(t.high, 20 * sigma_n);
+  EXPECT_EQ(ChooseEdgeThresholds(clean, o).low, 20.0);
+  EXPECT_EQ(ChooseEdgeThresholds(clean, o).high, 60.0);
+  // The default thresholds find edges in this noise; the floor removes them.
+  EdgeOptions plain;
+  EXPECT_GT(cv::countNonZero(DetectEdges(noisy, plain)), 100);
+  EXPECT_LT(cv::countNonZero(DetectEdges(noisy, o)), 10);
+}
+
 TEST(Edges, Aperture3IsCvCannyPixelForPixel) {
   cv::RNG rng(/*seed=*/4242);
   std::vector<cv::Mat> images;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/noise.h"
 
 namespace lineseg {
 
@@ -23,6 +24,8 @@ bool HomogeneityOptions::Check(std::string* error) const {
     e << "homogeneity.min_homogeneity must be in [0, k = " << k << "], got " << min_homogeneity;
   } else if (min_pixels < 1) {
     e << "homogeneity.min_pixels must be >= 1, got " << min_pixels;
+  } else if (!(noise_factor >= 0 && noise_factor <= 100)) {
+    e << "homogeneity.noise_factor must be in [0, 100], got " << noise_factor;
   }
   if (e.str().empty()) return true;
   if (error) *error = e.str();
@@ -37,6 +40,11 @@ double WeightedSigma(const Eigen::Vector3d& variance, const HomogeneityOptions& 
 
 double Homogeneity(double sigma_w, const HomogeneityOptions& o) {
   return o.k / (1.0 + sigma_w / o.sigma_scale);
+}
+
+double EffectiveSigmaScale(double sigma_n, const HomogeneityOptions& o) {
+  if (o.noise_factor == 0) return o.sigma_scale;
+  return std::hypot(o.sigma_scale, o.noise_factor * sigma_n);
 }
 
 namespace {
@@ -150,11 +158,19 @@ HomogeneityResult TestHomogeneity(const Arrangement& arrangement,
     s.ss[0] += q0, s.ss[1] += q1, s.ss[2] += q2;
   });
   result.stats.resize(n);
+  HomogeneityOptions effective = options;
+  if (options.noise_factor > 0) {
+    effective.sigma_scale = EffectiveSigmaScale(EstimateNoiseSigma(yuv), options);
+  }
+  result.sigma_scale = effective.sigma_scale;
   for (int f = 0; f < n; ++f) {
     FaceStats& st = result.stats[f];
     const Sums& s = sums[f];
     st.count = s.n;
-    if (s.n == 0) continue;
+    if (s.n == 0) {
+      st.too_small = true;
+      continue;
+    }
     for (int c = 0; c < 3; ++c) {
       st.sum[c] = static_cast<double>(s.s[c]);
       st.mean[c] = static_cast<double>(s.s[c]) / s.n;
@@ -164,9 +180,10 @@ HomogeneityResult TestHomogeneity(const Arrangement& arrangement,
       const double n2var = static_cast<double>(n2var_exact);
       st.variance[c] = n2var / (static_cast<double>(s.n) * s.n);
     }
-    st.sigma_w = WeightedSigma(st.variance, options);
-    st.homogeneity = Homogeneity(st.sigma_w, options);
-    st.kept = st.count >= options.min_pixels && st.homogeneity >= options.min_homogeneity;
+    st.sigma_w = WeightedSigma(st.variance, effective);
+    st.homogeneity = Homogeneity(st.sigma_w, effective);
+    st.too_small = st.count < options.min_pixels;
+    st.kept = !st.too_small && st.homogeneity >= options.min_homogeneity;
     result.num_kept += st.kept;
   }
   return result;

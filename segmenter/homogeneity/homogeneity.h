@@ -49,6 +49,13 @@ struct HomogeneityOptions {
   // Faces with fewer pixels are never kept [pixels]: their standard deviation says little
   // and they are slivers between lines. Typical 20.
   int min_pixels = 20;
+  // Noise-adaptive scale (issue 11; 0 = off, the default): with sigma_n the noise of the Y
+  // channel (core/noise.h), sigma_0 is replaced by
+  //     sigma_0' = sqrt(sigma_0^2 + (noise_factor * sigma_n)^2),
+  // so a face of a noisy frame is judged by its spread beyond the noise: a uniform face
+  // of noise sigma_n has sigma_w ~ sigma_n (per channel; U and V carry less noise), which
+  // passes when noise_factor >= 1 / (1 / min_homogeneity - 1). Dimensionless, [0, 100].
+  double noise_factor = 0.0;
 
   bool Check(std::string* error) const;
 };
@@ -61,6 +68,7 @@ struct FaceStats {
   double sigma_w = 0.0;      // weighted RMS standard deviation (see above)
   double homogeneity = 0.0;  // H
   bool kept = false;
+  bool too_small = false;    // count < min_pixels (never kept, whatever H)
 };
 
 struct HomogeneityResult {
@@ -69,6 +77,7 @@ struct HomogeneityResult {
   // stats[f] for every bounded face f (polygons[f]).
   std::vector<FaceStats> stats;
   int num_kept = 0;
+  double sigma_scale = 0.0;  // sigma_0 in effect (sigma_0' with the noise-adaptive rule)
 };
 
 // Rasterizes every bounded face of `arrangement` (faces built by BuildFaces) into one
@@ -85,5 +94,7 @@ HomogeneityResult TestHomogeneity(const Arrangement& arrangement,
 // H and sigma_w for given per-channel variances (the formula above).
 double WeightedSigma(const Eigen::Vector3d& variance, const HomogeneityOptions& options);
 double Homogeneity(double sigma_w, const HomogeneityOptions& options);
+// sigma_0' for a measured noise sigma_n (the rule above; sigma_0 when noise_factor is 0).
+double EffectiveSigmaScale(double sigma_n, const HomogeneityOptions& options);
 
 }  // namespace lineseg

@@ -125,6 +125,18 @@ TEST(Homogeneity, HFollowsTheDocumentedFormula) {
   EXPECT_DOUBLE_EQ(WeightedSigma(Eigen::Vector3d(9, 0, 36), o), 4.5);
 }
 
+TEST(Homogeneity, NoiseAdaptiveScaleFollowsTheDocumentedFormula) {
+  HomogeneityOptions o;
+  EXPECT_EQ(EffectiveSigmaScale(12.0, o), 8.0);  // off by default: sigma_0 itself
+  o.noise_factor = 0.5;
+  EXPECT_DOUBLE_EQ(EffectiveSigmaScale(12.0, o), 10.0);  // sqrt(8^2 + 6^2)
+  EXPECT_DOUBLE_EQ(EffectiveSigmaScale(0.0, o), 8.0);
+  o.noise_factor = -1;
+  std::string error;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("homogeneity.noise_factor"), std::string::npos) << error;
+}
+
 TEST(Homogeneity, KeepsTheConstantHalfAndRejectsTheNoisyHalf) {
   Arrangement a = BuildArrangement({{Vec2(47.5, 0), Vec2(47.5, 70)}}, kWidth, kHeight, {});
   const std::vector<ConvexPolygon> faces = BuildFaces(&a);

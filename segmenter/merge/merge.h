@@ -14,16 +14,53 @@
 // slow colour gradient cannot chain a whole image into one region through many small
 // steps; without it, D is between the two faces only (the paper's literal pairwise rule,
 // union-find over all passing pairs).
+//
+// The evidence rule (rule = kEvidence, issue 11; not the paper's, off by default): the
+// decision for an edge is taken from the image along the edge itself, and each region
+// adapts its tolerance to its own variation, in the spirit of Felzenszwalb-Huttenlocher
+// ("Efficient graph-based image segmentation", IJCV 59(2), 2004) over faces instead of
+// pixels:
+//   w(e)   = sqrt( w_Y s_Y^2 + w_U s_U^2 + w_V s_V^2 ),  s = the edge's colour step
+//            (segmenter/evidence/evidence.h: the mean colour difference at d px on either
+//            side of the edge); +inf for an edge without a valid sample.
+//   Int(C) = the largest w of the edges merged into region C (0 for a single face),
+//   tau(C) = region_scale / |C|,  |C| = pixels of C,
+//   merge the regions A, B of an edge e, edges taken in increasing w (ties by edge id), when
+//       w(e) <= max( min_step, min( Int(A) + tau(A), Int(B) + tau(B) ) )
+//                                                  (FH's MInt over faces, with a floor)
+//       and w(e) <= max_step                                     (an absolute cap)
+//       and, when e is supported (a detected segment lies on it), w(e) <= max_supported_step
+//       and D(region means) <= max_region_distance (off at its default 500).
+// A detected line with the same surface on both sides (grout, a seam) has w ~ 0 and is
+// merged across; an undetected surface boundary has w = its contrast and is not; shading
+// changes w by its slope over 2d, not by the difference of the faces' means.
+// Faces that fail the homogeneity test with at least min_pixels pixels ("failed") take part
+// like kept faces when include_failed_faces; faces below min_pixels ("small": slivers, whose
+// mean says little and which must not bridge two objects) and failed faces when not
+// included are attached afterwards (attach_small_faces) to the adjacent region whose mean
+// colour is closest to theirs (D; by w for a face without pixels), in passes until no face
+// changes; a face with no assigned neighbour left becomes a region of its own. So with the
+// evidence rule no face is left in no region unless attach_small_faces is off.
+// O(E log E) for the sort, O(E alpha(F)) for the unions (E edges, F faces).
 
 #include <string>
 #include <vector>
 
 #include "segmenter/arrangement/arrangement.h"
+#include "segmenter/evidence/evidence.h"
 #include "segmenter/homogeneity/homogeneity.h"
 
 namespace lineseg {
 
+enum class MergeRule {
+  kPaper,     // colour distance of means, never across a supported edge (the paper's)
+  kEvidence,  // edge steps + region-adaptive tolerance (above)
+};
+
 struct MergeOptions {
+  // Which rule decides a merge (above). Default kPaper.
+  MergeRule rule = MergeRule::kPaper;
+
   // Channel weights in D (dimensionless, >= 0, not all 0). Typical 1, 1, 1.
   double weight_y = 1.0;
   double weight_u = 1.0;
@@ -38,6 +75,33 @@ struct MergeOptions {
   // Compare the merged regions' means (true) or only the two faces' means (false).
   bool compare_region_means = true;
 
+  // ---- Evidence rule only (rule = kEvidence). ----
+  // Where the edge steps are sampled (segmenter/evidence/evidence.h): offset d 3 px, every
+  // 1 px along the edge.
+  EdgeStepOptions step;
+  // FH's k over faces [levels x pixels]: a region of |C| pixels accepts steps up to
+  // Int(C) + region_scale / |C|. Range [0, 1e9].
+  double region_scale = 2000.0;
+  // Steps up to this always pass the region test [levels]: the noise of a mean step over a
+  // short edge and what is left of smooth shading. Range [0, 500].
+  double min_step = 3.0;
+  // No edge with w above this is merged across [8-bit levels]. Range [0, 500].
+  double max_step = 12.0;
+  // A supported edge (a detected segment on it) is merged across only when w is at most
+  // this [levels]: texture lines have the same surface on both sides. Range [0, 500];
+  // 0 keeps the paper's "never across a detected segment".
+  double max_supported_step = 4.0;
+  // A guard against leaks: no merge of two regions whose means differ by more than this
+  // (D, as in the paper's rule) [levels]. 500 (default) is off: a shaded wall's ends
+  // differ by more than any useful value. Range [0, 500].
+  double max_region_distance = 500.0;
+  // Faces that fail the homogeneity test (with >= min_pixels pixels) take part in the
+  // merge like kept faces (true), or are attached afterwards like small faces (false).
+  bool include_failed_faces = true;
+  // Attach faces that took no part in the merge to their closest-coloured neighbour
+  // region afterwards (true), or leave them in no region (false).
+  bool attach_small_faces = true;
+
   bool Check(std::string* error) const;
 };
 
@@ -47,12 +111,21 @@ struct MergeResult {
   std::vector<int> region_of_face;
   int num_regions = 0;
   int num_merges = 0;  // unions performed
+  // Faces (and their pixels) left in no region: the holes of the segmentation.
+  int num_unassigned_faces = 0;
+  int64_t unassigned_pixels = 0;
 };
 
 double ColourDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       const MergeOptions& options);
 
+// Merges the faces. `steps` (one per edge, MeasureEdgeSteps) is required by the evidence
+// rule and ignored by the paper's. Throws Error on bad options or missing steps.
 MergeResult MergeFaces(const Arrangement& arrangement, const std::vector<FaceStats>& stats,
-                       const MergeOptions& options);
+                       const MergeOptions& options,
+                       const std::vector<EdgeStep>* steps = nullptr);
+
+// w(e) of the evidence rule for one edge step (+inf without samples).
+double StepWeight(const EdgeStep& step, const MergeOptions& options);
 
 }  // namespace lineseg

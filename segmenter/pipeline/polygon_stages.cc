@@ -47,7 +47,13 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   r.ms_homogeneity = MsSince(t);
 
   t = std::chrono::steady_clock::now();
-  r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
+  if (options.merge.rule == MergeRule::kEvidence) {
+    const std::vector<EdgeStep> steps =
+        MeasureEdgeSteps(r.arrangement, yuv, options.merge.step);
+    r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge, &steps);
+  } else {
+    r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
+  }
   r.regions = BuildObjects(r.arrangement, r.faces, r.homogeneity.stats, r.merge, options.objects);
   r.ms_merge = MsSince(t);
   return r;

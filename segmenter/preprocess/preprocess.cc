@@ -1,5 +1,6 @@
 #include "segmenter/preprocess/preprocess.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -17,7 +18,41 @@ bool PreprocessOptions::Check(std::string* error) const {
     }
     return false;
   }
+  if (!(exposure_min_median >= 0 && exposure_min_median <= exposure_max_median &&
+        exposure_max_median <= 255) ||
+      !(exposure_max_gain >= 1 && exposure_max_gain <= 64)) {
+    if (error) {
+      std::ostringstream s;
+      s << "preprocess.exposure_min_median / exposure_max_median / exposure_max_gain = "
+        << exposure_min_median << " / " << exposure_max_median << " / " << exposure_max_gain
+        << ": need 0 <= min <= max <= 255 and gain in [1, 64]";
+      *error = s.str();
+    }
+    return false;
+  }
   return true;
+}
+
+double ExposureGain(const cv::Mat& luma, const PreprocessOptions& options) {
+  if (options.exposure_min_median <= 0 && options.exposure_max_median >= 255) return 1.0;
+  int histogram[256] = {0};
+  for (int y = 0; y < luma.rows; ++y) {
+    const uint8_t* p = luma.ptr<uint8_t>(y);
+    for (int x = 0; x < luma.cols; ++x) ++histogram[p[x]];
+  }
+  const int64_t n = static_cast<int64_t>(luma.rows) * luma.cols;
+  int64_t seen = 0;
+  int median = 0;
+  for (; median < 256; ++median) {
+    seen += histogram[median];
+    if (2 * seen >= n) break;
+  }
+  // The median of a frame is at least 0.5 so that a black frame gets the largest gain.
+  const double m = std::max(0.5, static_cast<double>(median));
+  double g = 1.0;
+  if (m < options.exposure_min_median) g = options.exposure_min_median / m;
+  if (m > options.exposure_max_median) g = options.exposure_max_median / m;
+  return std::clamp(g, 1.0 / options.exposure_max_gain, options.exposure_max_gain);
 }
 
 cv::Mat SmoothGrey(const cv::Mat& image, double sigma_px) {
@@ -62,8 +97,19 @@ cv::Mat To8Bit(const cv::Mat& image) {
 PreprocessedImage Preprocess(const cv::Mat& image, const PreprocessOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
-  const cv::Mat eight = To8Bit(image);
+  cv::Mat eight = To8Bit(image);
   PreprocessedImage out;
+  if (options.exposure_min_median > 0 || options.exposure_max_median < 255) {
+    cv::Mat luma;
+    if (eight.channels() == 1) luma = eight;
+    else cv::cvtColor(eight, luma, cv::COLOR_BGR2GRAY);
+    out.exposure_gain = ExposureGain(luma, options);
+    if (out.exposure_gain != 1.0) {
+      cv::Mat scaled;
+      eight.convertTo(scaled, CV_8U, out.exposure_gain);
+      eight = scaled;
+    }
+  }
   cv::Mat grey;
   if (eight.channels() == 1) {
     grey = eight;

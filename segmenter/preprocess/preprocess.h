@@ -35,13 +35,34 @@ struct PreprocessOptions {
   // saves the colour conversion (about 1 ms at 640x480).
   bool compute_yuv = true;
 
+  // Exposure normalisation (issue 11; off by default, the paper has none). With m the
+  // median of the luma Y of the 8-bit input, every channel is multiplied by
+  //     g = exposure_min_median / m   if m < exposure_min_median,
+  //     g = exposure_max_median / m   if m > exposure_max_median,
+  //     g = 1                          otherwise,
+  // g clamped to [1 / exposure_max_gain, exposure_max_gain], with rounding and 8-bit
+  // saturation, before grey and YUV are computed. A camera's exposure is a gain on the
+  // linear signal, and a gain stays a gain through a power-law gamma, so this undoes a
+  // wrong exposure up to the clipped and the quantised levels; frames whose median is
+  // already in [min, max] are untouched. Both 0 / 255 (default) switch it off.
+  // [8-bit levels], 0 <= min <= max <= 255.
+  double exposure_min_median = 0.0;
+  double exposure_max_median = 255.0;
+  // Largest correction, either way (dimensionless, >= 1). Typical 4: a quarter of the
+  // exposure still has about 6 bits of signal; beyond that the noise is amplified too.
+  double exposure_max_gain = 4.0;
+
   bool Check(std::string* error) const;
 };
 
 struct PreprocessedImage {
   cv::Mat grey;  // CV_8UC1, smoothed when smoothing_sigma_px > 0.
   cv::Mat yuv;   // CV_8UC3 (Y, U, V), empty when compute_yuv is false.
+  double exposure_gain = 1.0;  // g of the exposure normalisation (1 when off)
 };
+
+// g of the exposure normalisation for an 8-bit luma image (the rule above).
+double ExposureGain(const cv::Mat& luma, const PreprocessOptions& options);
 
 // Throws lineseg::Error for an empty image or an unsupported type (depth other than
 // 8/16 bit unsigned, or 2 / more than 4 channels), naming the type.

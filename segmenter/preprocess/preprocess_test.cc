@@ -65,6 +65,32 @@ TEST(Preprocess, SmoothingLowersAStepsSlopeAndLeavesYuvAlone) {
   EXPECT_EQ(out.yuv.at<cv::Vec3b>(10, 9)[0], 0);
 }
 
+TEST(Preprocess, ExposureNormalisationScalesTheMedianIntoTheBand) {
+  // Median luma 30 (a grey image: luma = the value), band [80, 180], max gain 4.
+  cv::Mat dim(20, 20, CV_8UC1, cv::Scalar(30));
+  dim(cv::Rect(0, 0, 20, 5)).setTo(cv::Scalar(200));  // a quarter bright: median stays 30
+  PreprocessOptions o;
+  o.smoothing_sigma_px = 0;
+  EXPECT_EQ(ExposureGain(dim, o), 1.0);  // off by default
+  EXPECT_EQ(cv::norm(Preprocess(dim, o).grey, dim, cv::NORM_INF), 0.0);
+  o.exposure_min_median = 80;
+  o.exposure_max_median = 180;
+  EXPECT_DOUBLE_EQ(ExposureGain(dim, o), 80.0 / 30.0);
+  const PreprocessedImage p = Preprocess(dim, o);
+  EXPECT_DOUBLE_EQ(p.exposure_gain, 80.0 / 30.0);
+  EXPECT_EQ(p.grey.at<uint8_t>(10, 10), 80);   // 30 * 8/3
+  EXPECT_EQ(p.grey.at<uint8_t>(0, 0), 255);    // 200 * 8/3 saturates
+  EXPECT_EQ(p.yuv.at<cv::Vec3b>(10, 10), cv::Vec3b(80, 128, 128));
+  // Inside the band: untouched; far below it: the largest gain.
+  EXPECT_EQ(ExposureGain(cv::Mat(4, 4, CV_8UC1, cv::Scalar(120)), o), 1.0);
+  EXPECT_EQ(ExposureGain(cv::Mat(4, 4, CV_8UC1, cv::Scalar(5)), o), 4.0);
+  EXPECT_DOUBLE_EQ(ExposureGain(cv::Mat(4, 4, CV_8UC1, cv::Scalar(240)), o), 180.0 / 240.0);
+  o.exposure_min_median = 200;  // min > max
+  std::string error;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("preprocess.exposure"), std::string::npos) << error;
+}
+
 TEST(Preprocess, RefusesBadInputNamingIt) {
   EXPECT_THROW(Preprocess(cv::Mat(), PreprocessOptions()), Error);
   EXPECT_THROW(Preprocess(cv::Mat(3, 3, CV_32FC1, cv::Scalar(0)), PreprocessOptions()), Error);

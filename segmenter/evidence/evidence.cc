@@ -1,0 +1,79 @@
+#include "segmenter/evidence/evidence.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace lineseg {
+
+bool EdgeStepOptions::Check(std::string* error) const {
+  std::ostringstream e;
+  if (!(offset_px >= 0.5 && offset_px <= 50)) {
+    e << "merge.step_offset_px must be in [0.5, 50] px, got " << offset_px;
+  } else if (!(spacing_px >= 0.25 && spacing_px <= 50)) {
+    e << "merge.step_spacing_px must be in [0.25, 50] px, got " << spacing_px;
+  }
+  if (e.str().empty()) return true;
+  if (error) *error = e.str();
+  return false;
+}
+
+std::vector<EdgeStep> MeasureEdgeSteps(const Arrangement& a, const cv::Mat& yuv,
+                                       const EdgeStepOptions& options) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (yuv.type() != CV_8UC3 || yuv.cols != a.width() || yuv.rows != a.height()) {
+    std::ostringstream e;
+    e << "MeasureEdgeSteps: expected a CV_8UC3 YUV image of " << a.width() << "x" << a.height()
+      << ", got type " << yuv.type() << " of " << yuv.cols << "x" << yuv.rows;
+    throw Error(e.str());
+  }
+  const int width = yuv.cols, height = yuv.rows;
+  std::vector<EdgeStep> steps(a.NumEdges());
+  for (int e = 0; e < a.NumEdges(); ++e) {
+    const HalfEdgeId h(2 * e);
+    const Vec2& p = a.OriginPosition(h);
+    const Vec2& q = a.DestPosition(h);
+    const Vec2 pq = q - p;
+    const double length = pq.norm();
+    if (!(length > 0)) continue;
+    const Vec2 t = pq / length;
+    const Vec2 offset = options.offset_px * Vec2(-t.y(), t.x());
+    const int m = std::max(1, static_cast<int>(std::lround(length / options.spacing_px)));
+    int64_t sum[3] = {0, 0, 0};
+    int valid = 0;
+    // The pixel whose square holds c + k * offset; false outside the image.
+    // Pixel (x, y) covers [x - 0.5, x + 0.5) x [y - 0.5, y + 0.5) (core/geometry.h).
+    const auto pixel = [&](const Vec2& c, double k, const uint8_t** out) {
+      const int x = static_cast<int>(std::floor(c.x() + k * offset.x() + 0.5));
+      const int y = static_cast<int>(std::floor(c.y() + k * offset.y() + 0.5));
+      if (x < 0 || y < 0 || x >= width || y >= height) return false;
+      *out = yuv.ptr<uint8_t>(y) + 3 * x;
+      return true;
+    };
+    for (int i = 0; i < m; ++i) {
+      const Vec2 c = p + ((i + 0.5) / m) * pq;
+      const uint8_t *l = nullptr, *r = nullptr, *ll = nullptr, *rr = nullptr;
+      if (!pixel(c, 1, &l) || !pixel(c, -1, &r)) continue;
+      if (options.detrend) {
+        if (!pixel(c, 3, &ll) || !pixel(c, -3, &rr)) continue;
+        // 2 s_i = 3 (l - r) - (ll - rr), in integers.
+        for (int k = 0; k < 3; ++k) {
+          sum[k] += 3 * (static_cast<int>(l[k]) - static_cast<int>(r[k])) -
+                    (static_cast<int>(ll[k]) - static_cast<int>(rr[k]));
+        }
+      } else {
+        for (int k = 0; k < 3; ++k) sum[k] += 2 * (static_cast<int>(l[k]) - static_cast<int>(r[k]));
+      }
+      ++valid;
+    }
+    steps[e].samples = valid;
+    if (valid > 0) {
+      for (int k = 0; k < 3; ++k) steps[e].step[k] = static_cast<double>(sum[k]) / (2.0 * valid);
+    }
+  }
+  return steps;
+}
+
+}  // namespace lineseg
