@@ -42,12 +42,16 @@ lineseg_add_test(segmenter merge
 
 # The whole pipeline (stages 1-10), its options and lineseg.segmentation/1 IO, the panels.
 lineseg_add_library(segmenter_pipeline
-  SOURCES pipeline/pipeline.cc pipeline/options_io.cc pipeline/segmentation_io.cc
+  SOURCES pipeline/pipeline.cc pipeline/options_io.cc pipeline/presets.cc pipeline/segmentation_io.cc
           pipeline/panels.cc
   DEPS lineseg_segmenter_lines lineseg_segmenter_polygon_stages)
 lineseg_add_test(segmenter pipeline
   SOURCES pipeline/pipeline_test.cc DEPS lineseg_segmenter_pipeline)
 lineseg_add_test(segmenter pipeline_york SOURCES pipeline/pipeline_york_test.cc
+  DEPS lineseg_segmenter_pipeline LABELS accuracy TIMEOUT 300)
+lineseg_add_test(segmenter presets SOURCES pipeline/presets_test.cc
+  DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(segmenter presets_york SOURCES pipeline/presets_york_test.cc
   DEPS lineseg_segmenter_pipeline LABELS accuracy TIMEOUT 300)
 
 # Baselines (issue 4): the ISSA-style line source and the pixel-based region segmenters.

@@ -203,6 +203,10 @@ bool EdgeOptions::Check(std::string* error) const {
     s << "edges.aperture_size = " << aperture_size << " must be 3, 5 or 7";
     return Fail(error, s.str());
   }
+  if (!(noise_free_sigma >= 0.0 && noise_free_sigma <= 255.0)) {
+    s << "edges.noise_free_sigma = " << noise_free_sigma << " must be in [0, 255]";
+    return Fail(error, s.str());
+  }
   if (!(noise_low_factor >= 0.0 && noise_low_factor <= 1000.0) ||
       !(noise_high_factor >= 0.0 && noise_high_factor <= 1000.0)) {
     s << "edges.noise_low_factor / noise_high_factor = " << noise_low_factor << " / "
@@ -221,7 +225,7 @@ EdgeThresholds ModeThresholds(const cv::Mat& grey, const EdgeOptions& options);
 EdgeThresholds ChooseEdgeThresholds(const cv::Mat& grey, const EdgeOptions& options) {
   EdgeThresholds t = ModeThresholds(grey, options);
   if (options.noise_low_factor > 0 || options.noise_high_factor > 0) {
-    const double sigma_n = EstimateNoiseSigma(grey);
+    const double sigma_n = std::max(0.0, EstimateNoiseSigma(grey) - options.noise_free_sigma);
     t.low = std::max(t.low, options.noise_low_factor * sigma_n);
     t.high = std::max({t.high, t.low, options.noise_high_factor * sigma_n});
   }

@@ -63,9 +63,10 @@ struct EdgeOptions {
   bool l2_gradient = true;
 
   // Noise floor of the thresholds (issue 11; 0 = off, the default): with sigma_n the noise
-  // of the grey image Canny sees (core/noise.h, measured after the smoothing),
-  //     low  = max(low,  noise_low_factor  * sigma_n),
-  //     high = max(high, noise_high_factor * sigma_n),
+  // of the grey image Canny sees (core/noise.h, measured after the smoothing) and
+  // e = max(0, sigma_n - noise_free_sigma) the part of it above a clean camera's,
+  //     low  = max(low,  noise_low_factor  * e),
+  //     high = max(high, noise_high_factor * e),
   // applied after `mode` chose low and high. The gradient of white noise of sigma_n has
   // a magnitude of a few sigma_n (Sobel's x response alone has standard deviation
   // sqrt(12) sigma_n on unsmoothed noise), so a factor of about 10 for high keeps noise
@@ -73,6 +74,8 @@ struct EdgeOptions {
   // [gradient units per grey level of noise], >= 0.
   double noise_low_factor = 0.0;
   double noise_high_factor = 0.0;
+  // noise_free_sigma above [grey levels, >= 0]: noise up to it leaves the thresholds alone.
+  double noise_free_sigma = 0.0;
 
   bool Check(std::string* error) const;
 };

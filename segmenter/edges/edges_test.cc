@@ -91,6 +91,9 @@ TEST(Edges, NoiseFloorRaisesTheThresholdsOfANoisyImageOnly) {
   const EdgeThresholds t = ChooseEdgeThresholds(noisy, o);
   EXPECT_DOUBLE_EQ(t.low, 10 * sigma_n);
   EXPECT_DOUBLE_EQ(t.high, 20 * sigma_n);
+  o.noise_free_sigma = 1.0;  // only the noise above 1 level counts
+  EXPECT_DOUBLE_EQ(ChooseEdgeThresholds(noisy, o).low, 10 * (sigma_n - 1.0));
+  o.noise_free_sigma = 0.0;
   EXPECT_EQ(ChooseEdgeThresholds(clean, o).low, 20.0);
   EXPECT_EQ(ChooseEdgeThresholds(clean, o).high, 60.0);
   // The default thresholds find edges in this noise; the floor removes them.

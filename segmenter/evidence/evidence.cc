@@ -20,7 +20,7 @@ bool EdgeStepOptions::Check(std::string* error) const {
 }
 
 std::vector<EdgeStep> MeasureEdgeSteps(const Arrangement& a, const cv::Mat& yuv,
-                                       const EdgeStepOptions& options) {
+                                       const EdgeStepOptions& options, double noise_sigma) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   if (yuv.type() != CV_8UC3 || yuv.cols != a.width() || yuv.rows != a.height()) {
@@ -70,6 +70,7 @@ std::vector<EdgeStep> MeasureEdgeSteps(const Arrangement& a, const cv::Mat& yuv,
     }
     steps[e].samples = valid;
     if (valid > 0) {
+      steps[e].noise_sd = noise_sigma * std::sqrt((options.detrend ? 5.0 : 2.0) / valid);
       for (int k = 0; k < 3; ++k) steps[e].step[k] = static_cast<double>(sum[k]) / (2.0 * valid);
     }
   }

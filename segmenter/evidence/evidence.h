@@ -56,12 +56,17 @@ struct EdgeStepOptions {
 struct EdgeStep {
   Eigen::Vector3d step = Eigen::Vector3d::Zero();  // mean (Y, U, V) difference, left - right
   int samples = 0;                                 // valid samples (0: no evidence)
+  // Standard deviation of step's Y component under white noise of sigma_n per pixel:
+  // sigma_n sqrt(5 / samples) detrended (1.5^2 * 2 + 0.5^2 * 2 = 5), sigma_n sqrt(2 /
+  // samples) otherwise; 0 when sigma_n is 0 or there are no samples [levels].
+  double noise_sd = 0.0;
 };
 
 // step[e] for every edge e of `arrangement` (half-edges 2e and 2e+1), measured on `yuv`
-// (CV_8UC3, the arrangement's size). O(total edge length / spacing). Throws Error on a bad
-// image or options.
+// (CV_8UC3, the arrangement's size); noise_sd from the image noise `noise_sigma`
+// (core/noise.h; 0 when not measured). O(total edge length / spacing). Throws Error on a
+// bad image or options.
 std::vector<EdgeStep> MeasureEdgeSteps(const Arrangement& arrangement, const cv::Mat& yuv,
-                                       const EdgeStepOptions& options);
+                                       const EdgeStepOptions& options, double noise_sigma = 0.0);
 
 }  // namespace lineseg

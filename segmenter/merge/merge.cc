@@ -26,6 +26,8 @@ bool MergeOptions::Check(std::string* error) const {
     e << "merge.min_step must be in [0, 500] levels, got " << min_step;
   } else if (!(max_step >= 0 && max_step <= 500)) {
     e << "merge.max_step must be in [0, 500] levels, got " << max_step;
+  } else if (!(noise_factor >= 0 && noise_factor <= 20)) {
+    e << "merge.noise_factor must be in [0, 20], got " << noise_factor;
   } else if (!(max_region_distance >= 0 && max_region_distance <= 500)) {
     e << "merge.max_region_distance must be in [0, 500] levels, got " << max_region_distance;
   } else if (!(max_supported_step >= 0 && max_supported_step <= 500)) {
@@ -46,7 +48,9 @@ double ColourDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
 double StepWeight(const EdgeStep& step, const MergeOptions& o) {
   if (step.samples == 0) return std::numeric_limits<double>::infinity();
   const Eigen::Vector3d& s = step.step;
-  return std::sqrt(o.weight_y * s[0] * s[0] + o.weight_u * s[1] * s[1] + o.weight_v * s[2] * s[2]);
+  const double w =
+      std::sqrt(o.weight_y * s[0] * s[0] + o.weight_u * s[1] * s[1] + o.weight_v * s[2] * s[2]);
+  return std::max(0.0, w - o.noise_factor * step.noise_sd);
 }
 
 namespace {

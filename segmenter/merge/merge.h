@@ -20,9 +20,12 @@
 // adapts its tolerance to its own variation, in the spirit of Felzenszwalb-Huttenlocher
 // ("Efficient graph-based image segmentation", IJCV 59(2), 2004) over faces instead of
 // pixels:
-//   w(e)   = sqrt( w_Y s_Y^2 + w_U s_U^2 + w_V s_V^2 ),  s = the edge's colour step
-//            (segmenter/evidence/evidence.h: the mean colour difference at d px on either
-//            side of the edge); +inf for an edge without a valid sample.
+//   w(e)   = max(0, sqrt( w_Y s_Y^2 + w_U s_U^2 + w_V s_V^2 ) - noise_factor * s_n),
+//            s = the edge's colour step (segmenter/evidence/evidence.h: the mean colour
+//            difference at d px on either side of the edge), s_n its standard deviation
+//            under the image's measured noise (EdgeStep::noise_sd), so that a short edge
+//            in a noisy frame is judged by its step beyond the noise; +inf for an edge
+//            without a valid sample.
 //   Int(C) = the largest w of the edges merged into region C (0 for a single face),
 //   tau(C) = region_scale / |C|,  |C| = pixels of C,
 //   merge the regions A, B of an edge e, edges taken in increasing w (ties by edge id), when
@@ -91,6 +94,8 @@ struct MergeOptions {
   // this [levels]: texture lines have the same surface on both sides. Range [0, 500];
   // 0 keeps the paper's "never across a detected segment".
   double max_supported_step = 4.0;
+  // noise_factor above (dimensionless, [0, 20]; 0 = off, no noise measured). Typical 2.
+  double noise_factor = 0.0;
   // A guard against leaks: no merge of two regions whose means differ by more than this
   // (D, as in the paper's rule) [levels]. 500 (default) is off: a shaded wall's ends
   // differ by more than any useful value. Range [0, 500].

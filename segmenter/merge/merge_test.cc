@@ -118,6 +118,20 @@ TEST(EvidenceMerge, EdgeStepsMeasureTheContrastAcrossTheEdge) {
   EXPECT_NEAR(steps[middle].step[1], 0.0, 4 * 0.26);
   EXPECT_NEAR(StepWeight(steps[middle], MergeOptions{}), 20.0, 4 * 0.26 * 1.8);
   EXPECT_TRUE(std::isinf(StepWeight(EdgeStep{}, MergeOptions{})));
+  // The noise term: w - noise_factor * noise_sd, never below 0.
+  EdgeStep s;
+  s.step = Eigen::Vector3d(3, 4, 0);  // |s| = 5
+  s.samples = 20;
+  s.noise_sd = 1.5;
+  MergeOptions o;
+  EXPECT_DOUBLE_EQ(StepWeight(s, o), 5.0);
+  o.noise_factor = 2;
+  EXPECT_DOUBLE_EQ(StepWeight(s, o), 2.0);
+  o.noise_factor = 4;
+  EXPECT_DOUBLE_EQ(StepWeight(s, o), 0.0);
+  // noise_sd = sigma_n sqrt(5 / samples) for the detrended step.
+  const std::vector<EdgeStep> noisy = MeasureEdgeSteps(a, TwoSurfaces(), EdgeStepOptions{}, 2.0);
+  EXPECT_DOUBLE_EQ(noisy[middle].noise_sd, 2.0 * std::sqrt(5.0 / kHeight));
 }
 
 TEST(EvidenceMerge, NoFaceIsLeftInNoRegion) {

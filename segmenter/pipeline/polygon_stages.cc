@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/noise.h"
 
 namespace lineseg {
 
@@ -48,8 +49,9 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
 
   t = std::chrono::steady_clock::now();
   if (options.merge.rule == MergeRule::kEvidence) {
+    const double noise_sigma = options.merge.noise_factor > 0 ? EstimateNoiseSigma(yuv) : 0.0;
     const std::vector<EdgeStep> steps =
-        MeasureEdgeSteps(r.arrangement, yuv, options.merge.step);
+        MeasureEdgeSteps(r.arrangement, yuv, options.merge.step, noise_sigma);
     r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge, &steps);
   } else {
     r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);

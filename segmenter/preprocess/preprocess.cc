@@ -97,7 +97,8 @@ cv::Mat To8Bit(const cv::Mat& image) {
 PreprocessedImage Preprocess(const cv::Mat& image, const PreprocessOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
-  cv::Mat eight = To8Bit(image);
+  const cv::Mat original = To8Bit(image);
+  cv::Mat eight = original;
   PreprocessedImage out;
   if (options.exposure_min_median > 0 || options.exposure_max_median < 255) {
     cv::Mat luma;
@@ -125,6 +126,19 @@ PreprocessedImage Preprocess(const cv::Mat& image, const PreprocessOptions& opti
     cv::cvtColor(eight, yuv, cv::COLOR_BGR2YUV);
     cv::extractChannel(yuv, grey, 0);
     if (options.compute_yuv) out.yuv = yuv;
+  }
+  if (out.exposure_gain != 1.0 && !options.exposure_for_lines) {
+    // The grey of the paper's path, from the unscaled image (the luma of COLOR_BGR2YUV when
+    // YUV is computed, as above, so the lines are bit-identical to the paper's).
+    if (original.channels() == 1) {
+      grey = original;
+    } else if (options.compute_yuv) {
+      cv::Mat yuv;
+      cv::cvtColor(original, yuv, cv::COLOR_BGR2YUV);
+      cv::extractChannel(yuv, grey, 0);
+    } else {
+      cv::cvtColor(original, grey, cv::COLOR_BGR2GRAY);
+    }
   }
   out.grey = SmoothGrey(grey, options.smoothing_sigma_px);
   if (options.compute_yuv && options.smooth_yuv) {

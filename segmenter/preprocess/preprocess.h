@@ -51,6 +51,9 @@ struct PreprocessOptions {
   // Largest correction, either way (dimensionless, >= 1). Typical 4: a quarter of the
   // exposure still has about 6 bits of signal; beyond that the noise is amplified too.
   double exposure_max_gain = 4.0;
+  // Apply the gain to `grey` too (true), or only to `yuv` (false: the lines of stages 2-5
+  // are the paper's, only the colour statistics of stages 8-9 see the normalised image).
+  bool exposure_for_lines = true;
 
   bool Check(std::string* error) const;
 };

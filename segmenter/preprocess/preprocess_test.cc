@@ -85,6 +85,11 @@ TEST(Preprocess, ExposureNormalisationScalesTheMedianIntoTheBand) {
   EXPECT_EQ(ExposureGain(cv::Mat(4, 4, CV_8UC1, cv::Scalar(120)), o), 1.0);
   EXPECT_EQ(ExposureGain(cv::Mat(4, 4, CV_8UC1, cv::Scalar(5)), o), 4.0);
   EXPECT_DOUBLE_EQ(ExposureGain(cv::Mat(4, 4, CV_8UC1, cv::Scalar(240)), o), 180.0 / 240.0);
+  // Only the colour image: the grey (and so the lines) stays the paper's.
+  o.exposure_for_lines = false;
+  const PreprocessedImage colour_only = Preprocess(dim, o);
+  EXPECT_EQ(cv::norm(colour_only.grey, dim, cv::NORM_INF), 0.0);
+  EXPECT_EQ(colour_only.yuv.at<cv::Vec3b>(10, 10), cv::Vec3b(80, 128, 128));
   o.exposure_min_median = 200;  // min > max
   std::string error;
   EXPECT_FALSE(o.Check(&error));

@@ -1,0 +1,23 @@
+#pragma once
+// Named option sets of the pipeline.
+//
+// ImprovedSegmenterOptions: the paper's ten stages with the options of issue 11 switched on
+// (every one off in PaperSegmenterOptions{}, which stays the paper's method):
+//   stage 1  exposure normalisation of the colour image: frames whose median luma is
+//            outside [90, 160] are scaled into it (preprocess.exposure_*;
+//            segmenter/preprocess/preprocess.h); the lines are the paper's;
+//   stage 9  the evidence rule: edge steps, texture lines crossed, FH-style region
+//            tolerance, failed and small faces given to a neighbour instead of dropped
+//            (merge.rule = evidence; segmenter/merge/merge.h).
+// Options of issue 11 left out by measurement: the Canny noise floor (edges.noise_*; it
+// lowers the York recall), the noise-adaptive homogeneity scale (no effect once failed
+// faces take part in the merge) and the merge's noise subtraction (merge.noise_factor).
+// The values and the measurements that chose them: segmenter/README.md, "Issue 11".
+
+#include "segmenter/pipeline/pipeline.h"
+
+namespace lineseg {
+
+PaperSegmenterOptions ImprovedSegmenterOptions();
+
+}  // namespace lineseg
