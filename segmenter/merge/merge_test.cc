@@ -1,171 +1,138 @@
-// Known answers for stage 9's evidence rule (segmenter/merge/merge.h) against the paper's
-// rule, on drawn images whose one line is either a surface boundary, a texture line on one
-// surface, or an extension over one shaded surface.
 #include "segmenter/merge/merge.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <algorithm>
 
-#include "core/error.h"
-#include "segmenter/pipeline/polygon_stages.h"
+#include "segmenter/polygons/polygons.h"
 
 namespace lineseg {
 namespace {
 
-constexpr int kWidth = 160;
-constexpr int kHeight = 120;
-constexpr uint64_t kNoiseSeed = 11;
-constexpr double kNoiseSigma = 2.0;  // levels: a clean indoor camera
+// Three faces side by side in a 120 x 60 image, cut by the full-height lines x = 39.5 and
+// x = 79.5 (so both inner edges lie on detected segments and are supported). Faces are
+// reported left to right; each holds 40 x 60 pixels.
+struct ThreeStrips {
+  Arrangement arrangement;
+  std::vector<ConvexPolygon> faces;
+  std::vector<int> left_to_right;  // face ids by x
+};
 
-cv::Mat AddNoise(const cv::Mat& yuv) {
-  cv::Mat noise(yuv.size(), CV_16SC3);
-  cv::RNG rng(kNoiseSeed);
-  rng.fill(noise, cv::RNG::NORMAL, 0, kNoiseSigma);
-  cv::Mat out;
-  cv::add(yuv, noise, out, cv::noArray(), CV_8UC3);
-  return out;
+ThreeStrips MakeThreeStrips() {
+  ThreeStrips t;
+  const std::vector<LineSegment> lines = {{Vec2(39.5, -0.5), Vec2(39.5, 59.5)},
+                                          {Vec2(79.5, -0.5), Vec2(79.5, 59.5)}};
+  t.arrangement = BuildArrangement(lines, 120, 60, ArrangementOptions{});
+  t.faces = BuildFaces(&t.arrangement);
+  for (int f = 0; f < static_cast<int>(t.faces.size()); ++f) t.left_to_right.push_back(f);
+  auto centre_x = [&](int f) {
+    double x = 0;
+    for (const Vec2& p : t.faces[f].ring) x += p.x();
+    return x / t.faces[f].ring.size();
+  };
+  std::sort(t.left_to_right.begin(), t.left_to_right.end(),
+            [&](int a, int b) { return centre_x(a) < centre_x(b); });
+  return t;
 }
 
-// A vertical line at x = 79.5 over the whole height; `segment_length` of it detected from
-// the top (120: supported, 20: an unsupported extension).
-std::vector<LineSegment> MiddleLine(double segment_length) {
-  return {{Vec2(79.5, -0.5), Vec2(79.5, -0.5 + segment_length)}};
-}
-
-PolygonStagesOptions Evidence() {
-  PolygonStagesOptions o;
-  o.merge.rule = MergeRule::kEvidence;
-  return o;
-}
-
-int Regions(const std::vector<LineSegment>& lines, const cv::Mat& yuv,
-            const PolygonStagesOptions& o) {
-  const PolygonStagesResult r = SegmentFromLines(lines, yuv, o);
-  EXPECT_EQ(r.faces.size(), 2u);
-  if (o.merge.rule == MergeRule::kEvidence) EXPECT_EQ(r.merge.num_unassigned_faces, 0);
-  return static_cast<int>(r.regions.size());
-}
-
-// One matte wall lit from the left: Y falls linearly from 200 to 60 across the image
-// (the halves' means differ by 70 levels, far over the paper's 40), same chroma.
-cv::Mat ShadedPlane() {
-  cv::Mat yuv(kHeight, kWidth, CV_8UC3);
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
-      yuv.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uint8_t>(200 - 140.0 * x / kWidth),
-                                          120, 136);
-    }
-  }
-  return AddNoise(yuv);
-}
-
-// Two surfaces of 100 and 120 levels (the same chroma) meeting at x = 79.5: a boundary
-// of 20 levels, under the paper's colour threshold 40 and over max_step 12.
-cv::Mat TwoSurfaces() {
-  cv::Mat yuv(kHeight, kWidth, CV_8UC3, cv::Scalar(100, 120, 136));
-  yuv(cv::Rect(80, 0, 80, kHeight)).setTo(cv::Scalar(120, 120, 136));
-  return AddNoise(yuv);
-}
-
-// One tiled surface of 150 levels with a 2 px dark grout line (90 levels) at x = 79, 80.
-cv::Mat GroutLine() {
-  cv::Mat yuv(kHeight, kWidth, CV_8UC3, cv::Scalar(150, 118, 140));
-  yuv(cv::Rect(79, 0, 2, kHeight)).setTo(cv::Scalar(90, 118, 140));
-  return AddNoise(yuv);
-}
-
-TEST(EvidenceMerge, ShadedPlaneAcrossAnExtensionIsOneRegion) {
-  // The paper's rule: each half spans 70 levels (sigma_w ~ 20 > 8), both fail stage 8 and
-  // the wall is a hole; even kept, their means differ by 70 > 40.
-  EXPECT_EQ(Regions(MiddleLine(20), ShadedPlane(), PolygonStagesOptions{}), 0);
-  EXPECT_EQ(Regions(MiddleLine(20), ShadedPlane(), Evidence()), 1);
-}
-
-TEST(EvidenceMerge, UndetectedSurfaceBoundaryStaysApart) {
-  EXPECT_EQ(Regions(MiddleLine(20), TwoSurfaces(), PolygonStagesOptions{}), 1);  // paper
-  EXPECT_EQ(Regions(MiddleLine(20), TwoSurfaces(), Evidence()), 2);
-}
-
-TEST(EvidenceMerge, DetectedGroutLineOnOneSurfaceIsMergedAcross) {
-  EXPECT_EQ(Regions(MiddleLine(120), GroutLine(), PolygonStagesOptions{}), 2);  // paper
-  EXPECT_EQ(Regions(MiddleLine(120), GroutLine(), Evidence()), 1);
-}
-
-TEST(EvidenceMerge, DetectedSurfaceBoundaryStaysApart) {
-  EXPECT_EQ(Regions(MiddleLine(120), TwoSurfaces(), Evidence()), 2);
-  PolygonStagesOptions o = Evidence();
-  o.merge.max_supported_step = 0;  // the paper's "never across a detected segment"
-  EXPECT_EQ(Regions(MiddleLine(120), GroutLine(), o), 2);
-}
-
-TEST(EvidenceMerge, EdgeStepsMeasureTheContrastAcrossTheEdge) {
-  const Arrangement a = BuildArrangement(MiddleLine(120), kWidth, kHeight, {});
-  const std::vector<EdgeStep> steps = MeasureEdgeSteps(a, TwoSurfaces(), EdgeStepOptions{});
-  int middle = -1;
-  for (int e = 0; e < a.NumEdges(); ++e) {
+// Marks every inner edge (both faces bounded) unsupported, as if no segment lay on it.
+void RemoveSupport(Arrangement* a) {
+  for (int e = 0; e < a->NumEdges(); ++e) {
     const HalfEdgeId h(2 * e);
-    if (std::abs(a.OriginPosition(h).x() - 79.5) < 1e-9 &&
-        std::abs(a.DestPosition(h).x() - 79.5) < 1e-9) {
-      middle = e;
-    }
+    const bool inner = a->face(a->Face(h)).bounded && a->face(a->Face(Arrangement::Twin(h))).bounded;
+    if (inner) a->SetSupport(h, 0.0, false);
   }
-  ASSERT_GE(middle, 0);
-  // 120 samples of noise 2 on both sides: the mean step is within 4 sigma of
-  // 2 sqrt(2) / sqrt(120) = 0.26 levels of the drawn 20 levels.
-  EXPECT_EQ(steps[middle].samples, kHeight);
-  EXPECT_NEAR(std::abs(steps[middle].step[0]), 20.0, 4 * 0.26);
-  EXPECT_NEAR(steps[middle].step[1], 0.0, 4 * 0.26);
-  EXPECT_NEAR(StepWeight(steps[middle], MergeOptions{}), 20.0, 4 * 0.26 * 1.8);
-  EXPECT_TRUE(std::isinf(StepWeight(EdgeStep{}, MergeOptions{})));
-  // The noise term: w - noise_factor * noise_sd, never below 0.
-  EdgeStep s;
-  s.step = Eigen::Vector3d(3, 4, 0);  // |s| = 5
-  s.samples = 20;
-  s.noise_sd = 1.5;
-  MergeOptions o;
-  EXPECT_DOUBLE_EQ(StepWeight(s, o), 5.0);
-  o.noise_factor = 2;
-  EXPECT_DOUBLE_EQ(StepWeight(s, o), 2.0);
-  o.noise_factor = 4;
-  EXPECT_DOUBLE_EQ(StepWeight(s, o), 0.0);
-  // noise_sd = sigma_n sqrt(5 / samples) for the detrended step.
-  const std::vector<EdgeStep> noisy = MeasureEdgeSteps(a, TwoSurfaces(), EdgeStepOptions{}, 2.0);
-  EXPECT_DOUBLE_EQ(noisy[middle].noise_sd, 2.0 * std::sqrt(5.0 / kHeight));
 }
 
-TEST(EvidenceMerge, NoFaceIsLeftInNoRegion) {
-  // A noisy rectangle (fails stage 8) inside a clean wall, bounded by 4 detected lines:
-  // the paper's rule leaves it (and the 8 faces of the lines' extensions around it that
-  // are clean) as it finds them; the evidence rule leaves no face out.
-  cv::Mat yuv(kHeight, kWidth, CV_8UC3, cv::Scalar(140, 120, 136));
-  cv::Mat patch(40, 40, CV_8UC3);
-  cv::RNG rng(kNoiseSeed);
-  rng.fill(patch, cv::RNG::UNIFORM, cv::Scalar(40, 100, 100), cv::Scalar(220, 150, 150));
-  patch.copyTo(yuv(cv::Rect(60, 40, 40, 40)));
-  const std::vector<LineSegment> box = {{Vec2(59.5, 39.5), Vec2(99.5, 39.5)},
-                                        {Vec2(99.5, 39.5), Vec2(99.5, 79.5)},
-                                        {Vec2(99.5, 79.5), Vec2(59.5, 79.5)},
-                                        {Vec2(59.5, 79.5), Vec2(59.5, 39.5)}};
-  const PolygonStagesResult paper = SegmentFromLines(box, yuv, PolygonStagesOptions{});
-  EXPECT_EQ(paper.merge.num_unassigned_faces, 1);
-  EXPECT_EQ(paper.merge.unassigned_pixels, 40 * 40);
-  const PolygonStagesResult evidence = SegmentFromLines(box, yuv, Evidence());
-  EXPECT_EQ(evidence.merge.num_unassigned_faces, 0);
-  EXPECT_EQ(evidence.merge.unassigned_pixels, 0);
-  ASSERT_EQ(evidence.regions.size(), 2u);  // the wall and the patch, on its own
-  EXPECT_EQ(evidence.regions[1].pixel_count, 40 * 40);
+// Statistics of a face of 2400 pixels with mean luminance y (U = V = 128).
+FaceStats Stats(double y, bool kept = true) {
+  FaceStats s;
+  s.count = 2400;
+  s.mean = Eigen::Vector3d(y, 128, 128);
+  s.sum = s.mean * static_cast<double>(s.count);
+  s.kept = kept;
+  return s;
 }
 
-TEST(EvidenceMerge, NeedsTheEdgeSteps) {
-  const Arrangement a = BuildArrangement({}, kWidth, kHeight, {});
+std::vector<FaceStats> StatsLeftToRight(const ThreeStrips& t, const std::vector<FaceStats>& lr) {
+  std::vector<FaceStats> stats(t.faces.size());
+  for (size_t i = 0; i < lr.size(); ++i) stats[t.left_to_right[i]] = lr[i];
+  return stats;
+}
+
+TEST(Merge, ColourDistanceIsTheWeightedEuclideanDistance) {
   MergeOptions o;
-  o.rule = MergeRule::kEvidence;
-  EXPECT_THROW(MergeFaces(a, {}, o), Error);
-  o.max_step = -1;
+  o.weight_y = 4.0;  // sqrt(4 * 3^2 + 1 * 4^2 + 1 * 0^2) = sqrt(52)
+  EXPECT_DOUBLE_EQ(ColourDistance({10, 4, 0}, {13, 0, 0}, o), std::sqrt(52.0));
+  EXPECT_DOUBLE_EQ(ColourDistance({1, 2, 3}, {1, 2, 3}, o), 0.0);
+}
+
+TEST(Merge, ASupportedEdgeIsNeverMergedAcross) {
+  const ThreeStrips t = MakeThreeStrips();
+  ASSERT_EQ(t.faces.size(), 3u);
+  const MergeResult r =
+      MergeFaces(t.arrangement, StatsLeftToRight(t, {Stats(100), Stats(100), Stats(100)}),
+                 MergeOptions{});
+  EXPECT_EQ(r.num_regions, 3);
+  EXPECT_EQ(r.num_merges, 0);
+}
+
+TEST(Merge, SimilarFacesAcrossAnUnsupportedEdgeMergeAndDifferentOnesDoNot) {
+  ThreeStrips t = MakeThreeStrips();
+  RemoveSupport(&t.arrangement);
+  MergeOptions o;
+  o.max_colour_distance = 40.0;
+  // 100 | 130 | 200: the first pair is 30 apart (merged), the second 70 (kept apart).
+  const MergeResult r =
+      MergeFaces(t.arrangement, StatsLeftToRight(t, {Stats(100), Stats(130), Stats(200)}), o);
+  EXPECT_EQ(r.num_regions, 2);
+  EXPECT_EQ(r.num_merges, 1);
+  const std::vector<int>& lr = t.left_to_right;
+  EXPECT_EQ(r.region_of_face[lr[0]], r.region_of_face[lr[1]]);
+  EXPECT_NE(r.region_of_face[lr[1]], r.region_of_face[lr[2]]);
+  // Regions are numbered by their smallest face id.
+  const int smallest = std::min(lr[0], lr[1]);
+  EXPECT_EQ(r.region_of_face[smallest], smallest < lr[2] ? 0 : 1);
+}
+
+// 100 | 130 | 160 with the threshold 40: each pair is 30 apart. The paper's pairwise rule
+// chains all three into one region; with region means, whichever pair merges first (the
+// tie goes to the smaller edge id), its mean (115 or 145) is 45 from the third face, so
+// the gradient stops there.
+TEST(Merge, RegionMeansStopASlowGradientFromChaining) {
+  ThreeStrips t = MakeThreeStrips();
+  RemoveSupport(&t.arrangement);
+  const std::vector<FaceStats> stats =
+      StatsLeftToRight(t, {Stats(100), Stats(130), Stats(160)});
+  MergeOptions pairwise;
+  pairwise.compare_region_means = false;
+  EXPECT_EQ(MergeFaces(t.arrangement, stats, pairwise).num_regions, 1);
+  MergeOptions region_means;
+  region_means.compare_region_means = true;
+  EXPECT_EQ(MergeFaces(t.arrangement, stats, region_means).num_regions, 2);
+}
+
+TEST(Merge, AFaceThatFailedHomogeneityBelongsToNoRegion) {
+  ThreeStrips t = MakeThreeStrips();
+  RemoveSupport(&t.arrangement);
+  const MergeResult r = MergeFaces(
+      t.arrangement, StatsLeftToRight(t, {Stats(100), Stats(100, false), Stats(100)}),
+      MergeOptions{});
+  EXPECT_EQ(r.region_of_face[t.left_to_right[1]], -1);
+  EXPECT_EQ(r.num_regions, 2);  // the outer two are not adjacent: no merge
+  EXPECT_EQ(r.num_merges, 0);
+}
+
+TEST(Merge, OptionsOutOfRangeAreRefusedByName) {
+  MergeOptions o;
+  o.max_colour_distance = -1;
   std::string error;
   EXPECT_FALSE(o.Check(&error));
-  EXPECT_NE(error.find("merge.max_step"), std::string::npos) << error;
+  EXPECT_NE(error.find("merge.max_colour_distance"), std::string::npos) << error;
+  o = MergeOptions{};
+  o.weight_y = o.weight_u = o.weight_v = 0;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("merge.weight_y"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/noise.h"
+#include "core/timer.h"
 
 namespace lineseg {
 
@@ -13,11 +14,6 @@ bool PolygonStagesOptions::Check(std::string* error) const {
 }
 
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-      .count();
-}
 
 }  // namespace
 
@@ -30,11 +26,11 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
                 std::to_string(yuv.type()));
   }
   PolygonStagesResult r;
-  auto t = std::chrono::steady_clock::now();
+  auto t = SteadyClock::now();
   r.arrangement = BuildArrangement(lines, yuv.cols, yuv.rows, options.arrangement);
   r.ms_intersections = MsSince(t);
 
-  t = std::chrono::steady_clock::now();
+  t = SteadyClock::now();
   r.faces = BuildFaces(&r.arrangement);
   if (options.validate) {
     ValidateOptions v;
@@ -43,11 +39,11 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   }
   r.ms_polygons = MsSince(t);
 
-  t = std::chrono::steady_clock::now();
+  t = SteadyClock::now();
   r.homogeneity = TestHomogeneity(r.arrangement, r.faces, yuv, options.homogeneity);
   r.ms_homogeneity = MsSince(t);
 
-  t = std::chrono::steady_clock::now();
+  t = SteadyClock::now();
   if (options.merge.rule == MergeRule::kEvidence) {
     const double noise_sigma = options.merge.noise_factor > 0 ? EstimateNoiseSigma(yuv) : 0.0;
     const std::vector<EdgeStep> steps =
