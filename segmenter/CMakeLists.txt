@@ -29,7 +29,10 @@ lineseg_add_library(segmenter_polygons SOURCES polygons/polygons.cc
   DEPS lineseg_segmenter_arrangement)
 lineseg_add_library(segmenter_homogeneity SOURCES homogeneity/homogeneity.cc
   DEPS lineseg_segmenter_polygons)
-lineseg_add_library(segmenter_merge SOURCES merge/merge.cc DEPS lineseg_segmenter_homogeneity)
+lineseg_add_library(segmenter_evidence SOURCES evidence/evidence.cc
+  DEPS lineseg_segmenter_arrangement)
+lineseg_add_library(segmenter_merge SOURCES merge/merge.cc
+  DEPS lineseg_segmenter_homogeneity lineseg_segmenter_evidence)
 lineseg_add_library(segmenter_objects SOURCES objects/objects.cc DEPS lineseg_segmenter_merge)
 
 lineseg_add_test(segmenter/arrangement
@@ -47,10 +50,15 @@ lineseg_add_test(segmenter/objects SOURCES objects/objects_test.cc DEPS lineseg_
 # lineseg.segmentation/1 IO, the panels.
 lineseg_add_library(segmenter_pipeline
   SOURCES pipeline/polygon_stages.cc pipeline/pipeline.cc pipeline/options_io.cc
-          pipeline/segmentation_io.cc pipeline/panels.cc
+          pipeline/presets.cc pipeline/segmentation_io.cc pipeline/panels.cc
   DEPS lineseg_segmenter_lines lineseg_segmenter_objects)
 lineseg_add_test(segmenter/pipeline
-  SOURCES pipeline/pipeline_test.cc pipeline/polygon_stages_test.cc
+  SOURCES pipeline/pipeline_test.cc pipeline/polygon_stages_test.cc pipeline/presets_test.cc
   DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(segmenter/merge SUFFIX evidence SOURCES merge/evidence_merge_test.cc
+  DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(segmenter/pipeline SUFFIX presets_york SOURCES pipeline/presets_york_test.cc
+  DEPS lineseg_segmenter_pipeline lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy
+  TIMEOUT 300)
 lineseg_add_test(segmenter/pipeline SUFFIX york SOURCES pipeline/pipeline_york_test.cc
   DEPS lineseg_segmenter_pipeline LABELS accuracy TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/noise.h"
 #include "core/timer.h"
 
 namespace lineseg {
@@ -43,7 +44,14 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   r.ms_homogeneity = MsSince(t);
 
   t = SteadyClock::now();
-  r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
+  if (options.merge.rule == MergeRule::kEvidence) {
+    const double noise_sigma = options.merge.noise_factor > 0 ? EstimateNoiseSigma(yuv) : 0.0;
+    const std::vector<EdgeStep> steps =
+        MeasureEdgeSteps(r.arrangement, yuv, options.merge.step, noise_sigma);
+    r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge, &steps);
+  } else {
+    r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
+  }
   r.regions = BuildObjects(r.arrangement, r.faces, r.homogeneity.stats, r.merge, options.objects);
   r.ms_merge = MsSince(t);
   return r;
