@@ -52,7 +52,7 @@ if(LINESEG_BUILD_TESTS)
   add_test(NAME cli/segment_unknown_method
            COMMAND lineseg segment x.png --out ${PROJECT_BINARY_DIR}/cli_out --method watershed)
   set_tests_properties(cli/segment_unknown_method PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "error: unknown method 'watershed' \\(valid: paper, issa, felzenszwalb, meanshift, lines:")
+    PASS_REGULAR_EXPRESSION "error: unknown method 'watershed' \\(valid: lineseg, paper, issa, felzenszwalb, meanshift, lines:")
   add_test(NAME cli/segment_issa_contradicting_lines
            COMMAND lineseg segment x.png --out ${PROJECT_BINARY_DIR}/cli_out --method issa --lines lsd)
   set_tests_properties(cli/segment_issa_contradicting_lines PROPERTIES LABELS unit
@@ -79,7 +79,7 @@ if(LINESEG_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "error: .*cmake: folder holds no images and no frame folders")
   set(york_image "${LINESEG_YORK_DIR}/P1020825.jpg")
   if(EXISTS "${york_image}")
-    foreach(method paper issa felzenszwalb meanshift)
+    foreach(method lineseg paper issa felzenszwalb meanshift)
       add_test(NAME cli/segment_york_${method}
                COMMAND lineseg segment ${york_image} --out ${PROJECT_BINARY_DIR}/cli_out/${method}
                        --method ${method})

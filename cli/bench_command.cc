@@ -100,7 +100,7 @@ int RunBench(int argc, char** argv) {
       "single thread, all in one run: medians with interquartile ranges."};
   app.name("lineseg bench");
   std::vector<std::string> inputs;
-  std::string size_text = "384x288", methods_text = "paper,issa,felzenszwalb,meanshift",
+  std::string size_text = "384x288", methods_text = "lineseg,paper,issa,felzenszwalb,meanshift",
               lines_text = "paper,issa,lsd,edlines,fld,houghp", params_file, out_file;
   int runs = 3;
   app.add_option("frames", inputs, "images, folders of images, or folders of frame folders (NAME/image.png)")->required();

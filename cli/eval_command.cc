@@ -56,7 +56,7 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
 }
 
 struct SuiteArgs {
-  std::string scenes_dir, out_dir, frames_dir, methods = "paper,issa", sweep;
+  std::string scenes_dir, out_dir, frames_dir, methods = "lineseg,paper,issa", sweep;
   int random_count = 0;
   uint64_t seed = 1;
   std::vector<std::string> overrides, params;

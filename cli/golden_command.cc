@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct GoldenArgs {
-  std::string suites = "default,seeds", methods = "paper,issa";
+  std::string suites = "default,seeds", methods = "lineseg,paper,issa";
   std::string golden_dir = LINESEG_SOURCE_DIR "/golden", source_dir = LINESEG_SOURCE_DIR;
   std::string frames_dir;
   std::vector<std::string> params;
@@ -53,7 +53,7 @@ std::vector<std::string> CheckedMethods(const std::string& list) {
   for (const std::string& m : methods) {
     bool known = false;
     for (const std::string& g : eval::GoldenMethods()) known |= g == m;
-    if (!known) throw Error("no goldens for method '" + m + "' (valid: paper, issa)");
+    if (!known) throw Error("no goldens for method '" + m + "' (valid: lineseg, paper, issa)");
   }
   return methods;
 }

@@ -1,7 +1,7 @@
 // lineseg report: flags -> eval::ReportOptions -> eval::MakeReport (eval/report/report.h,
 // which documents the frames and the layout of DIR).
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
-//                  [--methods paper,issa,felzenszwalb,meanshift] [--quick]
+//                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
 //                  [--sweep-scenes K] [--gallery N] [--quiet]
 #include <CLI/CLI.hpp>
 
@@ -21,7 +21,7 @@ int RunReport(int argc, char** argv) {
       "scene, plots and one HTML page (DIR/index.html)."};
   app.name("lineseg report");
   eval::ReportOptions args;
-  std::string out_dir, scenes_dir, methods = "paper,issa,felzenszwalb,meanshift";
+  std::string out_dir, scenes_dir, methods = "lineseg,paper,issa,felzenszwalb,meanshift";
   app.add_option("--out", out_dir, "report folder (frames/, eval/, panels/, plots/, index.html)")
       ->required();
   app.add_option("--suite", scenes_dir, "folder of scene JSON files (default: the source tree's scenes/ unless --random)");

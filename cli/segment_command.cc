@@ -45,11 +45,11 @@ int RunSegment(int argc, char** argv) {
   app.add_flag("--stages", stages, "also write the Fig. 6 panels as PNG");
   app.add_option("--seed", seed, "seed of the panels' random colours");
   // Baselines (issue 4; baselines/registry/registry.h).
-  std::string method = "paper", lines;
+  std::string method = "lineseg", lines;
   bool lines_only = false;
   app.add_option("--method", method,
-                 "one of " + MethodNameList(", ") + " (default paper; `lineseg methods` "
-                 "describes each)");
+                 "one of " + MethodNameList(", ") + " (default lineseg, the improved method; "
+                 "paper is the paper's own; `lineseg methods` describes each)");
   app.add_option("--lines", lines,
                  "line source of a lines method: " + LineSourceNameList(", ") +
                      " (default: the method's own)");
@@ -76,9 +76,13 @@ int RunSegment(int argc, char** argv) {
   std::string error;
   if (!method_options.Check(&error)) throw Error(error);
   const PaperSegmenterOptions& options = method_options.paper;
-  const bool paper_method = method_options.OutputName() == "paper" && !method_options.lines_only;
+  // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
+  // can also return the intermediates the Fig. 6 panels draw.
+  const MethodEntry* entry = method_options.Entry();
+  const bool paper_method =
+      entry->HasLines() && entry->lines == "paper" && !method_options.lines_only;
   if (stages && !paper_method) {
-    throw Error("--stages draws the panels of the paper's method; it is not available with "
+    throw Error("--stages draws the panels of the paper's stages; it is not available with "
                 "--method " + method_options.method + " --lines " + method_options.lines +
                 (method_options.lines_only ? " --lines-only" : ""));
   }
@@ -112,6 +116,7 @@ int RunSegment(int argc, char** argv) {
       SegmentationDebug debug;
       Segmentation s = paper_method ? SegmentImage(image, options, stages ? &debug : nullptr)
                                     : SegmentImageWithMethod(image, method_options);
+      s.method = entry->name;
       s.image = std::filesystem::path(image_path).filename().string();
       const std::filesystem::path stem = std::filesystem::path(image_path).stem();
       if (stages) {

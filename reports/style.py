@@ -35,13 +35,14 @@ def gallery_size(rows):
 
 # Methods keep one colour in every plot (Okabe-Ito palette, safe for colour-blind readers).
 _KNOWN_METHOD_COLORS = {
+    "lineseg": "#D55E00",       # vermillion
     "paper": "#0072B2",         # blue
     "issa": "#E69F00",          # orange
     "felzenszwalb": "#009E73",  # bluish green
     "meanshift": "#CC79A7",     # reddish purple
 }
-_EXTRA_COLORS = ("#D55E00", "#56B4E9", "#8C564B", "#F0E442", "#000000", "#7F7F7F")
-METHOD_LABELS = {"paper": "paper (lines + polygons)", "issa": "ISSA",
+_EXTRA_COLORS = ("#56B4E9", "#8C564B", "#F0E442", "#000000", "#7F7F7F")
+METHOD_LABELS = {"lineseg": "lineseg (paper + evidence merge)", "paper": "paper (lines + polygons)", "issa": "ISSA",
                  "felzenszwalb": "Felzenszwalb", "meanshift": "mean shift"}
 
 # The parts of 1 - IoU in the loss plot (eval/oracle/oracle.h), light to dark.

@@ -11,6 +11,7 @@
 #include "core/timer.h"
 #include "segmenter/lines/paper_lines.h"
 #include "segmenter/pipeline/options_io.h"
+#include "segmenter/pipeline/presets.h"
 #include "segmenter/preprocess/preprocess.h"
 
 namespace lineseg {
@@ -59,6 +60,10 @@ TimedLines DetectOpenCvSource(const cv::Mat& grey, const MethodOptions& options)
 }
 constexpr char kLsd[] = "lsd", kEdLines[] = "edlines", kFld[] = "fld", kHoughP[] = "houghp";
 
+// The improved method: the paper's stages with issue 11's options (segmenter/pipeline/
+// presets.h).
+void ImprovedPreset(MethodOptions* options) { options->paper = ImprovedSegmenterOptions(); }
+
 PixelRegionsResult RunFelzenszwalb(const cv::Mat& bgr, const cv::Mat& yuv,
                                    const MethodOptions& options) {
   return SegmentFelzenszwalb(bgr, yuv, options.felzenszwalb);
@@ -105,6 +110,10 @@ const std::vector<LineSourceEntry>& LineSourceRegistry() {
 const std::vector<MethodEntry>& MethodRegistry() {
   static const std::vector<MethodEntry> table = [] {
     std::vector<MethodEntry> t = {
+        {"lineseg", MethodKind::kLines, "paper",
+         "the paper's stages with exposure normalisation and the evidence merge "
+         "(segmenter/pipeline/presets.h; lineseg segment's default)",
+         "", nullptr, ImprovedPreset},
         {"paper", MethodKind::kLines, "paper",
          "the paper: its lines, the arrangement, convex faces, homogeneity, merge", ""},
         {"issa", MethodKind::kLines, "issa",

@@ -15,7 +15,7 @@ if(LINESEG_BUILD_TESTS)
               --source-dir ${PROJECT_SOURCE_DIR})
     set_tests_properties(eval/accuracy/${suite}.render PROPERTIES
       FIXTURES_SETUP accuracy_frames_${suite} LABELS "accuracy;render")
-    foreach(method paper issa)
+    foreach(method lineseg paper issa)
       add_test(NAME eval/accuracy/${suite}.${method}
         COMMAND lineseg golden check --suite ${suite} --methods ${method} --frames ${_frames}
                 --golden-dir ${_golden_dir} --source-dir ${PROJECT_SOURCE_DIR})
@@ -33,6 +33,16 @@ if(LINESEG_BUILD_TESTS)
       "-DEXPECT_REGEX=FAILED, [0-9]+ metric\\(s\\) fell below golden;\\(suite mean\\) +all.mean_iou"
       -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
   set_tests_properties(eval/accuracy/gate_fails_on_degraded_params PROPERTIES
+    FIXTURES_REQUIRED accuracy_frames_default LABELS accuracy TIMEOUT 120)
+  # ...and so does the gate of the improved method, whose merge cannot recover lines that
+  # were never found.
+  add_test(NAME eval/accuracy/gate_fails_on_degraded_params.lineseg
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=$<TARGET_FILE:lineseg>;golden;check;--suite;default;--methods;lineseg;--frames;${PROJECT_BINARY_DIR}/accuracy/frames-default;--golden-dir;${_golden_dir};--source-dir;${PROJECT_SOURCE_DIR};--param;lineseg:edges.high_threshold=900;--param;lineseg:edges.low_threshold=400"
+      -DEXPECT_RC=1
+      "-DEXPECT_REGEX=FAILED, [0-9]+ metric\\(s\\) fell below golden;\\(suite mean\\) +all.mean_iou"
+      -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+  set_tests_properties(eval/accuracy/gate_fails_on_degraded_params.lineseg PROPERTIES
     FIXTURES_REQUIRED accuracy_frames_default LABELS accuracy TIMEOUT 120)
 
   # Bad input: a clear message naming the file; nothing is written.

@@ -70,7 +70,7 @@ SuiteSpec SuiteSpecOf(const GoldenSuite& suite, const fs::path& source_dir) {
 }
 
 const std::vector<std::string>& GoldenMethods() {
-  static const std::vector<std::string> methods = {"paper", "issa"};
+  static const std::vector<std::string> methods = {"lineseg", "paper", "issa"};
   return methods;
 }
 

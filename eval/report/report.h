@@ -1,7 +1,7 @@
 // `lineseg report` (cli/report_command.cc parses its flags into ReportOptions): the illumination sweeps of issue 6 through the suite evaluation, the
 // Fig. 6 panels of one scene, then reports/make_report.py -> DIR/index.html.
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
-//                  [--methods paper,issa,felzenszwalb,meanshift] [--quick]
+//                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
 //                  [--sweep-scenes K] [--gallery N] [--quiet]
 //
 // Frames: the suite's plain frames, plus every sweep of DefaultSweeps(quick) expanded over
@@ -33,7 +33,7 @@ struct ReportOptions {
   std::filesystem::path scenes_dir, default_scenes_dir;
   int random_count = 0;
   uint64_t seed = 1;
-  std::vector<std::string> methods = {"paper", "issa", "felzenszwalb", "meanshift"};
+  std::vector<std::string> methods = {"lineseg", "paper", "issa", "felzenszwalb", "meanshift"};
   int sweep_scenes = -1;  // K: each axis sweeps the first K scenes it changes; -1: all
   int gallery = 4;        // worst frames per method in the gallery, 0..12
   bool quick = false;     // the small run described above
