@@ -102,7 +102,7 @@ endif()
 if(LINESEG_BUILD_TESTS)
   # lineseg report (issue 6): the quick report end to end, then its outputs checked against
   # eval/RESULTS_SCHEMA.md and reports/README.md by cli/report_test.py. The fixture renders
-  # and evaluates 48 frames x 4 methods (about a minute on 2 loaded cores).
+  # and evaluates 48 frames x 5 methods (a few minutes on 2 loaded cores).
   set(report_dir ${PROJECT_BINARY_DIR}/test_tmp/report)
   add_test(NAME cli/report_quick_run
            COMMAND ${CMAKE_COMMAND} -E env CI=1 MPLCONFIGDIR=${PROJECT_BINARY_DIR}/test_tmp/mplconfig

@@ -24,7 +24,7 @@ import unittest
 
 REPORT = None  # set from argv
 
-METHODS = ["paper", "issa", "felzenszwalb", "meanshift"]
+METHODS = ["lineseg", "paper", "issa", "felzenszwalb", "meanshift"]
 SWEEPS = ["exposure", "color_temperature", "lamps", "lamp_intensity", "sun", "sun_intensity",
           "floor_gloss", "noise"]
 SUN_AXES = ("sun", "sun_intensity")
