@@ -118,8 +118,8 @@ def sweep_iou(rows, axis, methods, colors, path):
               else f"median over {frames} frames per value")
     fig.suptitle(f"{AXIS_TITLES[axis]}: region IoU per class  ({spread})")
     fig.legend(handles=_method_handles(methods, colors), loc="upper center",
-               bbox_to_anchor=(0.5, 0.955), ncol=len(methods) + 1, frameon=False)
-    fig.subplots_adjust(left=0.07, right=0.98, top=0.86, bottom=0.08, hspace=0.22,
+               bbox_to_anchor=(0.5, 0.955), ncol=min(4, len(methods) + 1), frameon=False)
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.83, bottom=0.08, hspace=0.22,
                         wspace=0.06)
     style.save_png(fig, path)
 
@@ -148,11 +148,11 @@ def _axis_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
     without = [m for m in methods if m not in shown]
     fig.suptitle(title)
     fig.legend(handles=_method_handles(shown, colors), loc="upper center",
-               bbox_to_anchor=(0.5, 0.95), ncol=len(shown) + 1, frameon=False)
+               bbox_to_anchor=(0.5, 0.95), ncol=min(4, len(shown) + 1), frameon=False)
     if without:
         fig.text(0.99, 0.005, missing_note + ", ".join(style.method_label(m) for m in without),
                  ha="right", va="bottom", fontsize=9, color="#666666")
-    fig.subplots_adjust(left=0.05, right=0.99, top=0.85, bottom=0.12, hspace=0.55,
+    fig.subplots_adjust(left=0.05, right=0.99, top=0.82, bottom=0.12, hspace=0.55,
                         wspace=0.08)
     style.save_png(fig, path)
 
@@ -315,9 +315,11 @@ def oracle_stages(table, methods, colors, path):
     n = max(frames) if frames else 0
     fig.suptitle(f"Where the IoU is lost: each face given to the object covering most of it "
                  f"({n} frames)")
+    # Three entries a row: five methods with the pixel baselines' reference lines do not fit
+    # in one.
     fig.legend(handles, labels_, loc="upper center", bbox_to_anchor=(0.5, 0.955),
-               ncol=max(1, len(handles)), frameon=False)
-    fig.subplots_adjust(left=0.07, right=0.98, top=0.86, bottom=0.09, hspace=0.42,
+               ncol=min(3, max(1, len(handles))), frameon=False)
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.83, bottom=0.09, hspace=0.42,
                         wspace=0.06)
     style.save_png(fig, path)
 

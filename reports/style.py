@@ -42,7 +42,7 @@ _KNOWN_METHOD_COLORS = {
     "meanshift": "#CC79A7",     # reddish purple
 }
 _EXTRA_COLORS = ("#56B4E9", "#8C564B", "#F0E442", "#000000", "#7F7F7F")
-METHOD_LABELS = {"lineseg": "lineseg (paper + evidence merge)", "paper": "paper (lines + polygons)", "issa": "ISSA",
+METHOD_LABELS = {"lineseg": "lineseg (evidence merge)", "paper": "paper (lines + polygons)", "issa": "ISSA",
                  "felzenszwalb": "Felzenszwalb", "meanshift": "mean shift"}
 
 # The parts of 1 - IoU in the loss plot (eval/oracle/oracle.h), light to dark.
