@@ -22,124 +22,152 @@
 
 namespace lineseg::cli {
 
-int RunSegment(int argc, char** argv) {
-  CLI::App app{
-      "Segment images into objects (walls, doors, floor, ...) with the paper's line-and-polygon "
-      "method. Writes OUT/<stem>.json (lineseg.segmentation/1) per image."};
-  app.name("lineseg segment");
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SegmentArgs {
   std::vector<std::string> images;
   std::string out_dir, params_file;
   std::vector<std::string> assignments;
-  bool stages = false;
+  bool stages = false, list_params = false, lines_only = false;
   uint64_t seed = 6;
-  bool list_params = false;
-  app.add_option("images", images, "input images (any format OpenImageIO reads)");
-  app.add_option("--out", out_dir, "output folder");
-  app.add_flag("--list-params", list_params,
-               "print every option (path, type, default, range, meaning) and exit");
-  app.add_option("--params", params_file,
-                 "JSON file of options, {\"section\": {\"option\": value}} (see "
-                 "segmenter/README.md; the params block of an output JSON works too)");
-  app.add_option("--set", assignments, "override one option: section.option=value")
-      ->take_all();
-  app.add_flag("--stages", stages, "also write the Fig. 6 panels as PNG");
-  app.add_option("--seed", seed, "seed of the panels' random colours");
-  // Baselines (issue 4; baselines/registry/registry.h).
   std::string method = "lineseg", lines;
-  bool lines_only = false;
-  app.add_option("--method", method,
-                 "one of " + MethodNameList(", ") + " (default lineseg, the improved method; "
-                 "paper is the paper's own; `lineseg methods` describes each)");
-  app.add_option("--lines", lines,
-                 "line source of a lines method: " + LineSourceNameList(", ") +
-                     " (default: the method's own)");
-  app.add_flag("--lines-only", lines_only,
-               "stop after the line stage: write the lines and their timing, no regions");
-  CLI11_PARSE(app, argc, argv);
-  if (list_params) {
-    std::vector<OptionSpec> specs = SegmenterOptionSpecs();
-    for (const OptionSpec& s : BaselineOptionSpecs()) specs.push_back(s);
-    std::fputs(FormatOptionList(specs).c_str(), stdout);
-    return 0;
-  }
-  if (images.empty()) throw Error("no input images (lineseg segment IMAGE... --out DIR)");
-  if (out_dir.empty()) throw Error("--out is required");
+};
 
-  MethodOptions method_options = MethodOptionsFor(method);
-  if (!lines.empty()) method_options.lines = lines;
-  method_options.lines_only = lines_only;
+// The flags of `lineseg segment` into `args`.
+void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
+  app->add_option("images", args->images, "input images (any format OpenImageIO reads)");
+  app->add_option("--out", args->out_dir, "output folder");
+  app->add_flag("--list-params", args->list_params,
+                "print every option (path, type, default, range, meaning) and exit");
+  app->add_option("--params", args->params_file,
+                  "JSON file of options, {\"section\": {\"option\": value}} (see "
+                  "segmenter/README.md; the params block of an output JSON works too)");
+  app->add_option("--set", args->assignments, "override one option: section.option=value")
+      ->take_all();
+  app->add_flag("--stages", args->stages, "also write the Fig. 6 panels as PNG");
+  app->add_option("--seed", args->seed, "seed of the panels' random colours");
+  // The method registry (baselines/registry/registry.h).
+  app->add_option("--method", args->method,
+                  "one of " + MethodNameList(", ") + " (default lineseg, the improved method; "
+                  "paper is the paper's own; `lineseg methods` describes each)");
+  app->add_option("--lines", args->lines,
+                  "line source of a lines method: " + LineSourceNameList(", ") +
+                      " (default: the method's own)");
+  app->add_flag("--lines-only", args->lines_only,
+                "stop after the line stage: write the lines and their timing, no regions");
+}
 
-  if (!params_file.empty()) {
-    ApplyMethodOptionsJson(ReadJsonFile(params_file), params_file, &method_options);
+// The method's options with --lines, --params and --set applied, checked. Throws Error.
+MethodOptions ResolveMethodOptions(const SegmentArgs& args) {
+  MethodOptions options = MethodOptionsFor(args.method);
+  if (!args.lines.empty()) options.lines = args.lines;
+  options.lines_only = args.lines_only;
+  if (!args.params_file.empty()) {
+    ApplyMethodOptionsJson(ReadJsonFile(args.params_file), args.params_file, &options);
   }
-  for (const std::string& a : assignments) ApplyMethodOptionAssignment(a, &method_options);
+  for (const std::string& a : args.assignments) ApplyMethodOptionAssignment(a, &options);
   std::string error;
-  if (!method_options.Check(&error)) throw Error(error);
-  const PaperSegmenterOptions& options = method_options.paper;
-  // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
-  // can also return the intermediates the Fig. 6 panels draw.
-  const MethodEntry* entry = method_options.Entry();
-  const bool paper_method =
-      entry->HasLines() && entry->lines == "paper" && !method_options.lines_only;
-  if (stages && !paper_method) {
-    throw Error("--stages draws the panels of the paper's stages; it is not available with "
-                "--method " + method_options.method + " --lines " + method_options.lines +
-                (method_options.lines_only ? " --lines-only" : ""));
-  }
-  EnsureWritableDirectory(out_dir);
+  if (!options.Check(&error)) throw Error(error);
+  return options;
+}
 
-  // Two inputs with one stem would overwrite each other's output.
+// Two inputs with one stem would overwrite each other's output: refused before any work.
+void CheckDistinctStems(const std::vector<std::string>& images) {
   std::map<std::string, std::string> stems;
   for (const std::string& image : images) {
-    const std::string stem = std::filesystem::path(image).stem().string();
+    const std::string stem = fs::path(image).stem().string();
     auto [it, inserted] = stems.emplace(stem, image);
     if (!inserted) {
       throw Error("inputs " + it->second + " and " + image + " would both write " + stem +
                   ".json; rename one or run them separately");
     }
   }
+}
+
+// Segments one image and writes its panels (with --stages) and then its JSON, whose presence
+// means the image is complete. `paper_stages`: the method runs the paper's stages 1-10
+// (SegmentImage, which can return the panels' intermediates). Throws Error.
+void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
+                     const MethodOptions& method_options, bool paper_stages) {
+  const PaperSegmenterOptions& options = method_options.paper;
+  const cv::Mat image = ReadImage(image_path);
+  if (image.empty() || image.cols == 0 || image.rows == 0) {
+    throw Error(image_path + ": empty image");
+  }
+  const double megapixels = image.cols * static_cast<double>(image.rows) / 1e6;
+  if (megapixels > options.max_megapixels) {
+    std::fprintf(stderr,
+                 "lineseg segment: %s is %.1f MP, downscaled to %.1f MP "
+                 "(pipeline.max_megapixels); output in input coordinates\n",
+                 image_path.c_str(), megapixels, options.max_megapixels);
+  }
+  SegmentationDebug debug;
+  Segmentation s = paper_stages ? SegmentImage(image, options, args.stages ? &debug : nullptr)
+                                : SegmentImageWithMethod(image, method_options);
+  s.method = method_options.Entry()->name;
+  s.image = fs::path(image_path).filename().string();
+  const fs::path stem = fs::path(image_path).stem();
+  if (args.stages) {
+    for (const auto& [name, panel] : RenderStagePanels(debug, args.seed)) {
+      WriteImage(fs::path(args.out_dir) / (stem.string() + "." + name + ".png"), panel);
+    }
+  }
+  WriteSegmentation(fs::path(args.out_dir) / (stem.string() + ".json"), s);
+  std::printf("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(), s.lines.size(),
+              s.regions.size(), s.timing_ms.total);
+  if (!s.validation_error.empty()) {
+    std::fprintf(stderr, "lineseg segment: warning: %s: arrangement check: %s\n",
+                 image_path.c_str(), s.validation_error.c_str());
+  }
+}
+
+}  // namespace
+
+int RunSegment(int argc, char** argv) {
+  CLI::App app{
+      "Segment images into objects (walls, doors, floor, ...) with the paper's line-and-polygon "
+      "method. Writes OUT/<stem>.json (lineseg.segmentation/1) per image."};
+  app.name("lineseg segment");
+  SegmentArgs args;
+  AddSegmentFlags(&app, &args);
+  CLI11_PARSE(app, argc, argv);
+  if (args.list_params) {
+    std::vector<OptionSpec> specs = SegmenterOptionSpecs();
+    for (const OptionSpec& s : BaselineOptionSpecs()) specs.push_back(s);
+    std::fputs(FormatOptionList(specs).c_str(), stdout);
+    return 0;
+  }
+  if (args.images.empty()) throw Error("no input images (lineseg segment IMAGE... --out DIR)");
+  if (args.out_dir.empty()) throw Error("--out is required");
+
+  const MethodOptions method_options = ResolveMethodOptions(args);
+  // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
+  // can also return the intermediates the Fig. 6 panels draw.
+  const MethodEntry* entry = method_options.Entry();
+  const bool paper_stages =
+      entry->HasLines() && entry->lines == "paper" && !method_options.lines_only;
+  if (args.stages && !paper_stages) {
+    throw Error("--stages draws the panels of the paper's stages; it is not available with "
+                "--method " + method_options.method + " --lines " + method_options.lines +
+                (method_options.lines_only ? " --lines-only" : ""));
+  }
+  EnsureWritableDirectory(args.out_dir);
+  CheckDistinctStems(args.images);
 
   int failures = 0;
-  for (const std::string& image_path : images) {
+  for (const std::string& image_path : args.images) {
     try {
-      const cv::Mat image = ReadImage(image_path);
-      if (image.empty() || image.cols == 0 || image.rows == 0) {
-        throw Error(image_path + ": empty image");
-      }
-      const double megapixels = image.cols * static_cast<double>(image.rows) / 1e6;
-      if (megapixels > options.max_megapixels) {
-        std::fprintf(stderr,
-                     "lineseg segment: %s is %.1f MP, downscaled to %.1f MP "
-                     "(pipeline.max_megapixels); output in input coordinates\n",
-                     image_path.c_str(), megapixels, options.max_megapixels);
-      }
-      SegmentationDebug debug;
-      Segmentation s = paper_method ? SegmentImage(image, options, stages ? &debug : nullptr)
-                                    : SegmentImageWithMethod(image, method_options);
-      s.method = entry->name;
-      s.image = std::filesystem::path(image_path).filename().string();
-      const std::filesystem::path stem = std::filesystem::path(image_path).stem();
-      if (stages) {
-        for (const auto& [name, panel] : RenderStagePanels(debug, seed)) {
-          WriteImage(std::filesystem::path(out_dir) / (stem.string() + "." + name + ".png"),
-                     panel);
-        }
-      }
-      // The JSON last: its presence means the image is complete.
-      WriteSegmentation(std::filesystem::path(out_dir) / (stem.string() + ".json"), s);
-      std::printf("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(), s.lines.size(),
-                  s.regions.size(), s.timing_ms.total);
-      if (!s.validation_error.empty()) {
-        std::fprintf(stderr, "lineseg segment: warning: %s: arrangement check: %s\n",
-                     image_path.c_str(), s.validation_error.c_str());
-      }
+      SegmentOneImage(image_path, args, method_options, paper_stages);
     } catch (const Error& e) {
       ++failures;
       std::fprintf(stderr, "lineseg segment: error: %s\n", e.what());
     }
   }
   if (failures > 0) {
-    std::fprintf(stderr, "lineseg segment: %d of %zu images failed\n", failures, images.size());
+    std::fprintf(stderr, "lineseg segment: %d of %zu images failed\n", failures,
+                 args.images.size());
     return 1;
   }
   return 0;

@@ -33,151 +33,196 @@ BoundOption Enum(const char* section, const char* key, E* value,
 std::string SectionOf(const OptionSpec& spec) { return spec.path.substr(0, spec.path.find('.')); }
 std::string KeyOf(const OptionSpec& spec) { return spec.path.substr(spec.path.find('.') + 1); }
 
-// Every option of the pipeline, in the order of the stages. The ranges are the stages'
-// Check() ranges (a test holds both to each other); cross-field rules (high >= low, snap <
-// merge distance, ...) stay in Check().
-}  // namespace
+// Every option of the pipeline, one function per section, in the order of the stages. The
+// ranges are the stages' Check() ranges (a test holds both to each other); cross-field rules
+// (high >= low, snap < merge distance, ...) stay in Check().
 
-std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* o) {
-  PreprocessOptions& pre = o->lines.preprocess;
-  EdgeOptions& ed = o->lines.edges;
-  ThinningOptions& th = o->lines.thinning;
-  ChainOptions& ch = o->lines.chains;
-  LineFitOptions& fit = o->lines.fit;
-  ArrangementOptions& ar = o->polygons.arrangement;
-  HomogeneityOptions& ho = o->polygons.homogeneity;
-  MergeOptions& me = o->polygons.merge;
-  ObjectsOptions& ob = o->polygons.objects;
+// The "preprocess" section.
+std::vector<BoundOption> PreprocessFields(PreprocessOptions* pre) {
   return {
-      Number("preprocess", "smoothing_sigma_px", &pre.smoothing_sigma_px, 0, 10, "px",
+      Number("preprocess", "smoothing_sigma_px", &pre->smoothing_sigma_px, 0, 10, "px",
              "Gaussian smoothing of the grey image before Canny (0: none)"),
-      Bool("preprocess", "smooth_yuv", &pre.smooth_yuv,
+      Bool("preprocess", "smooth_yuv", &pre->smooth_yuv,
            "smooth the YUV image of the homogeneity test too"),
-      Number("preprocess", "exposure_min_median", &pre.exposure_min_median, 0, 255, "levels",
+      Number("preprocess", "exposure_min_median", &pre->exposure_min_median, 0, 255, "levels",
              "exposure normalisation: a median luma below this is scaled up to it (0: off)"),
-      Number("preprocess", "exposure_max_median", &pre.exposure_max_median, 0, 255, "levels",
+      Number("preprocess", "exposure_max_median", &pre->exposure_max_median, 0, 255, "levels",
              "exposure normalisation: a median luma above this is scaled down to it (255: off)"),
-      Number("preprocess", "exposure_max_gain", &pre.exposure_max_gain, 1, 64, "",
+      Number("preprocess", "exposure_max_gain", &pre->exposure_max_gain, 1, 64, "",
              "exposure normalisation: largest gain either way"),
-      Bool("preprocess", "exposure_for_lines", &pre.exposure_for_lines,
+      Bool("preprocess", "exposure_for_lines", &pre->exposure_for_lines,
            "apply the exposure gain to the grey image of the lines too (else colour only)"),
-      Enum("edges", "mode", &ed.mode,
+  };
+}
+
+// The "edges" section.
+std::vector<BoundOption> EdgesFields(EdgeOptions* ed) {
+  return {
+      Enum("edges", "mode", &ed->mode,
            {{CannyThresholdMode::kAbsolute, "absolute"},
             {CannyThresholdMode::kMedianRelative, "median_relative"}},
            "Canny thresholds: absolute levels, or ratios of the median gradient"),
-      Number("edges", "low_threshold", &ed.low_threshold, 0, kInf, "",
+      Number("edges", "low_threshold", &ed->low_threshold, 0, kInf, "",
              "absolute mode: Canny's low hysteresis threshold (gradient magnitude)"),
-      Number("edges", "high_threshold", &ed.high_threshold, 0, kInf, "",
+      Number("edges", "high_threshold", &ed->high_threshold, 0, kInf, "",
              "absolute mode: Canny's high threshold (>= low_threshold)"),
-      Number("edges", "low_ratio", &ed.low_ratio, 0, kInf, "",
+      Number("edges", "low_ratio", &ed->low_ratio, 0, kInf, "",
              "median_relative mode: low = max(min_low_threshold, low_ratio * median)",
              kOpenBelow),
-      Number("edges", "high_ratio", &ed.high_ratio, 0, kInf, "",
+      Number("edges", "high_ratio", &ed->high_ratio, 0, kInf, "",
              "median_relative mode: high = high_ratio * median (>= low_ratio)", kOpenBelow),
-      Number("edges", "min_low_threshold", &ed.min_low_threshold, 0, kInf, "",
+      Number("edges", "min_low_threshold", &ed->min_low_threshold, 0, kInf, "",
              "median_relative mode: floor of the low threshold"),
-      Number("edges", "aperture_size", &ed.aperture_size, 3, 7, "",
+      Number("edges", "aperture_size", &ed->aperture_size, 3, 7, "",
              "Sobel aperture: 3, 5 or 7"),
-      Bool("edges", "l2_gradient", &ed.l2_gradient,
+      Bool("edges", "l2_gradient", &ed->l2_gradient,
            "gradient magnitude as the L2 norm (else L1)"),
-      Number("edges", "noise_low_factor", &ed.noise_low_factor, 0, 1000, "",
+      Number("edges", "noise_low_factor", &ed->noise_low_factor, 0, 1000, "",
              "low threshold at least this times the noise above noise_free_sigma (0: off)"),
-      Number("edges", "noise_high_factor", &ed.noise_high_factor, 0, 1000, "",
+      Number("edges", "noise_high_factor", &ed->noise_high_factor, 0, 1000, "",
              "high threshold at least this times the noise above noise_free_sigma (0: off)"),
-      Number("edges", "noise_free_sigma", &ed.noise_free_sigma, 0, 255, "grey levels",
+      Number("edges", "noise_free_sigma", &ed->noise_free_sigma, 0, 255, "grey levels",
              "noise up to this leaves the thresholds alone"),
-      Bool("thinning", "remove_staircase", &th.remove_staircase,
+  };
+}
+
+// The "thinning" section.
+std::vector<BoundOption> ThinningFields(ThinningOptions* th) {
+  return {
+      Bool("thinning", "remove_staircase", &th->remove_staircase,
            "after Golay L, remove the 4-connected staircase pixels"),
-      Number("thinning", "max_rounds", &th.max_rounds, 1, kInf, "",
+      Number("thinning", "max_rounds", &th->max_rounds, 1, kInf, "",
              "upper bound on thinning rounds (each removes at least one pixel)"),
-      Number("chains", "curvature_span_points", &ch.curvature_span_points, 3, 50, "points",
+  };
+}
+
+// The "chains" section.
+std::vector<BoundOption> ChainsFields(ChainOptions* ch) {
+  return {
+      Number("chains", "curvature_span_points", &ch->curvature_span_points, 3, 50, "points",
              "span s of the string-height curvature test"),
-      Number("chains", "max_string_height_px", &ch.max_string_height_px, 0, 10, "px",
+      Number("chains", "max_string_height_px", &ch->max_string_height_px, 0, 10, "px",
              "a chain ends before a point lifting the string height above this", kOpenBelow),
-      Number("chains", "min_length_points", &ch.min_length_points, 2, 100000, "points",
+      Number("chains", "min_length_points", &ch->min_length_points, 2, 100000, "points",
              "shorter chains are dropped"),
-      Enum("fit", "method", &fit.method,
+  };
+}
+
+// The "fit" section.
+std::vector<BoundOption> FitFields(LineFitOptions* fit) {
+  return {
+      Enum("fit", "method", &fit->method,
            {{LineFitMethod::kTotalLeastSquares, "total_least_squares"},
             {LineFitMethod::kTwoForm, "two_form"}},
            "line fit: total least squares, or the paper's two-form fit"),
-      Bool("fit", "split_chains", &fit.split_chains,
+      Bool("fit", "split_chains", &fit->split_chains,
            "trim and Douglas-Peucker-split chains whose fit is off"),
-      Number("fit", "split_max_distance_px", &fit.split_max_distance_px, 0, 100, "px",
+      Number("fit", "split_max_distance_px", &fit->split_max_distance_px, 0, 100, "px",
              "split while a point is farther than this from the chord", kOpenBelow),
-      Number("fit", "min_points", &fit.min_points, 2, 100000, "points",
+      Number("fit", "min_points", &fit->min_points, 2, 100000, "points",
              "pieces with fewer points are dropped"),
-      Bool("fit", "merge_collinear", &fit.merge_collinear, "merge collinear segments"),
-      Number("fit", "merge_max_angle_deg", &fit.merge_max_angle_deg, 0, 45, "deg",
+      Bool("fit", "merge_collinear", &fit->merge_collinear, "merge collinear segments"),
+      Number("fit", "merge_max_angle_deg", &fit->merge_max_angle_deg, 0, 45, "deg",
              "merge: directions differ by at most this"),
-      Number("fit", "merge_max_offset_px", &fit.merge_max_offset_px, 0, 50, "px",
+      Number("fit", "merge_max_offset_px", &fit->merge_max_offset_px, 0, 50, "px",
              "merge: every endpoint within this of the other's line"),
-      Number("fit", "merge_max_gap_px", &fit.merge_max_gap_px, 0, 10000, "px",
+      Number("fit", "merge_max_gap_px", &fit->merge_max_gap_px, 0, 10000, "px",
              "merge: gap along the line at most this"),
-      Number("fit", "merge_max_rms_px", &fit.merge_max_rms_px, 0, 50, "px",
+      Number("fit", "merge_max_rms_px", &fit->merge_max_rms_px, 0, 50, "px",
              "merge: rms distance of the merged fit at most this", kOpenBelow),
-      Number("fit", "merge_min_support", &fit.merge_min_support, 0, 1, "",
+      Number("fit", "merge_min_support", &fit->merge_min_support, 0, 1, "",
              "merge: points per pixel of merged length at least this"),
-      Number("fit", "min_length_px", &fit.min_length_px, 0, 100000, "px",
+      Number("fit", "min_length_px", &fit->min_length_px, 0, 100000, "px",
              "segments shorter than this are dropped after merging"),
-      Number("arrangement", "merge_distance_px", &ar.merge_distance_px, 0, 10, "px",
+  };
+}
+
+// The "arrangement" section.
+std::vector<BoundOption> ArrangementFields(ArrangementOptions* ar) {
+  return {
+      Number("arrangement", "merge_distance_px", &ar->merge_distance_px, 0, 10, "px",
              "lines this close everywhere in the image are one line", kOpenBelow),
-      Number("arrangement", "snap_distance_px", &ar.snap_distance_px, 0, 10, "px",
+      Number("arrangement", "snap_distance_px", &ar->snap_distance_px, 0, 10, "px",
              "crossings this close are one vertex (< merge_distance_px)", kOpenBelow),
-      Number("arrangement", "min_support_fraction", &ar.min_support_fraction, 0, 1, "",
+      Number("arrangement", "min_support_fraction", &ar->min_support_fraction, 0, 1, "",
              "an edge is supported when this fraction of it lies on a detected segment",
              kOpenBelow),
-      Number("arrangement", "min_segment_length_px", &ar.min_segment_length_px, 0, kInf, "px",
+      Number("arrangement", "min_segment_length_px", &ar->min_segment_length_px, 0, kInf, "px",
              "shorter segments are not extended (0: all are)"),
-      Bool("arrangement", "split_crossings", &ar.split_crossings,
+      Bool("arrangement", "split_crossings", &ar->split_crossings,
            "split edges that cross without a shared vertex (planar at every knot)"),
-      Number("homogeneity", "weight_y", &ho.weight_y, 0, kInf, "", "weight of Y in sigma_w"),
-      Number("homogeneity", "weight_u", &ho.weight_u, 0, kInf, "", "weight of U in sigma_w"),
-      Number("homogeneity", "weight_v", &ho.weight_v, 0, kInf, "", "weight of V in sigma_w"),
-      Number("homogeneity", "k", &ho.k, 0, kInf, "", "H of a constant face", kOpenBelow),
-      Number("homogeneity", "sigma_scale", &ho.sigma_scale, 0, 255, "grey levels",
+  };
+}
+
+// The "homogeneity" section.
+std::vector<BoundOption> HomogeneityFields(HomogeneityOptions* ho) {
+  return {
+      Number("homogeneity", "weight_y", &ho->weight_y, 0, kInf, "", "weight of Y in sigma_w"),
+      Number("homogeneity", "weight_u", &ho->weight_u, 0, kInf, "", "weight of U in sigma_w"),
+      Number("homogeneity", "weight_v", &ho->weight_v, 0, kInf, "", "weight of V in sigma_w"),
+      Number("homogeneity", "k", &ho->k, 0, kInf, "", "H of a constant face", kOpenBelow),
+      Number("homogeneity", "sigma_scale", &ho->sigma_scale, 0, 255, "grey levels",
              "sigma_0: the spread at which H falls to k / 2", kOpenBelow),
-      Number("homogeneity", "min_homogeneity", &ho.min_homogeneity, 0, kInf, "",
+      Number("homogeneity", "min_homogeneity", &ho->min_homogeneity, 0, kInf, "",
              "a face is kept when H >= this (<= k)"),
-      Number("homogeneity", "min_pixels", &ho.min_pixels, 1, kInf, "pixels",
+      Number("homogeneity", "min_pixels", &ho->min_pixels, 1, kInf, "pixels",
              "faces with fewer pixels are never kept"),
-      Number("homogeneity", "noise_factor", &ho.noise_factor, 0, 100, "",
+      Number("homogeneity", "noise_factor", &ho->noise_factor, 0, 100, "",
              "sigma_0' = sqrt(sigma_0^2 + (noise_factor * sigma_n)^2) (0: off)"),
-      Number("merge", "weight_y", &me.weight_y, 0, kInf, "", "weight of Y in the colour distance"),
-      Number("merge", "weight_u", &me.weight_u, 0, kInf, "", "weight of U in the colour distance"),
-      Number("merge", "weight_v", &me.weight_v, 0, kInf, "", "weight of V in the colour distance"),
-      Number("merge", "max_colour_distance", &me.max_colour_distance, 0, 500, "grey levels",
+  };
+}
+
+// The "merge" section.
+std::vector<BoundOption> MergeFields(MergeOptions* me) {
+  return {
+      Number("merge", "weight_y", &me->weight_y, 0, kInf, "", "weight of Y in the colour distance"),
+      Number("merge", "weight_u", &me->weight_u, 0, kInf, "", "weight of U in the colour distance"),
+      Number("merge", "weight_v", &me->weight_v, 0, kInf, "", "weight of V in the colour distance"),
+      Number("merge", "max_colour_distance", &me->max_colour_distance, 0, 500, "grey levels",
              "adjacent faces merge when their colour distance is at most this"),
-      Bool("merge", "compare_region_means", &me.compare_region_means,
+      Bool("merge", "compare_region_means", &me->compare_region_means,
            "compare the merged regions' means (else the two faces')"),
-      Enum("merge", "rule", &me.rule,
+      Enum("merge", "rule", &me->rule,
            {{MergeRule::kPaper, "paper"}, {MergeRule::kEvidence, "evidence"}},
            "merge rule: the paper's colour distance, or edge evidence (merge.h)"),
-      Number("merge", "step_offset_px", &me.step.offset_px, 0.5, 50, "px",
+      Number("merge", "step_offset_px", &me->step.offset_px, 0.5, 50, "px",
              "evidence: edge steps sampled this far on either side of the edge"),
-      Number("merge", "step_spacing_px", &me.step.spacing_px, 0.25, 50, "px",
+      Number("merge", "step_spacing_px", &me->step.spacing_px, 0.25, 50, "px",
              "evidence: spacing of the step samples along the edge"),
-      Bool("merge", "step_detrend", &me.step.detrend,
+      Bool("merge", "step_detrend", &me->step.detrend,
            "evidence: remove the linear shading from the step (two more samples at 3d)"),
-      Number("merge", "min_step", &me.min_step, 0, 500, "grey levels",
+      Number("merge", "min_step", &me->min_step, 0, 500, "grey levels",
              "evidence: steps up to this always pass the region test"),
-      Number("merge", "region_scale", &me.region_scale, 0, 1e9, "levels x px",
+      Number("merge", "region_scale", &me->region_scale, 0, 1e9, "levels x px",
              "evidence: FH's k, a region of |C| px accepts Int(C) + k / |C|"),
-      Number("merge", "max_step", &me.max_step, 0, 500, "grey levels",
+      Number("merge", "max_step", &me->max_step, 0, 500, "grey levels",
              "evidence: no edge with a larger step is merged across"),
-      Number("merge", "max_supported_step", &me.max_supported_step, 0, 500, "grey levels",
+      Number("merge", "max_supported_step", &me->max_supported_step, 0, 500, "grey levels",
              "evidence: a detected (supported) edge is merged across only up to this step"),
-      Number("merge", "max_region_distance", &me.max_region_distance, 0, 500, "grey levels",
+      Number("merge", "max_region_distance", &me->max_region_distance, 0, 500, "grey levels",
              "evidence: no merge of regions whose means differ by more (500: off)"),
-      Number("merge", "noise_factor", &me.noise_factor, 0, 20, "",
+      Number("merge", "noise_factor", &me->noise_factor, 0, 20, "",
              "evidence: subtract this times the step's noise sd from it (0: off)"),
-      Bool("merge", "include_failed_faces", &me.include_failed_faces,
+      Bool("merge", "include_failed_faces", &me->include_failed_faces,
            "evidence: faces failing stage 8 take part in the merge (else attached after)"),
-      Bool("merge", "attach_small_faces", &me.attach_small_faces,
+      Bool("merge", "attach_small_faces", &me->attach_small_faces,
            "evidence: faces left out are attached to the closest-coloured neighbour"),
-      Number("objects", "min_region_pixels", &ob.min_region_pixels, 0, kInf, "pixels",
+  };
+}
+
+// The "objects" section.
+std::vector<BoundOption> ObjectsFields(ObjectsOptions* ob) {
+  return {
+      Number("objects", "min_region_pixels", &ob->min_region_pixels, 0, kInf, "pixels",
              "regions with fewer pixels are dropped"),
-      Number("objects", "collinear_tolerance_px", &ob.collinear_tolerance_px, 0, 1, "px",
+      Number("objects", "collinear_tolerance_px", &ob->collinear_tolerance_px, 0, 1, "px",
              "outline vertices this close to their neighbours' chord are dropped"),
+  };
+}
+
+// The "pipeline" section: options of the whole pipeline.
+std::vector<BoundOption> PipelineFields(PaperSegmenterOptions* o) {
+  return {
       Bool("pipeline", "validate", &o->polygons.validate,
            "validate every arrangement (a failure is reported in the output)"),
       Number("pipeline", "max_megapixels", &o->max_megapixels, 0.01, 100, "MP",
@@ -185,13 +230,31 @@ std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* o) {
   };
 }
 
-namespace {
+}  // namespace
 
-std::vector<BoundOption> Fields(PaperSegmenterOptions* o) { return BindSegmenterOptions(o); }
+std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* o) {
+  std::vector<BoundOption> fields;
+  auto append = [&fields](std::vector<BoundOption> section) {
+    for (BoundOption& f : section) fields.push_back(std::move(f));
+  };
+  append(PreprocessFields(&o->lines.preprocess));
+  append(EdgesFields(&o->lines.edges));
+  append(ThinningFields(&o->lines.thinning));
+  append(ChainsFields(&o->lines.chains));
+  append(FitFields(&o->lines.fit));
+  append(ArrangementFields(&o->polygons.arrangement));
+  append(HomogeneityFields(&o->polygons.homogeneity));
+  append(MergeFields(&o->polygons.merge));
+  append(ObjectsFields(&o->polygons.objects));
+  append(PipelineFields(o));
+  return fields;
+}
+
+namespace {
 
 void SetField(PaperSegmenterOptions* options, const std::string& section, const std::string& key,
               const Json& value, const std::string& where) {
-  const std::vector<BoundOption> fields = Fields(options);
+  const std::vector<BoundOption> fields = BindSegmenterOptions(options);
   std::string sections;
   for (const BoundOption& f : fields) {
     if (SectionOf(f.spec) == section) {
@@ -213,13 +276,13 @@ void CheckOrThrow(const PaperSegmenterOptions& options, const std::string& where
 
 std::vector<OptionSpec> SegmenterOptionSpecs() {
   PaperSegmenterOptions defaults;
-  return SpecsOf(Fields(&defaults));
+  return SpecsOf(BindSegmenterOptions(&defaults));
 }
 
 Json OptionsToJson(const PaperSegmenterOptions& options) {
   PaperSegmenterOptions copy = options;
   Json j = Json::object();
-  for (const BoundOption& f : Fields(&copy)) j[SectionOf(f.spec)][KeyOf(f.spec)] = f.get();
+  for (const BoundOption& f : BindSegmenterOptions(&copy)) j[SectionOf(f.spec)][KeyOf(f.spec)] = f.get();
   return j;
 }
 
