@@ -35,11 +35,9 @@ const char* TypeName(OptionType t) {
 std::string RangeColumn(const OptionSpec& f) {
   switch (f.type) {
     case OptionType::kNumber:
-    case OptionType::kInteger: {
-      std::string r = std::string(f.min_exclusive ? "(" : "[") + Num2Str(f.min) + ", " +
-                      Num2Str(f.max) + (f.max_exclusive ? ")" : "]");
-      return r;
-    }
+    case OptionType::kInteger:
+      return std::string(f.min_exclusive ? "(" : "[") + Num2Str(f.min) + ", " + Num2Str(f.max) +
+             (f.max_exclusive ? ")" : "]");
     case OptionType::kBool: return "true, false";
     case OptionType::kEnum: {
       std::string r;
@@ -62,8 +60,9 @@ bool InRange(const OptionSpec& f, double d) {
 }  // namespace
 
 std::string OptionRangeText(const OptionSpec& f) {
-  std::string r = std::string(f.min_exclusive ? "(" : "[") + Num2Str(f.min) + ", " +
-                  Num2Str(f.max) + (f.max_exclusive ? ")" : "]");
+  OptionSpec number = f;
+  number.type = OptionType::kNumber;  // the interval, also for a colour's components
+  std::string r = RangeColumn(number);
   if (!f.unit.empty() && f.type != OptionType::kColor) r += " " + f.unit;
   return r;
 }
