@@ -106,9 +106,9 @@ void ExpectSanePartition(const PixelRegionsResult& r, const char* method) {
   const RenderedCorridor& c = Corridor();
   std::vector<MultiPolygon> outlines;
   double area = 0.0;
-  for (const LabelRegion& region : r.regions) {
-    outlines.push_back(region.outline);
-    area += Area(region.outline);
+  for (const Region& region : r.regions) {
+    outlines.push_back(region.polygons);
+    area += Area(region.polygons);
   }
   const double floor_iou = BestPixelIoU(outlines, c.ids, 1);
   std::printf("%s: %zu regions, floor IoU %.3f, IoU per object%s\n", method, outlines.size(),

@@ -92,6 +92,88 @@ TimedRun FromSegmentation(const Segmentation& s, double total_ms) {
   return run;
 }
 
+// The options of each method and line source named, checked, so that a bad name fails
+// before frames are read.
+std::vector<MethodOptions> MethodsToTime(const std::string& names, const MethodOptions& base) {
+  std::vector<MethodOptions> out;
+  for (const std::string& m : SplitCommas(names)) {
+    MethodOptions o = base;
+    const MethodOptions named = MethodOptionsFor(m);
+    o.method = named.method;
+    o.lines = named.lines;
+    std::string error;
+    if (!o.Check(&error)) throw Error("--methods: " + error);
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<MethodOptions> LineSourcesToTime(const std::string& names, const MethodOptions& base) {
+  std::vector<MethodOptions> out;
+  for (const std::string& l : SplitCommas(names)) {
+    MethodOptions o = base;
+    o.method = "paper";
+    o.lines = l;
+    o.lines_only = true;
+    std::string error;
+    if (!o.Check(&error)) throw Error("--lines: " + error);
+    out.push_back(o);
+  }
+  return out;
+}
+
+// The frames, decoded and resized to `size` (empty: native), named by file or frame folder.
+std::vector<BenchFrame> ReadBenchFrames(const std::vector<std::string>& inputs, cv::Size size) {
+  std::vector<BenchFrame> frames;
+  for (const fs::path& p : FramePaths(inputs)) {
+    cv::Mat bgr = ToBgr8(ReadImage(p));
+    if (!size.empty() && bgr.size() != size) cv::resize(bgr, bgr, size, 0, 0, cv::INTER_AREA);
+    const bool frame_folder = p.filename() == "image.png" && p.has_parent_path();
+    frames.push_back({frame_folder ? p.parent_path().filename().string() : p.filename().string(),
+                      bgr});
+  }
+  return frames;
+}
+
+// One entry per method (the whole pipeline), per line source (from the preprocessed grey
+// frame, computed once per frame into *greys) and cv::Canny as the line table's reference.
+std::vector<BenchEntry> BenchEntries(const std::vector<MethodOptions>& methods,
+                                     const std::vector<MethodOptions>& line_sources,
+                                     const MethodOptions& base,
+                                     const std::vector<BenchFrame>& frames,
+                                     std::vector<cv::Mat>* greys) {
+  greys->clear();
+  for (const BenchFrame& f : frames)
+    greys->push_back(Preprocess(f.bgr, base.paper.lines.preprocess).grey);
+  const auto grey_of = [&frames, greys](const BenchFrame& f) -> const cv::Mat& {
+    return (*greys)[&f - frames.data()];
+  };
+  std::vector<BenchEntry> entries;
+  for (const MethodOptions& o : methods) {
+    entries.push_back({"method", o.OutputName(), [o](const BenchFrame& f) {
+                         const auto t = Clock::now();
+                         const Segmentation s = SegmentImageWithMethod(f.bgr, o);
+                         return FromSegmentation(s, MsSince(t));
+                       }});
+  }
+  for (const MethodOptions& o : line_sources) {
+    entries.push_back({"lines", o.lines, [o, grey_of](const BenchFrame& f) {
+                         const auto t = Clock::now();
+                         const TimedLines l = DetectLinesWithSource(grey_of(f), o);
+                         TimedRun run{MsSince(t), {{"edges", l.ms_edges}, {"lines", l.ms_lines}},
+                                      static_cast<int>(l.segments.size())};
+                         return run;
+                       }});
+  }
+  const EdgeOptions edge_options = base.paper.lines.edges;
+  entries.push_back({"lines", "canny", [edge_options, grey_of](const BenchFrame& f) {
+                       const auto t = Clock::now();
+                       const cv::Mat edges = DetectEdges(grey_of(f), edge_options);
+                       return TimedRun{MsSince(t), {}, cv::countNonZero(edges)};
+                     }});
+  return entries;
+}
+
 }  // namespace
 
 int RunBench(int argc, char** argv) {
@@ -118,66 +200,12 @@ int RunBench(int argc, char** argv) {
   MethodOptions base;
   if (!params_file.empty()) ApplyMethodOptionsJson(ReadJsonFile(params_file), params_file, &base);
 
-  // Entries first, so that a bad name fails before frames are read.
-  std::vector<MethodOptions> method_options, line_options;
-  for (const std::string& m : SplitCommas(methods_text)) {
-    MethodOptions o = base;
-    const MethodOptions named = MethodOptionsFor(m);
-    o.method = named.method;
-    o.lines = named.lines;
-    std::string error;
-    if (!o.Check(&error)) throw Error("--methods: " + error);
-    method_options.push_back(o);
-  }
-  for (const std::string& l : SplitCommas(lines_text)) {
-    MethodOptions o = base;
-    o.method = "paper";
-    o.lines = l;
-    o.lines_only = true;
-    std::string error;
-    if (!o.Check(&error)) throw Error("--lines: " + error);
-    line_options.push_back(o);
-  }
-
-  std::vector<BenchFrame> frames;
-  for (const fs::path& p : FramePaths(inputs)) {
-    cv::Mat bgr = ToBgr8(ReadImage(p));
-    if (!size.empty() && bgr.size() != size) cv::resize(bgr, bgr, size, 0, 0, cv::INTER_AREA);
-    const bool frame_folder = p.filename() == "image.png" && p.has_parent_path();
-    frames.push_back({frame_folder ? p.parent_path().filename().string() : p.filename().string(),
-                      bgr});
-  }
-  // The line table starts from the preprocessed grey frame, computed once per frame.
+  const std::vector<MethodOptions> methods = MethodsToTime(methods_text, base);
+  const std::vector<MethodOptions> line_sources = LineSourcesToTime(lines_text, base);
+  const std::vector<BenchFrame> frames = ReadBenchFrames(inputs, size);
   std::vector<cv::Mat> greys;
-  for (const BenchFrame& f : frames) greys.push_back(Preprocess(f.bgr, base.paper.lines.preprocess).grey);
-  const auto grey_of = [&frames, &greys](const BenchFrame& f) -> const cv::Mat& {
-    return greys[&f - frames.data()];
-  };
-
+  const std::vector<BenchEntry> entries = BenchEntries(methods, line_sources, base, frames, &greys);
   cv::setNumThreads(1);
-  std::vector<BenchEntry> entries;
-  for (const MethodOptions& o : method_options) {
-    entries.push_back({"method", o.OutputName(), [o](const BenchFrame& f) {
-                         const auto t = Clock::now();
-                         const Segmentation s = SegmentImageWithMethod(f.bgr, o);
-                         return FromSegmentation(s, MsSince(t));
-                       }});
-  }
-  for (const MethodOptions& o : line_options) {
-    entries.push_back({"lines", o.lines, [o, grey_of](const BenchFrame& f) {
-                         const auto t = Clock::now();
-                         const TimedLines l = DetectLinesWithSource(grey_of(f), o);
-                         TimedRun run{MsSince(t), {{"edges", l.ms_edges}, {"lines", l.ms_lines}},
-                                      static_cast<int>(l.segments.size())};
-                         return run;
-                       }});
-  }
-  const EdgeOptions edge_options = base.paper.lines.edges;
-  entries.push_back({"lines", "canny", [edge_options, grey_of](const BenchFrame& f) {
-                       const auto t = Clock::now();
-                       const cv::Mat edges = DetectEdges(grey_of(f), edge_options);
-                       return TimedRun{MsSince(t), {}, cv::countNonZero(edges)};
-                     }});
 
   std::printf("lineseg bench: %zu frames from %s, 1 thread (cv::setNumThreads(1))\n",
               frames.size(), inputs.size() == 1 ? inputs[0].c_str() : "several inputs");

@@ -151,6 +151,15 @@ std::vector<OptionSpec> SpecsOf(const std::vector<BoundOption>& options) {
   return specs;
 }
 
+Json BoundOptionsToJson(const std::vector<BoundOption>& options) {
+  Json j = Json::object();
+  for (const BoundOption& o : options) {
+    const size_t dot = o.spec.path.find('.');
+    j[o.spec.path.substr(0, dot)][o.spec.path.substr(dot + 1)] = o.get();
+  }
+  return j;
+}
+
 void SetBoundOption(const std::vector<BoundOption>& options, const std::string& path,
                     const Json& value, const std::string& where) {
   for (const BoundOption& o : options) {

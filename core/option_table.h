@@ -98,6 +98,10 @@ BoundOption BindEnum(std::string path, E* value, std::vector<std::pair<E, std::s
 // The specs of a bound table, in its order.
 std::vector<OptionSpec> SpecsOf(const std::vector<BoundOption>& options);
 
+// The current values of a bound table as JSON, one object per section: a path
+// "section.key" becomes j[section][key]. The inverse of SetBoundOption over every path.
+nlohmann::json BoundOptionsToJson(const std::vector<BoundOption>& options);
+
 // Sets the option of `options` whose spec.path is `path` to `value`, checked against its
 // spec. Throws Error naming `where` for a bad value, or for an unknown path with the known
 // paths that share its first part (its section).

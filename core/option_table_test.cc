@@ -6,6 +6,8 @@
 #include "core/error.h"
 #include "core/option_checks.h"
 
+#include <cmath>
+
 namespace lineseg {
 namespace {
 
@@ -70,11 +72,17 @@ struct ExampleOptions {
   double sigma = 1.0;
   int count = 3;
   double low = 1, high = 2;
+  int aperture = 3;
+  double angle = 10, scale = 1;
   bool Check(std::string* error) const {
     LINESEG_OPTION_IN("example", sigma, 0.0, 10.0);
     LINESEG_OPTION_IN_OPEN_BELOW("example", high, 0.0, 100.0);
     LINESEG_OPTION_GE("example", count, 1);
     LINESEG_OPTION_RULE("example", low <= high, "low <= high");
+    LINESEG_OPTION_ONE_OF("example", aperture, 3, 5, 7);
+    LINESEG_OPTION_IN_OPEN("example", angle, 0.0, 180.0);
+    LINESEG_OPTION_FINITE("example", scale);
+    LINESEG_OPTION_GE("example", scale, low);
     return true;
   }
 };
@@ -85,20 +93,52 @@ TEST(OptionChecks, EachRuleNamesTheFieldTheValueAndTheRule) {
   EXPECT_TRUE(o.Check(&error));
   o.sigma = 11;
   EXPECT_FALSE(o.Check(&error));
-  EXPECT_EQ(error, "example.sigma = 11 must be in [0, 10]");
+  EXPECT_EQ(error, "example.sigma = 11 is out of range [0, 10]");
   o = ExampleOptions{};
   o.count = 0;
   EXPECT_FALSE(o.Check(&error));
-  EXPECT_EQ(error, "example.count = 0 must be >= 1");
+  EXPECT_EQ(error, "example.count = 0 is out of range [1, inf]");
   o = ExampleOptions{};
   o.high = 0;
   EXPECT_FALSE(o.Check(nullptr));  // no message wanted: still false
   EXPECT_FALSE(o.Check(&error));
-  EXPECT_EQ(error, "example.high = 0 must be in (0, 100]");
+  EXPECT_EQ(error, "example.high = 0 is out of range (0, 100]");
   o = ExampleOptions{};
   o.low = 5;
   EXPECT_FALSE(o.Check(&error));
   EXPECT_EQ(error, "example: low <= high does not hold");
+  o = ExampleOptions{};
+  o.aperture = 4;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.aperture = 4 must be 3, 5 or 7");
+  o = ExampleOptions{};
+  o.angle = 180;  // open above: the bound itself fails
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.angle = 180 is out of range (0, 180)");
+  o = ExampleOptions{};
+  o.scale = std::nan("");
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.scale = nan must be finite");
+  o = ExampleOptions{};
+  o.scale = 0.5;  // below the option it names
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_EQ(error, "example.scale = 0.5 must be >= example.low (1)");
+}
+
+// The same option refused by the table (from a file or --set) and by Check() (from code)
+// reads the same, but for the table's unit and its JSON spelling of the value.
+TEST(OptionChecks, RangeWordsMatchTheOptionTable) {
+  ExampleOptions o;
+  o.count = 0;
+  std::string error;
+  ASSERT_FALSE(o.Check(&error));
+  OptionSpec spec{"example.count", OptionType::kInteger, 3, 1.0, kUnbounded, {}, "", "n"};
+  try {
+    CheckOptionValue(spec, nlohmann::json(0), "example.count", "file.json");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "file.json: " + error);
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 namespace {
@@ -247,28 +248,24 @@ bool LiesInBands(double alpha_deg, const std::vector<AngleBand>& bands) {
 }
 
 bool IssaLineOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  std::string edges_error;
-  if (!edges.Check(&edges_error)) e << "edges: " << edges_error;
-  else if (!(rho_step_px > 0.0 && rho_step_px <= 10.0)) e << "rho_step_px = " << rho_step_px << " must be in (0, 10]";
-  else if (!(theta_step_deg > 0.0 && theta_step_deg <= 10.0)) e << "theta_step_deg = " << theta_step_deg << " must be in (0, 10]";
-  else if (min_votes < 2) e << "min_votes = " << min_votes << " must be >= 2";
-  else if (bands.empty()) e << "bands must hold at least one [min_deg, max_deg] band";
-  else if (!(nms_rho_px >= 0.0)) e << "nms_rho_px = " << nms_rho_px << " must be >= 0";
-  else if (!(nms_theta_deg >= 0.0 && nms_theta_deg < 90.0)) e << "nms_theta_deg = " << nms_theta_deg << " must be in [0, 90)";
-  else if (max_lines < 1) e << "max_lines = " << max_lines << " must be >= 1";
-  else if (!(support_distance_px >= 0.5 && support_distance_px <= 10.0)) e << "support_distance_px = " << support_distance_px << " must be in [0.5, 10]";
-  else if (!(max_gap_px >= 1.0)) e << "max_gap_px = " << max_gap_px << " must be >= 1";
-  else if (!(min_segment_length_px >= 0.0)) e << "min_segment_length_px = " << min_segment_length_px << " must be >= 0";
-  for (size_t i = 0; i < bands.size() && e.str().empty(); ++i) {
+  LINESEG_OPTION_NESTED(edges);
+  LINESEG_OPTION_IN_OPEN_BELOW("issa", rho_step_px, 0.0, 10.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("issa", theta_step_deg, 0.0, 10.0);
+  LINESEG_OPTION_GE("issa", min_votes, 2);
+  LINESEG_OPTION_RULE("issa", !bands.empty(), "bands holds at least one [min_deg, max_deg] band");
+  LINESEG_OPTION_GE("issa", nms_rho_px, 0.0);
+  LINESEG_OPTION_IN_OPEN_ABOVE("issa", nms_theta_deg, 0.0, 90.0);
+  LINESEG_OPTION_GE("issa", max_lines, 1);
+  LINESEG_OPTION_IN("issa", support_distance_px, 0.5, 10.0);
+  LINESEG_OPTION_GE("issa", max_gap_px, 1.0);
+  LINESEG_OPTION_GE("issa", min_segment_length_px, 0.0);
+  for (size_t i = 0; i < bands.size(); ++i) {
     const AngleBand& b = bands[i];
-    if (!(b.min_deg >= 0.0 && b.min_deg <= b.max_deg && b.max_deg <= 180.0))
-      e << "bands[" << i << "] = [" << b.min_deg << ", " << b.max_deg
-        << "] must satisfy 0 <= min_deg <= max_deg <= 180";
+    LINESEG_OPTION_RULE("issa", b.min_deg >= 0.0 && b.min_deg <= b.max_deg && b.max_deg <= 180.0,
+                        "bands[" + std::to_string(i) + "] = [" + internal::Text(b.min_deg) + ", " +
+                            internal::Text(b.max_deg) + "]: 0 <= min_deg <= max_deg <= 180");
   }
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  return true;
 }
 
 std::vector<IssaLine> DetectIssaLinesFromEdges(const cv::Mat& edges,

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 #include "core/timer.h"
 
 namespace lineseg {
@@ -12,12 +13,9 @@ namespace {
 }  // namespace
 
 bool IssaMethodOptions::Check(std::string* error) const {
-  std::string e;
-  if (!lines.Check(&e)) {
-    if (error) *error = "issa: " + e;
-    return false;
-  }
-  return polygons.Check(error);
+  LINESEG_OPTION_NESTED(lines);
+  LINESEG_OPTION_NESTED(polygons);
+  return true;
 }
 
 IssaMethodResult SegmentIssa(const cv::Mat& grey, const cv::Mat& yuv,

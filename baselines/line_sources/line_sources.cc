@@ -8,33 +8,11 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
+#include "core/strings.h"
 
 namespace lineseg {
 namespace {
-
-// Records the first failed range check as "<name> must be <rule>, got <value>".
-class RangeChecker {
- public:
-  RangeChecker(const char* prefix) : prefix_(prefix) {}
-  template <typename T>
-  void Require(bool ok, const char* name, const char* rule, T value) {
-    if (ok || !message_.empty()) return;
-    std::ostringstream m;
-    m << prefix_ << name << " must be " << rule << ", got " << value;
-    message_ = m.str();
-  }
-  bool Done(std::string* error) const {
-    if (message_.empty()) return true;
-    if (error) *error = message_;
-    return false;
-  }
-
- private:
-  const char* prefix_;
-  std::string message_;
-};
-
-bool ValidAperture(int a) { return a == 3 || a == 5 || a == 7; }
 
 void RequireGrey(const cv::Mat& grey, const char* source) {
   if (grey.empty()) throw Error(std::string("line source '") + source + "': empty image");
@@ -63,58 +41,50 @@ std::vector<LineSegment> ToSegments(const std::vector<cv::Vec4f>& lines, double 
 }  // namespace
 
 bool LsdSourceOptions::Check(std::string* error) const {
-  RangeChecker c("lsd.");
-  c.Require(refine >= 0 && refine <= 2, "refine", "0, 1 or 2", refine);
-  c.Require(scale > 0.0 && scale <= 1.0, "scale", "in (0, 1]", scale);
-  c.Require(sigma_scale > 0.0, "sigma_scale", "> 0", sigma_scale);
-  c.Require(quant > 0.0, "quant", "> 0", quant);
-  c.Require(angle_tolerance_deg > 0.0 && angle_tolerance_deg < 180.0, "angle_tolerance_deg",
-            "in (0, 180)", angle_tolerance_deg);
-  c.Require(std::isfinite(log_eps), "log_eps", "finite", log_eps);
-  c.Require(density_threshold > 0.0 && density_threshold <= 1.0, "density_threshold",
-            "in (0, 1]", density_threshold);
-  c.Require(n_bins >= 1, "n_bins", ">= 1", n_bins);
-  return c.Done(error);
+  LINESEG_OPTION_ONE_OF("lsd", refine, 0, 1, 2);
+  LINESEG_OPTION_IN_OPEN_BELOW("lsd", scale, 0.0, 1.0);
+  LINESEG_OPTION_GT("lsd", sigma_scale, 0.0);
+  LINESEG_OPTION_GT("lsd", quant, 0.0);
+  LINESEG_OPTION_IN_OPEN("lsd", angle_tolerance_deg, 0.0, 180.0);
+  LINESEG_OPTION_FINITE("lsd", log_eps);
+  LINESEG_OPTION_IN_OPEN_BELOW("lsd", density_threshold, 0.0, 1.0);
+  LINESEG_OPTION_GE("lsd", n_bins, 1);
+  return true;
 }
 
 bool EdLinesSourceOptions::Check(std::string* error) const {
-  RangeChecker c("edlines.");
-  c.Require(gradient_operator >= 0 && gradient_operator <= 3, "gradient_operator",
-            "0 (Prewitt), 1 (Sobel), 2 (Scharr) or 3 (LSD)", gradient_operator);
-  c.Require(gradient_threshold >= 0, "gradient_threshold", ">= 0", gradient_threshold);
-  c.Require(anchor_threshold >= 0, "anchor_threshold", ">= 0", anchor_threshold);
-  c.Require(scan_interval >= 1, "scan_interval", ">= 1", scan_interval);
-  c.Require(min_path_length >= 2, "min_path_length", ">= 2", min_path_length);
-  c.Require(sigma > 0.0, "sigma", "> 0", sigma);
-  c.Require(min_line_length == -1 || min_line_length >= 2, "min_line_length", "-1 (automatic) or >= 2",
-            min_line_length);
-  c.Require(line_fit_error_threshold > 0.0, "line_fit_error_threshold", "> 0",
-            line_fit_error_threshold);
-  return c.Done(error);
+  // gradient_operator: 0 Prewitt, 1 Sobel, 2 Scharr, 3 LSD.
+  LINESEG_OPTION_IN("edlines", gradient_operator, 0, 3);
+  LINESEG_OPTION_GE("edlines", gradient_threshold, 0);
+  LINESEG_OPTION_GE("edlines", anchor_threshold, 0);
+  LINESEG_OPTION_GE("edlines", scan_interval, 1);
+  LINESEG_OPTION_GE("edlines", min_path_length, 2);
+  LINESEG_OPTION_GT("edlines", sigma, 0.0);
+  LINESEG_OPTION_RULE("edlines", min_line_length == -1 || min_line_length >= 2,
+                      "min_line_length = -1 (automatic) or >= 2");
+  LINESEG_OPTION_GT("edlines", line_fit_error_threshold, 0.0);
+  return true;
 }
 
 bool FldSourceOptions::Check(std::string* error) const {
-  RangeChecker c("fld.");
-  c.Require(length_threshold >= 0, "length_threshold", ">= 0", length_threshold);
-  c.Require(distance_threshold > 0.0, "distance_threshold", "> 0", distance_threshold);
-  c.Require(canny_low >= 0.0, "canny_low", ">= 0", canny_low);
-  c.Require(canny_high >= canny_low, "canny_high", ">= canny_low", canny_high);
-  c.Require(canny_aperture == 0 || ValidAperture(canny_aperture), "canny_aperture",
-            "0, 3, 5 or 7", canny_aperture);
-  return c.Done(error);
+  LINESEG_OPTION_GE("fld", length_threshold, 0);
+  LINESEG_OPTION_GT("fld", distance_threshold, 0.0);
+  LINESEG_OPTION_GE("fld", canny_low, 0.0);
+  LINESEG_OPTION_GE("fld", canny_high, canny_low);
+  LINESEG_OPTION_ONE_OF("fld", canny_aperture, 0, 3, 5, 7);
+  return true;
 }
 
 bool HoughPSourceOptions::Check(std::string* error) const {
-  RangeChecker c("houghp.");
-  c.Require(canny_low >= 0.0, "canny_low", ">= 0", canny_low);
-  c.Require(canny_high >= canny_low, "canny_high", ">= canny_low", canny_high);
-  c.Require(ValidAperture(canny_aperture), "canny_aperture", "3, 5 or 7", canny_aperture);
-  c.Require(rho_px > 0.0, "rho_px", "> 0", rho_px);
-  c.Require(theta_deg > 0.0 && theta_deg <= 90.0, "theta_deg", "in (0, 90]", theta_deg);
-  c.Require(votes >= 1, "votes", ">= 1", votes);
-  c.Require(min_length_px >= 0.0, "min_length_px", ">= 0", min_length_px);
-  c.Require(max_gap_px >= 0.0, "max_gap_px", ">= 0", max_gap_px);
-  return c.Done(error);
+  LINESEG_OPTION_GE("houghp", canny_low, 0.0);
+  LINESEG_OPTION_GE("houghp", canny_high, canny_low);
+  LINESEG_OPTION_ONE_OF("houghp", canny_aperture, 3, 5, 7);
+  LINESEG_OPTION_GT("houghp", rho_px, 0.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("houghp", theta_deg, 0.0, 90.0);
+  LINESEG_OPTION_GE("houghp", votes, 1);
+  LINESEG_OPTION_GE("houghp", min_length_px, 0.0);
+  LINESEG_OPTION_GE("houghp", max_gap_px, 0.0);
+  return true;
 }
 
 const std::vector<std::string>& LineSourceNames() {
@@ -130,11 +100,8 @@ bool LineSourceOptions::Check(std::string* error) const {
   if (source == "houghp") return houghp.Check(error);
   if (source == "paper") return paper.Check(error);
   if (source == "issa") return issa.Check(error);
-  if (error) {
-    std::string names;
-    for (const std::string& n : LineSourceNames()) names += (names.empty() ? "" : ", ") + n;
-    *error = "unknown line source '" + source + "' (valid: " + names + ")";
-  }
+  if (error)
+    *error = "unknown line source '" + source + "' (valid: " + JoinStrings(LineSourceNames(), ", ") + ")";
   return false;
 }
 

@@ -112,7 +112,8 @@ class RingTracer {
 
 }  // namespace
 
-std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat& yuv) {
+std::vector<Region> RegionsFromLabels(const cv::Mat& labels, const cv::Mat& yuv,
+                                      std::vector<int>* label_values) {
   if (labels.empty() || labels.type() != CV_32SC1)
     throw Error("regions: the label image must be a non-empty CV_32SC1 image");
   if (!yuv.empty() && (yuv.type() != CV_8UC3 || yuv.size() != labels.size()))
@@ -124,9 +125,9 @@ std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat&
   std::vector<int> values;
   const std::vector<int> ids = RegionIds(lab, &values);
   const int num_regions = static_cast<int>(values.size());
-  std::vector<LabelRegion> regions(num_regions);
+  std::vector<Region> regions(num_regions);
   std::vector<Eigen::Vector3d> sums(num_regions, Eigen::Vector3d::Zero());
-  for (int r = 0; r < num_regions; ++r) regions[r].label = values[r];
+  for (int r = 0; r < num_regions; ++r) regions[r].id = r;
 
   // Areas, colour sums, 4-connected pieces and adjacent pairs, in one raster pass.
   DisjointSets pieces(w * h);
@@ -135,7 +136,7 @@ std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat&
     const cv::Vec3b* row = yuv.empty() ? nullptr : yuv.ptr<cv::Vec3b>(y);
     for (int x = 0; x < w; ++x) {
       const int i = y * w + x, id = ids[i];
-      ++regions[id].area;
+      ++regions[id].pixel_count;
       if (row) sums[id] += Eigen::Vector3d(row[x][0], row[x][1], row[x][2]);
       for (const int j : {x + 1 < w ? i + 1 : -1, y + 1 < h ? i + w : -1}) {
         if (j < 0) continue;
@@ -152,7 +153,8 @@ std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat&
   }
   for (int r = 0; r < num_regions; ++r) {
     std::sort(regions[r].neighbours.begin(), regions[r].neighbours.end());
-    if (!yuv.empty()) regions[r].mean_yuv = sums[r] / static_cast<double>(regions[r].area);
+    regions[r].area = static_cast<double>(regions[r].pixel_count);
+    if (!yuv.empty()) regions[r].mean_yuv = sums[r] / static_cast<double>(regions[r].pixel_count);
   }
 
   // Outlines. The first ring met in raster order for a piece starts at the top side of the
@@ -164,7 +166,7 @@ std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat&
       for (int s = 0; s < 4; ++s) {
         if (!tracer.IsBoundary(x, y, s) || tracer.Visited(x, y, s)) continue;
         const int i = y * w + x, piece = pieces.Find(i);
-        MultiPolygon& outline = regions[ids[i]].outline;
+        MultiPolygon& outline = regions[ids[i]].polygons;
         Ring ring = tracer.Trace(x, y, s);
         if (SignedArea(ring) > 0) {
           if (polygon_of_piece[piece] >= 0)
@@ -179,6 +181,7 @@ std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat&
       }
     }
   }
+  if (label_values) *label_values = std::move(values);
   return regions;
 }
 

@@ -21,21 +21,18 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/region.h"
 
 namespace lineseg {
 
-struct LabelRegion {
-  int label = 0;               // the value of the region's pixels in the label image
-  MultiPolygon outline;        // exact pixel-border outline, see above
-  Eigen::Vector3d mean_yuv = Eigen::Vector3d::Zero();  // mean of the YUV image, per channel
-  long area = 0;               // pixel count (== Area(outline))
-  std::vector<int> neighbours;  // indices of 4-adjacent regions, ascending
-};
-
-// Regions of `labels` (CV_32SC1, any values), ordered by ascending label value; a region's
-// index in the result is its id. `yuv` (CV_8UC3, same size) gives the mean colours; pass an
-// empty Mat to leave them zero. Two regions are neighbours when a pixel of one is 4-adjacent
-// to a pixel of the other. O(pixels). Throws Error on a type or size mismatch.
-std::vector<LabelRegion> RegionsFromLabels(const cv::Mat& labels, const cv::Mat& yuv);
+// Regions (core/region.h) of `labels` (CV_32SC1, any values), ordered by ascending label
+// value; a region's index in the result is its id, and (*label_values)[id], when asked for,
+// the value of its pixels. polygons: the exact pixel-border outline above; area ==
+// pixel_count == the number of its pixels; faces = 0. `yuv` (CV_8UC3, same size) gives the
+// mean colours; pass an empty Mat to leave them zero. Two regions are neighbours when a
+// pixel of one is 4-adjacent to a pixel of the other. O(pixels). Throws Error on a type or
+// size mismatch.
+std::vector<Region> RegionsFromLabels(const cv::Mat& labels, const cv::Mat& yuv,
+                                      std::vector<int>* label_values = nullptr);
 
 }  // namespace lineseg

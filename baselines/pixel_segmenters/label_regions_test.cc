@@ -50,46 +50,49 @@ TEST(RegionsFromLabels, SquareWithAHole) {
   cv::Mat labels(10, 10, CV_32SC1, cv::Scalar(0));
   labels(cv::Rect(2, 2, 6, 6)).setTo(1);
   labels(cv::Rect(4, 4, 2, 2)).setTo(2);
-  const std::vector<LabelRegion> regions = RegionsFromLabels(labels, cv::Mat());
+  std::vector<int> values;
+  const std::vector<Region> regions = RegionsFromLabels(labels, cv::Mat(), &values);
   ASSERT_EQ(regions.size(), 3u);
 
-  const LabelRegion& square = regions[1];
-  EXPECT_EQ(square.label, 1);
+  const Region& square = regions[1];
+  EXPECT_EQ(values[1], 1);
   EXPECT_EQ(square.area, 32);
-  ASSERT_EQ(square.outline.size(), 1u);
-  ExpectRingEq(square.outline[0].outer, PixelRect(2, 2, 7, 7), "square outer");
-  ASSERT_EQ(square.outline[0].holes.size(), 1u);
-  ExpectRingEq(square.outline[0].holes[0], Reversed(PixelRect(4, 4, 5, 5)), "square hole");
-  EXPECT_GT(SignedArea(square.outline[0].outer), 0.0);
-  EXPECT_LT(SignedArea(square.outline[0].holes[0]), 0.0);
-  EXPECT_NEAR(Area(square.outline), 32.0, kExact);
+  EXPECT_EQ(square.pixel_count, 32);
+  EXPECT_EQ(square.faces, 0);
+  ASSERT_EQ(square.polygons.size(), 1u);
+  ExpectRingEq(square.polygons[0].outer, PixelRect(2, 2, 7, 7), "square outer");
+  ASSERT_EQ(square.polygons[0].holes.size(), 1u);
+  ExpectRingEq(square.polygons[0].holes[0], Reversed(PixelRect(4, 4, 5, 5)), "square hole");
+  EXPECT_GT(SignedArea(square.polygons[0].outer), 0.0);
+  EXPECT_LT(SignedArea(square.polygons[0].holes[0]), 0.0);
+  EXPECT_NEAR(Area(square.polygons), 32.0, kExact);
   EXPECT_EQ(square.neighbours, (std::vector<int>{0, 2}));
 
-  const LabelRegion& background = regions[0];
+  const Region& background = regions[0];
   EXPECT_EQ(background.area, 64);
-  ASSERT_EQ(background.outline.size(), 1u);
-  ExpectRingEq(background.outline[0].outer, PixelRect(0, 0, 9, 9), "background outer");
-  ASSERT_EQ(background.outline[0].holes.size(), 1u);
-  ExpectRingEq(background.outline[0].holes[0], Reversed(PixelRect(2, 2, 7, 7)),
+  ASSERT_EQ(background.polygons.size(), 1u);
+  ExpectRingEq(background.polygons[0].outer, PixelRect(0, 0, 9, 9), "background outer");
+  ASSERT_EQ(background.polygons[0].holes.size(), 1u);
+  ExpectRingEq(background.polygons[0].holes[0], Reversed(PixelRect(2, 2, 7, 7)),
                "background hole");
   EXPECT_EQ(background.neighbours, (std::vector<int>{1}));
 
   EXPECT_EQ(regions[2].area, 4);
-  EXPECT_TRUE(regions[2].outline[0].holes.empty());
+  EXPECT_TRUE(regions[2].polygons[0].holes.empty());
   EXPECT_EQ(regions[2].neighbours, (std::vector<int>{1}));
 }
 
 TEST(RegionsFromLabels, TwoTouchingRectanglesKeepTheirLabelValues) {
   cv::Mat labels(5, 10, CV_32SC1, cv::Scalar(7));
   labels(cv::Rect(0, 0, 4, 5)).setTo(5);
-  const std::vector<LabelRegion> regions = RegionsFromLabels(labels, cv::Mat());
+  std::vector<int> values;
+  const std::vector<Region> regions = RegionsFromLabels(labels, cv::Mat(), &values);
   ASSERT_EQ(regions.size(), 2u);
-  EXPECT_EQ(regions[0].label, 5);
-  EXPECT_EQ(regions[1].label, 7);
-  ASSERT_EQ(regions[0].outline.size(), 1u);
-  ASSERT_EQ(regions[1].outline.size(), 1u);
-  ExpectRingEq(regions[0].outline[0].outer, PixelRect(0, 0, 3, 4), "left");
-  ExpectRingEq(regions[1].outline[0].outer, PixelRect(4, 0, 9, 4), "right");
+  EXPECT_EQ(values, (std::vector<int>{5, 7}));
+  ASSERT_EQ(regions[0].polygons.size(), 1u);
+  ASSERT_EQ(regions[1].polygons.size(), 1u);
+  ExpectRingEq(regions[0].polygons[0].outer, PixelRect(0, 0, 3, 4), "left");
+  ExpectRingEq(regions[1].polygons[0].outer, PixelRect(4, 0, 9, 4), "right");
   EXPECT_EQ(regions[0].area, 20);
   EXPECT_EQ(regions[1].area, 30);
   EXPECT_EQ(regions[0].neighbours, (std::vector<int>{1}));
@@ -100,16 +103,17 @@ TEST(RegionsFromLabels, DiagonalPixelsAreSeparatePiecesSharingACorner) {
   // 1 0
   // 0 1   each label is two 4-connected pieces that touch at the centre corner (0.5, 0.5).
   cv::Mat labels = (cv::Mat_<int>(2, 2) << 1, 0, 0, 1);
-  const std::vector<LabelRegion> regions = RegionsFromLabels(labels, cv::Mat());
+  std::vector<int> values;
+  const std::vector<Region> regions = RegionsFromLabels(labels, cv::Mat(), &values);
   ASSERT_EQ(regions.size(), 2u);
-  for (const LabelRegion& r : regions) {
-    ASSERT_EQ(r.outline.size(), 2u) << "label " << r.label;
-    EXPECT_EQ(r.outline[0].outer.size(), 4u);
-    EXPECT_EQ(r.outline[1].outer.size(), 4u);
-    EXPECT_NEAR(Area(r.outline), 2.0, kExact);
+  for (const Region& r : regions) {
+    ASSERT_EQ(r.polygons.size(), 2u) << "label " << values[r.id];
+    EXPECT_EQ(r.polygons[0].outer.size(), 4u);
+    EXPECT_EQ(r.polygons[1].outer.size(), 4u);
+    EXPECT_NEAR(Area(r.polygons), 2.0, kExact);
   }
-  ExpectRingEq(regions[1].outline[0].outer, PixelRect(0, 0, 0, 0), "label 1, first piece");
-  ExpectRingEq(regions[1].outline[1].outer, PixelRect(1, 1, 1, 1), "label 1, second piece");
+  ExpectRingEq(regions[1].polygons[0].outer, PixelRect(0, 0, 0, 0), "label 1, first piece");
+  ExpectRingEq(regions[1].polygons[1].outer, PixelRect(1, 1, 1, 1), "label 1, second piece");
   EXPECT_EQ(regions[0].neighbours, (std::vector<int>{1}));
 }
 
@@ -121,16 +125,17 @@ TEST(RegionsFromLabels, CavityOpenThroughADiagonalGapIsNoHole) {
                                             1, 0, 1, 0,
                                             1, 1, 0, 0,
                                             0, 0, 0, 0);
-  const std::vector<LabelRegion> regions = RegionsFromLabels(labels, cv::Mat());
+  std::vector<int> values;
+  const std::vector<Region> regions = RegionsFromLabels(labels, cv::Mat(), &values);
   ASSERT_EQ(regions.size(), 2u);
-  const LabelRegion& ring = regions[1];
-  ASSERT_EQ(ring.outline.size(), 1u);
-  EXPECT_TRUE(ring.outline[0].holes.empty());
-  EXPECT_NEAR(Area(ring.outline), 7.0, kExact);
+  const Region& ring = regions[1];
+  ASSERT_EQ(ring.polygons.size(), 1u);
+  EXPECT_TRUE(ring.polygons[0].holes.empty());
+  EXPECT_NEAR(Area(ring.polygons), 7.0, kExact);
   EXPECT_EQ(ring.area, 7);
   // The background is two 4-connected pieces: the cavity pixel and the rest.
-  ASSERT_EQ(regions[0].outline.size(), 2u);
-  EXPECT_NEAR(Area(regions[0].outline), 9.0, kExact);
+  ASSERT_EQ(regions[0].polygons.size(), 2u);
+  EXPECT_NEAR(Area(regions[0].polygons), 9.0, kExact);
 }
 
 TEST(RegionsFromLabels, MeanYuvIsThePerRegionMean) {
@@ -139,7 +144,7 @@ TEST(RegionsFromLabels, MeanYuvIsThePerRegionMean) {
   cv::Mat yuv(4, 4, CV_8UC3, cv::Scalar(10, 20, 30));
   yuv(cv::Rect(0, 0, 2, 4)).setTo(cv::Scalar(100, 110, 120));
   yuv.at<cv::Vec3b>(0, 3) = cv::Vec3b(18, 20, 30);  // region 0's Y mean: (7*10 + 18) / 8 = 11
-  const std::vector<LabelRegion> regions = RegionsFromLabels(labels, yuv);
+  const std::vector<Region> regions = RegionsFromLabels(labels, yuv);
   ASSERT_EQ(regions.size(), 2u);
   EXPECT_DOUBLE_EQ(regions[0].mean_yuv.x(), 11.0);
   EXPECT_DOUBLE_EQ(regions[0].mean_yuv.y(), 20.0);
@@ -161,15 +166,17 @@ TEST(RegionsFromLabels, OutlinesRasterizeBackToTheirPixelsOnSeededBlobs) {
     for (int x = 0; x < noise.cols; ++x)
       labels.at<int>(y, x) = std::min(3, static_cast<int>((noise.at<float>(y, x) - lo) /
                                                           (hi - lo) * 4.0));
-  const std::vector<LabelRegion> regions = RegionsFromLabels(labels, cv::Mat());
+  std::vector<int> values;
+  const std::vector<Region> regions = RegionsFromLabels(labels, cv::Mat(), &values);
   ASSERT_EQ(regions.size(), 4u);
   long total = 0;
   int holes = 0, pieces = 0;
-  for (const LabelRegion& r : regions) {
-    EXPECT_NEAR(Area(r.outline), static_cast<double>(r.area), kExact) << "label " << r.label;
-    EXPECT_EQ(r.area, cv::countNonZero(labels == r.label));
-    total += r.area;
-    for (const Polygon& p : r.outline) {
+  for (const Region& r : regions) {
+    EXPECT_NEAR(Area(r.polygons), static_cast<double>(r.area), kExact) << "label " << values[r.id];
+    EXPECT_EQ(r.area, cv::countNonZero(labels == values[r.id]));
+    EXPECT_EQ(r.pixel_count, static_cast<int64_t>(r.area));
+    total += r.pixel_count;
+    for (const Polygon& p : r.polygons) {
       holes += static_cast<int>(p.holes.size());
       ++pieces;
       for (const Vec2& v : p.outer) {
@@ -178,9 +185,9 @@ TEST(RegionsFromLabels, OutlinesRasterizeBackToTheirPixelsOnSeededBlobs) {
       }
     }
     cv::Mat raster(labels.size(), CV_32SC1, cv::Scalar(-1));
-    RasterizeMultiPolygon(r.outline, r.label, &raster);
-    EXPECT_EQ(cv::countNonZero((raster == r.label) != (labels == r.label)), 0)
-        << "label " << r.label;
+    RasterizeMultiPolygon(r.polygons, values[r.id], &raster);
+    EXPECT_EQ(cv::countNonZero((raster == values[r.id]) != (labels == values[r.id])), 0)
+        << "label " << values[r.id];
   }
   EXPECT_EQ(total, labels.rows * labels.cols);
   // The seed is chosen so the case is not trivial.

@@ -13,7 +13,7 @@ namespace lineseg {
 
 struct PixelRegionsResult {
   cv::Mat labels;                   // CV_32SC1, the method's labels
-  std::vector<LabelRegion> regions;  // RegionsFromLabels(labels, yuv)
+  std::vector<Region> regions;  // RegionsFromLabels(labels, yuv)
   double ms_segment = 0.0;           // wall-clock time of the label image
   double ms_regions = 0.0;           // wall-clock time of outlines, means and neighbours
 };

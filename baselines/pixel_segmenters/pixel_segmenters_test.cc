@@ -36,11 +36,11 @@ ThreeRectangles DrawThreeRectangles() {
   return t;
 }
 
-void ExpectRegionsMatch(const std::vector<LabelRegion>& regions, const ThreeRectangles& t) {
+void ExpectRegionsMatch(const std::vector<Region>& regions, const ThreeRectangles& t) {
   ASSERT_EQ(regions.size(), 3u);
   for (size_t i = 0; i < t.truth.size(); ++i) {
     double best = 0.0;
-    for (const LabelRegion& r : regions) best = std::max(best, IoU(r.outline, t.truth[i]));
+    for (const Region& r : regions) best = std::max(best, IoU(r.polygons, t.truth[i]));
     EXPECT_GE(best, kMinIoU) << "rectangle " << i;
   }
 }

@@ -32,6 +32,9 @@ std::vector<BoundOption> IssaTable(IssaLineOptions* o) {
                  "a supported run may have gaps up to this"),
       BindNumber("issa.min_segment_length_px", &o->min_segment_length_px, 0, kInf, "px",
                  "shorter supported runs are no segment"),
+      BindBool("issa.refine", &o->refine,
+               "refit each line to its supported pixels by total least squares (ours, in the "
+               "baseline's favour); false: the raw Hough lines"),
   };
 }
 
@@ -140,32 +143,24 @@ std::vector<AngleBand> BandsFromJson(const Json& v, const std::string& where) {
 
 }  // namespace
 
+// Every option of the table, from the table itself (so that none can be left out).
 Json ToJson(const IssaLineOptions& o) {
+  IssaLineOptions copy = o;
+  Json j = BoundOptionsToJson(IssaTable(&copy))["issa"];
   Json bands = Json::array();
   for (const AngleBand& b : o.bands) bands.push_back({b.min_deg, b.max_deg});
-  return {{"rho_step_px", o.rho_step_px},
-          {"theta_step_deg", o.theta_step_deg},
-          {"min_votes", o.min_votes},
-          {"bands", bands},
-          {"nms_rho_px", o.nms_rho_px},
-          {"nms_theta_deg", o.nms_theta_deg},
-          {"max_lines", o.max_lines},
-          {"support_distance_px", o.support_distance_px},
-          {"max_gap_px", o.max_gap_px},
-          {"min_segment_length_px", o.min_segment_length_px}};
+  j["bands"] = bands;
+  return j;
 }
 
 Json ToJson(const FelzenszwalbOptions& o) {
-  return {{"sigma_px", o.sigma_px}, {"k", o.k}, {"min_size_px", o.min_size_px}};
+  FelzenszwalbOptions copy = o;
+  return BoundOptionsToJson(FelzenszwalbTable(&copy))["felzenszwalb"];
 }
 
 Json ToJson(const MeanShiftOptions& o) {
-  return {{"spatial_radius_px", o.spatial_radius_px},
-          {"colour_radius", o.colour_radius},
-          {"max_pyramid_level", o.max_pyramid_level},
-          {"max_iterations", o.max_iterations},
-          {"join_distance", o.join_distance},
-          {"min_region_px", o.min_region_px}};
+  MeanShiftOptions copy = o;
+  return BoundOptionsToJson(MeanShiftTable(&copy))["meanshift"];
 }
 
 void UpdateFromJson(const Json& j, const std::string& where, IssaLineOptions* o) {

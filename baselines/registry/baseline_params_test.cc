@@ -19,6 +19,7 @@ TEST(BaselineParams, RoundTripsEveryIssaOption) {
   changed.support_distance_px = 2.5;
   changed.max_gap_px = 7;
   changed.min_segment_length_px = 9;
+  changed.refine = false;
   IssaLineOptions read;
   UpdateFromJson(ToJson(changed), "params.issa", &read);
   // Comparing the JSON compares every field, and ToJson of the defaults differs in each.

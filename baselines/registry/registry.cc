@@ -17,19 +17,6 @@
 namespace lineseg {
 namespace {
 
-// LabelRegion (pixel methods) -> the output region; ids are positions, as for the paper's
-// regions, but ordered by label (pixel regions have no convex faces: faces = 0).
-std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<LabelRegion>& regions) {
-  std::vector<SegmentedRegion> out;
-  out.reserve(regions.size());
-  for (size_t i = 0; i < regions.size(); ++i) {
-    const LabelRegion& r = regions[i];
-    out.push_back({static_cast<int>(i), r.outline, r.mean_yuv, static_cast<double>(r.area), 0,
-                   r.neighbours});
-  }
-  return out;
-}
-
 TimedLines DetectPaperSource(const cv::Mat& grey, const MethodOptions& options) {
   const LineDetection d = DetectPaperLines(grey, options.paper.lines);
   return {d.segments, d.ms_edges, d.ms_thinning + d.ms_chains + d.ms_fit};
@@ -198,10 +185,7 @@ bool MethodOptions::Check(std::string* error) const {
   }
   if (!paper.Check(error)) return false;
   const MethodEntry& entry = *Entry();
-  if (entry.lines == "issa" && !issa.Check(&e)) {
-    if (error) *error = "issa." + e;
-    return false;
-  }
+  if (entry.lines == "issa" && !issa.Check(error)) return false;
   if (entry.HasLines() && entry.lines != "issa" && entry.lines != "paper") {
     LineSourceOptions ls = line_sources;
     ls.source = entry.lines;
@@ -259,7 +243,7 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   if (!entry.HasLines()) {
     // The pixel methods segment colour: the (unsmoothed) BGR image at the processed size.
     const PixelRegionsResult r = entry.segment_pixels(ToBgr8(image), pre.yuv, options);
-    s.regions = ToSegmentedRegions(r.regions);
+    s.regions = r.regions;  // ids are positions, ordered by label (RegionsFromLabels)
     s.timing_ms.extra = {{"segment", r.ms_segment}, {"regions", r.ms_regions}};
   } else {
     const TimedLines lines = DetectLinesWithSource(pre.grey, options);

@@ -32,7 +32,7 @@ cv::Mat DrawCorridor() {
 
 double TotalArea(const Segmentation& s) {
   double a = 0.0;
-  for (const SegmentedRegion& r : s.regions) a += Area(r.polygons);
+  for (const Region& r : s.regions) a += Area(r.polygons);
   return a;
 }
 
@@ -165,7 +165,7 @@ TEST(Methods, RegionMethodsPartitionTheImageAndReportTheirStages) {
     ASSERT_EQ(s.timing_ms.extra.size(), 2u);
     EXPECT_EQ(s.timing_ms.extra[0].first, "segment");
     EXPECT_EQ(s.timing_ms.extra[1].first, "regions");
-    for (const SegmentedRegion& r : s.regions) EXPECT_EQ(r.faces, 0);
+    for (const Region& r : s.regions) EXPECT_EQ(r.faces, 0);
   }
 }
 

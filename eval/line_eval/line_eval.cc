@@ -1,5 +1,7 @@
 #include "eval/line_eval/line_eval.h"
 
+#include "core/option_checks.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
@@ -38,24 +40,17 @@ Json ScoresToJson(const LineScores& s) {
 }  // namespace
 
 bool LineEvalOptions::Check(std::string* error) const {
-  std::string why;
+  LINESEG_OPTION_RULE("lines", !sources.empty(), "at least one line source");
   std::set<std::string> seen;
-  if (sources.empty()) why = "no line source given";
   for (const std::string& s : sources) {
-    if (!why.empty()) break;
-    if (!seen.insert(s).second) {
-      why = "line source '" + s + "' given twice";
-      break;
-    }
+    LINESEG_OPTION_RULE("lines", seen.insert(s).second, "each source once ('" + s + "' twice)");
     LineSourceOptions o = source_options;
     o.source = s;
-    if (!o.Check(&why)) break;
+    LINESEG_OPTION_NESTED(o);
   }
-  if (why.empty() && repeats < 1) why = "repeats must be >= 1, got " + std::to_string(repeats);
-  if (why.empty() && !match.Check(&why)) why = "match: " + why;
-  if (why.empty()) return true;
-  if (error) *error = why;
-  return false;
+  LINESEG_OPTION_RULE("lines", repeats >= 1, "--repeats >= 1 (got " + std::to_string(repeats) + ")");
+  LINESEG_OPTION_NESTED(match);
+  return true;
 }
 
 LineEvalResult EvaluateLineSources(const std::vector<LineDatasetImage>& dataset,

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 namespace {
@@ -69,15 +70,10 @@ Interval CapsuleInterval(const Vec2& a, const Vec2& u, const Vec2& p, const Vec2
 }  // namespace
 
 bool LineMatchOptions::Check(std::string* error) const {
-  std::ostringstream why;
-  if (!(max_distance_px >= 0.0) || !std::isfinite(max_distance_px)) {
-    why << "max_distance_px must be a finite number >= 0, got " << max_distance_px;
-  } else if (!(max_angle_deg >= 0.0 && max_angle_deg <= 90.0)) {
-    why << "max_angle_deg must be in [0, 90], got " << max_angle_deg;
-  }
-  if (why.str().empty()) return true;
-  if (error) *error = why.str();
-  return false;
+  LINESEG_OPTION_FINITE("match", max_distance_px);
+  LINESEG_OPTION_GE("match", max_distance_px, 0.0);
+  LINESEG_OPTION_IN("match", max_angle_deg, 0.0, 90.0);
+  return true;
 }
 
 double CoveredLength(const LineSegment& segment, const std::vector<LineSegment>& by,

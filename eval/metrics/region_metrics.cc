@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 #include "core/polygon_ops.h"
 #include "eval/metrics/assignment.h"
 
@@ -15,12 +16,6 @@ namespace lineseg {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-bool CheckFraction(const char* name, double value, std::ostringstream* why) {
-  if (value > 0.0 && value <= 1.0) return true;
-  *why << name << " must be in (0, 1], got " << value;
-  return false;
-}
 
 template <typename T>
 void RequireUniqueIds(const std::vector<T>& items, const char* what) {
@@ -46,18 +41,12 @@ PreparedShape PrepareShape(const MultiPolygon& mp) {
 }
 
 bool RegionMetricOptions::Check(std::string* error) const {
-  std::ostringstream why;
-  if (!(min_object_area_px2 >= 0.0) || !std::isfinite(min_object_area_px2)) {
-    why << "min_object_area_px2 must be a finite number >= 0, got " << min_object_area_px2;
-  } else if (CheckFraction("recall_min_iou", recall_min_iou, &why) &&
-             CheckFraction("over_segmentation_region_fraction",
-                           over_segmentation_region_fraction, &why) &&
-             CheckFraction("under_segmentation_object_fraction",
-                           under_segmentation_object_fraction, &why)) {
-    return true;
-  }
-  if (error) *error = why.str();
-  return false;
+  LINESEG_OPTION_FINITE("regions", min_object_area_px2);
+  LINESEG_OPTION_GE("regions", min_object_area_px2, 0.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("regions", recall_min_iou, 0.0, 1.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("regions", over_segmentation_region_fraction, 0.0, 1.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("regions", under_segmentation_object_fraction, 0.0, 1.0);
+  return true;
 }
 
 namespace {
@@ -116,7 +105,7 @@ PairAreas ComputePairAreas(const std::vector<PreparedShape>& object_shapes,
 
 // The one-to-one matching (maximal total IoU), each object's best region, and the over- and
 // under-segmentation counts of every pair.
-void MatchAndCount(const std::vector<PredictedRegion>& regions,
+void MatchAndCount(const std::vector<Region>& regions,
                    const std::vector<PreparedShape>& object_shapes,
                    const std::vector<PreparedShape>& region_shapes, const std::vector<int>& scored,
                    const PairAreas& pairs, const RegionMetricOptions& options,
@@ -213,7 +202,7 @@ void SummarizeClasses(const std::vector<int>& scored, const RegionMetricOptions&
 }  // namespace
 
 RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
-                          const std::vector<PredictedRegion>& regions,
+                          const std::vector<Region>& regions,
                           const RegionMetricOptions& options) {
   std::string error;
   if (!options.Check(&error)) throw Error("region metric options: " + error);

@@ -36,17 +36,13 @@
 
 #include "core/geometry.h"
 #include "core/polygon_ops.h"
+#include "core/region.h"
 
 namespace lineseg {
 
 struct GroundTruthObject {
   int id = 0;
   std::string class_name;  // floor, ceiling, wall, door, other
-  MultiPolygon polygons;
-};
-
-struct PredictedRegion {
-  int id = 0;
   MultiPolygon polygons;
 };
 
@@ -131,7 +127,7 @@ PreparedShape PrepareShape(const MultiPolygon& mp);
 
 // Throws Error when the options fail Check() or ids repeat.
 RegionScores ScoreRegions(const std::vector<GroundTruthObject>& objects,
-                          const std::vector<PredictedRegion>& regions,
+                          const std::vector<Region>& regions,
                           const RegionMetricOptions& options);
 
 }  // namespace lineseg

@@ -20,7 +20,7 @@ MultiPolygon Rect(double x0, double y0, double x1, double y1) {
 TEST(ScoreRegions, IdenticalPolygonsScorePerfectly) {
   const std::vector<GroundTruthObject> gt{{1, "floor", Rect(0, 200, 384, 288)},
                                           {2, "wall", Rect(0, 0, 100, 200)}};
-  const std::vector<PredictedRegion> pred{{7, Rect(0, 0, 100, 200)},
+  const std::vector<Region> pred{{7, Rect(0, 0, 100, 200)},
                                           {8, Rect(0, 200, 384, 288)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   ASSERT_EQ(s.all.objects, 2);
@@ -39,7 +39,7 @@ TEST(ScoreRegions, IdenticalPolygonsScorePerfectly) {
 
 TEST(ScoreRegions, ObjectSplitInTwoHalvesIsOverSegmented) {
   const std::vector<GroundTruthObject> gt{{1, "wall", Rect(0, 0, 100, 50)}};
-  const std::vector<PredictedRegion> pred{{1, Rect(0, 0, 50, 50)}, {2, Rect(50, 0, 100, 50)}};
+  const std::vector<Region> pred{{1, Rect(0, 0, 50, 50)}, {2, Rect(50, 0, 100, 50)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   EXPECT_EQ(s.objects[0].over_segmentation, 2);
   EXPECT_NEAR(s.objects[0].matched_iou, 0.5, kIouTolerance);
@@ -54,7 +54,7 @@ TEST(ScoreRegions, ObjectSplitInTwoHalvesIsOverSegmented) {
 TEST(ScoreRegions, OneRegionOverTwoObjectsIsUnderSegmented) {
   const std::vector<GroundTruthObject> gt{{1, "wall", Rect(0, 0, 60, 100)},
                                           {2, "door", Rect(60, 0, 100, 100)}};
-  const std::vector<PredictedRegion> pred{{5, Rect(0, 0, 100, 100)}};
+  const std::vector<Region> pred{{5, Rect(0, 0, 100, 100)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   EXPECT_EQ(s.regions[0].under_segmentation, 2);
   EXPECT_DOUBLE_EQ(s.all.mean_under_segmentation, 2.0);
@@ -86,7 +86,7 @@ TEST(ScoreRegions, HolesAreHonoured) {
   MultiPolygon wall = Rect(0, 0, 100, 100);
   wall[0].holes.push_back({Vec2(20, 20), Vec2(20, 100), Vec2(50, 100), Vec2(50, 20)});
   const std::vector<GroundTruthObject> gt{{1, "wall", wall}, {2, "door", Rect(20, 20, 50, 100)}};
-  const std::vector<PredictedRegion> pred{{1, Rect(0, 0, 100, 100)}, {2, Rect(20, 20, 50, 100)}};
+  const std::vector<Region> pred{{1, Rect(0, 0, 100, 100)}, {2, Rect(20, 20, 50, 100)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   // |wall| = 10000 - 2400 = 7600 inside a 10000 region.
   EXPECT_NEAR(s.objects[0].area, 7600.0, 1e-3);
@@ -99,7 +99,7 @@ TEST(ScoreRegions, SmallAndOtherObjectsAreExcludedAndCounted) {
   const std::vector<GroundTruthObject> gt{{1, "wall", Rect(0, 0, 100, 100)},
                                           {2, "door", Rect(0, 0, 10, 10)},       // 100 px^2
                                           {3, "other", Rect(50, 50, 90, 90)}};   // a poster
-  const std::vector<PredictedRegion> pred{{1, Rect(0, 0, 100, 100)}};
+  const std::vector<Region> pred{{1, Rect(0, 0, 100, 100)}};
   RegionMetricOptions options;
   RegionScores s = ScoreRegions(gt, pred, options);
   EXPECT_EQ(s.all.objects, 1);
@@ -125,7 +125,7 @@ TEST(ScoreRegions, MatchingIsOneToOneAndMaximisesTheTotal) {
   // and r1 to B (2/3 + 1) beats any other choice.
   const std::vector<GroundTruthObject> gt{{10, "wall", Rect(0, 0, 100, 100)},
                                           {11, "wall", Rect(100, 0, 200, 100)}};
-  const std::vector<PredictedRegion> pred{{0, Rect(0, 0, 150, 100)},
+  const std::vector<Region> pred{{0, Rect(0, 0, 150, 100)},
                                           {1, Rect(100, 0, 200, 100)}};
   const RegionScores s = ScoreRegions(gt, pred, RegionMetricOptions());
   EXPECT_EQ(s.objects[0].matched_region_id, 0);

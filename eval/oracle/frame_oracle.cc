@@ -36,12 +36,6 @@ std::vector<GroundTruthObject> MetricObjects(const scenegen::GroundTruth& gt) {
   return objects;
 }
 
-std::vector<PredictedRegion> MetricRegions(const Segmentation& segmentation) {
-  std::vector<PredictedRegion> regions;
-  for (const SegmentedRegion& r : segmentation.regions) regions.push_back({r.id, r.polygons});
-  return regions;
-}
-
 ArrangementFaces FacesOf(const PolygonStagesResult& stages) {
   ArrangementFaces out;
   out.faces.reserve(stages.faces.size());
@@ -68,7 +62,7 @@ FrameOracle ComputeFrameOracle(const scenegen::GroundTruth& gt, const cv::Mat& i
                                const RegionMetricOptions& scoring) {
   const std::vector<GroundTruthObject> objects = MetricObjects(gt);
   FrameOracle out;
-  out.loss = DecomposeLoss(objects, MetricRegions(actual), actual_scores);
+  out.loss = DecomposeLoss(objects, actual.regions, actual_scores);
   if (polygon_options == nullptr) return out;
 
   double scale = 1.0;

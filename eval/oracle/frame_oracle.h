@@ -26,10 +26,9 @@
 
 namespace lineseg::eval {
 
-// The metric's inputs: gt.json's objects (all of them, with class names) and a
-// segmentation's regions.
+// The metric's objects: gt.json's objects (all of them, with class names). The regions are
+// a segmentation's own (Segmentation::regions).
 std::vector<GroundTruthObject> MetricObjects(const scenegen::GroundTruth& gt);
-std::vector<PredictedRegion> MetricRegions(const Segmentation& segmentation);
 
 // Faces of an arrangement as the oracle reads them: faces[f] is bounded face f (stage 7),
 // kept[f] its stage-8 decision.
@@ -51,7 +50,7 @@ struct FrameOracle {
 
 // `polygon_options`: the method's options when it is a polygon method (its stage 1 and
 // stages 6-10 are replayed), nullptr for a pixel method. `actual_scores` =
-// ScoreRegions(MetricObjects(gt), MetricRegions(actual), scoring). `image` is the frame
+// ScoreRegions(MetricObjects(gt), actual.regions, scoring). `image` is the frame
 // the method ran on. Throws Error when the replay differs from the run, or when the method
 // downscaled the frame (max_megapixels; the replay works at input scale only).
 FrameOracle ComputeFrameOracle(const scenegen::GroundTruth& gt, const cv::Mat& image,

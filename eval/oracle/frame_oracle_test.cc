@@ -60,7 +60,7 @@ MethodRun Segment(const cv::Mat& image, const scenegen::GroundTruth& gt,
             const PaperSegmenterOptions& options = {}) {
   MethodRun r;
   r.segmentation = SegmentImage(image, options);
-  r.scores = ScoreRegions(MetricObjects(gt), MetricRegions(r.segmentation), {});
+  r.scores = ScoreRegions(MetricObjects(gt), r.segmentation.regions, {});
   return r;
 }
 
@@ -125,7 +125,7 @@ TEST(ComputeFrameOracle, RefusesARunItsReplayDoesNotReproduce) {
   MethodRun run = Segment(WallAndDoorImage(false), gt, options);
   ASSERT_GE(run.segmentation.regions.size(), 2u);
   run.segmentation.regions.pop_back();
-  run.scores = ScoreRegions(MetricObjects(gt), MetricRegions(run.segmentation), {});
+  run.scores = ScoreRegions(MetricObjects(gt), run.segmentation.regions, {});
   try {
     ComputeFrameOracle(gt, WallAndDoorImage(false), run.segmentation, run.scores, &options, {});
     FAIL() << "expected an Error";

@@ -50,7 +50,7 @@ std::vector<int> AssignFacesToObjects(const std::vector<GroundTruthObject>& obje
   return owner;
 }
 
-std::vector<PredictedRegion> OracleRegions(const std::vector<GroundTruthObject>& objects,
+std::vector<Region> OracleRegions(const std::vector<GroundTruthObject>& objects,
                                            const std::vector<MultiPolygon>& faces,
                                            const std::vector<int>& owner,
                                            const std::vector<bool>& use) {
@@ -63,22 +63,25 @@ std::vector<PredictedRegion> OracleRegions(const std::vector<GroundTruthObject>&
     if (owner[f] < 0 || (!use.empty() && !use[f])) continue;
     parts.at(owner[f]).push_back(faces[f]);
   }
-  std::vector<PredictedRegion> regions;
+  std::vector<Region> regions;
   for (size_t k = 0; k < objects.size(); ++k) {
     if (parts[k].empty()) continue;
-    regions.push_back({objects[k].id, Union(parts[k])});
+    Region r;
+    r.id = objects[k].id;
+    r.polygons = Union(parts[k]);
+    regions.push_back(std::move(r));
   }
   return regions;
 }
 
 std::vector<ObjectLoss> DecomposeLoss(const std::vector<GroundTruthObject>& objects,
-                                      const std::vector<PredictedRegion>& regions,
+                                      const std::vector<Region>& regions,
                                       const RegionScores& scores) {
   if (scores.objects.size() != objects.size() || scores.regions.size() != regions.size())
     throw Error("loss decomposition: the scores are not of these objects and regions");
   std::vector<PreparedShape> region_shapes;
   std::vector<MultiPolygon> all_parts;
-  for (const PredictedRegion& r : regions) {
+  for (const Region& r : regions) {
     region_shapes.push_back(PrepareShape(r.polygons));
     all_parts.push_back(region_shapes.back().polygons);
   }

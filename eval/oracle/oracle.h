@@ -54,7 +54,7 @@ std::vector<int> AssignFacesToObjects(const std::vector<GroundTruthObject>& obje
 // The oracle regions: per scored object with at least one face given to it and allowed
 // by `use` (empty `use`: every face), the union of those faces, id = the object's id, in
 // the order of `objects`. `owner` is AssignFacesToObjects' result for the same faces.
-std::vector<PredictedRegion> OracleRegions(const std::vector<GroundTruthObject>& objects,
+std::vector<Region> OracleRegions(const std::vector<GroundTruthObject>& objects,
                                            const std::vector<MultiPolygon>& faces,
                                            const std::vector<int>& owner,
                                            const std::vector<bool>& use);
@@ -74,7 +74,7 @@ struct ObjectLoss {
 // The decomposition for every scored object of `scores` (= ScoreRegions(objects, regions,
 // options) for the same inputs), in the order of `objects`.
 std::vector<ObjectLoss> DecomposeLoss(const std::vector<GroundTruthObject>& objects,
-                                      const std::vector<PredictedRegion>& regions,
+                                      const std::vector<Region>& regions,
                                       const RegionScores& scores);
 
 // Mean shares per class over its objects, plus "all" over every object. Classes without

@@ -135,7 +135,7 @@ TEST(OracleRegions, RefusesFlagsOfAnotherLength) {
 // Regions over WallAndDoor: R1 = [0,40] (wall), gap [40,50], R2 = [50,80] (wall, loses the
 // matching), R3 = [80,150] (2000 px^2 of wall + the door). Matching: wall-R1 (0.4) and
 // door-R3 (5000 / 7000) beat any other pairing.
-std::vector<PredictedRegion> PiecesWithAGap() {
+std::vector<Region> PiecesWithAGap() {
   return {{10, Rect(0, 0, 40, 100)}, {11, Rect(50, 0, 80, 100)}, {12, Rect(80, 0, 150, 100)}};
 }
 
@@ -161,7 +161,7 @@ TEST(DecomposeLoss, HolesFragmentsAbsorbedAndSpillAreExact) {
 
 TEST(DecomposeLoss, AnUnmatchedObjectLosesAllOfItself) {
   // One region over wall and door goes to the wall (IoU 2/3): the door is all absorbed.
-  const std::vector<PredictedRegion> one = {{5, Rect(0, 0, 150, 100)}};
+  const std::vector<Region> one = {{5, Rect(0, 0, 150, 100)}};
   const RegionScores scores = ScoreRegions(WallAndDoor(), one, {});
   const std::vector<ObjectLoss> loss = DecomposeLoss(WallAndDoor(), one, scores);
   EXPECT_NEAR(loss[1].shares.absorbed, 1.0, kTolerance);

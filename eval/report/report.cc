@@ -12,6 +12,7 @@
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/process.h"
+#include "core/strings.h"
 #include "core/version.h"
 #include "eval/suite/frames.h"
 #include "eval/suite/suite_eval.h"
@@ -54,12 +55,6 @@ std::vector<fs::path> WritePanels(const fs::path& image_path, const fs::path& pa
   return files;
 }
 
-std::string Joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
-  return s;
-}
-
 }  // namespace
 
 bool ReportOptions::Check(std::string* error) const {
@@ -73,16 +68,18 @@ bool ReportOptions::Check(std::string* error) const {
   return false;
 }
 
-int MakeReport(const ReportOptions& args, fs::path* index_html) {
-  std::string error;
-  if (!args.Check(&error)) throw Error(error);
-  EvalOptions options;
-  options.methods = args.methods;
-  options.write_segmentations = args.gallery > 0;
-  // Where the IoU is lost, on the plain suite (the sweeps would multiply its cost).
-  options.oracle = true;
-  options.oracle_sweeps = false;
-  if (!options.Check(&error)) throw Error("--methods: " + error);
+namespace {
+
+// The frames of a report: the suite's plain frames, then every default sweep over the first
+// suite scenes each axis changes (SweepBaseFrames: the sun axes need a window facing the
+// sun, which the first scenes may lack). Notes the axes that no scene allows.
+struct ReportFrames {
+  std::string suite_name;
+  std::vector<FrameSpec> frames;
+  size_t plain = 0, swept_scenes = 0;
+};
+
+ReportFrames PlanReportFrames(const ReportOptions& args) {
   SuiteSpec suite;
   // Neither --suite nor --random: the default suite of this source tree.
   suite.scenes_dir = args.scenes_dir.empty() && args.random_count == 0
@@ -91,52 +88,61 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
   suite.random_count = args.random_count;
   suite.random_seed = args.seed;
   const std::vector<FrameSpec> suite_frames = SuiteFrames(suite);
-  std::vector<FrameSpec> plain = suite_frames;
-  if (args.quick && plain.size() > 2) plain.resize(2);
-  // Each axis sweeps the first K suite scenes it changes (SweepBaseFrames): the sun axes
-  // need a window facing the sun, which the first scenes may lack.
+  ReportFrames out;
+  out.frames = suite_frames;
+  if (args.quick && out.frames.size() > 2) out.frames.resize(2);
+  out.plain = out.frames.size();
   const int max_base = args.quick ? 2 : args.sweep_scenes;
-  std::vector<FrameSpec> frames = plain;
   std::vector<std::string> swept_scenes, left_out;
   for (const Sweep& sweep : DefaultSweeps(args.quick)) {
-    const std::vector<FrameSpec> base =
-        SweepBaseFrames(sweep.axis, suite_frames, max_base);
+    const std::vector<FrameSpec> base = SweepBaseFrames(sweep.axis, suite_frames, max_base);
     if (base.empty()) left_out.push_back(SweepAxisName(sweep.axis));
     for (const FrameSpec& b : base)
       if (std::find(swept_scenes.begin(), swept_scenes.end(), b.scene) == swept_scenes.end())
         swept_scenes.push_back(b.scene);
-    for (FrameSpec& f : ExpandSweep(base, sweep)) frames.push_back(std::move(f));
+    for (FrameSpec& f : ExpandSweep(base, sweep)) out.frames.push_back(std::move(f));
   }
+  out.swept_scenes = swept_scenes.size();
   if (!left_out.empty() && !args.quiet) {
-    std::string axes;
-    for (const std::string& a : left_out) axes += (axes.empty() ? "" : ", ") + a;
     std::fprintf(stderr,
                  "lineseg report: note: no scene of the suite is changed by the %s sweep "
                  "(the sun needs a window in a wall facing it, lamp strength needs lamps), so "
                  "it is left out\n",
-                 axes.c_str());
+                 JoinStrings(left_out, ", ").c_str());
   }
+  out.suite_name = suite.scenes_dir.empty() ? "random" : suite.scenes_dir.string();
+  if (args.random_count > 0)
+    out.suite_name += " + random " + std::to_string(args.random_count) + " seed " +
+                      std::to_string(args.seed);
+  if (args.quick) out.suite_name += " (--quick)";
+  return out;
+}
 
-  const fs::path out(args.out_dir);
+// Evaluates the frames and writes eval/results.{json,csv}.
+SuiteResult EvaluateReportFrames(const ReportOptions& args, const ReportFrames& plan,
+                                 const fs::path& out, bool progress) {
+  EvalOptions options;
+  options.methods = args.methods;
+  options.write_segmentations = args.gallery > 0;
+  // Where the IoU is lost, on the plain suite (the sweeps would multiply its cost).
+  options.oracle = true;
+  options.oracle_sweeps = false;
+  std::string error;
+  if (!options.Check(&error)) throw Error("--methods: " + error);
   const fs::path eval_dir = out / "eval";
   EnsureWritableDirectory(out);
   EnsureWritableDirectory(eval_dir);
-  const bool progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
   if (progress)
     std::fprintf(stderr, "lineseg report: %zu frames (%zu plain, %zu scenes swept) x %zu methods\n",
-                 frames.size(), plain.size(), swept_scenes.size(), options.methods.size());
+                 plan.frames.size(), plan.plain, plan.swept_scenes, options.methods.size());
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
   SuiteResult result = EvaluateFrames(
-      frames, out / "frames", eval_dir, options, [&](int done, int total) {
+      plan.frames, out / "frames", eval_dir, options, [&](int done, int total) {
         if (progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
         if (progress && done == total) std::fprintf(stderr, "\n");
       });
   cv::setNumThreads(-1);
-  result.suite = suite.scenes_dir.empty() ? "random" : suite.scenes_dir.string();
-  if (args.random_count > 0)
-    result.suite += " + random " + std::to_string(args.random_count) + " seed " +
-                    std::to_string(args.seed);
-  if (args.quick) result.suite += " (--quick)";
+  result.suite = plan.suite_name;
   result.software["lineseg"] = kVersion;
   // Every frame reused: no GL context was made; make one to name the renderer anyway.
   if (result.software.value("gl_renderer", "").empty()) {
@@ -146,8 +152,14 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
   }
   WriteJsonFile(eval_dir / "results.json", ResultsToJson(result));
   WriteFileAtomic(eval_dir / "results.csv", ResultsToCsv(result));
-  if (!args.quiet) std::printf("%s", FormatSummaryTable(result).c_str());
+  return result;
+}
 
+// The Fig. 6 panels of the first frame, then reports/make_report.py for the plots and
+// index.html. Returns the script's exit code (0 on success), having said what failed.
+int WritePlotsAndPage(const ReportOptions& args, const SuiteResult& result, const fs::path& out,
+                      bool progress) {
+  const fs::path eval_dir = out / "eval";
   const FrameResult& first = result.frames.front();
   const fs::path first_image = fs::path(first.image).is_absolute()
                                    ? fs::path(first.image)
@@ -160,7 +172,7 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
                                    "--out", out.string(),
                                    "--frames-root", eval_dir.string(),
                                    "--gallery", std::to_string(args.gallery),
-                                   "--methods", Joined(args.methods),
+                                   "--methods", JoinStrings(args.methods, ","),
                                    "--panels-title", "Fig. 6 stages: " + first.spec.scene,
                                    "--quiet",
                                    "--panels"};
@@ -175,8 +187,22 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
                  : code == 2 ? " (bad input, see its message above)"
                              : "",
                  eval_dir.c_str());
-    return code == 0 ? 1 : code;
   }
+  return code;
+}
+
+}  // namespace
+
+int MakeReport(const ReportOptions& args, fs::path* index_html) {
+  std::string error;
+  if (!args.Check(&error)) throw Error(error);
+  const ReportFrames plan = PlanReportFrames(args);
+  const fs::path out(args.out_dir);
+  const bool progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
+  const SuiteResult result = EvaluateReportFrames(args, plan, out, progress);
+  if (!args.quiet) std::printf("%s", FormatSummaryTable(result).c_str());
+  const int code = WritePlotsAndPage(args, result, out, progress);
+  if (code != 0) return code;
   if (index_html) *index_html = fs::absolute(out / "index.html").lexically_normal();
   return 0;
 }

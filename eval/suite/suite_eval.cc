@@ -1,5 +1,8 @@
 #include "eval/suite/suite_eval.h"
 
+#include "core/strings.h"
+#include "core/option_checks.h"
+
 #include <opencv2/core/version.hpp>
 
 #include <cmath>
@@ -156,22 +159,19 @@ bool EvalOptions::Check(std::string* error) const {
   if (methods.empty()) return fail("no methods to evaluate");
   for (const std::string& m : methods) {
     if (!IsMethodName(m)) {
-      std::string valid;
-      for (const std::string& n : EvalMethodNames()) valid += (valid.empty() ? "" : ", ") + n;
-      return fail("unknown method '" + m + "' (valid: " + valid + ")");
+      return fail("unknown method '" + m + "' (valid: " + JoinStrings(EvalMethodNames(), ", ") + ")");
     }
   }
   if (repeats < 1) return fail("--repeats must be >= 1, got " + std::to_string(repeats));
-  std::string e;
-  if (!regions.Check(&e)) return fail(e);
-  if (!lines.Check(&e)) return fail(e);
+  LINESEG_OPTION_NESTED(regions);
+  LINESEG_OPTION_NESTED(lines);
   return true;
 }
 
 MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
                                     bool has_lines, const EvalOptions& options) {
   MethodFrameResult out;
-  out.regions = ScoreRegions(MetricObjects(gt), MetricRegions(s), options.regions);
+  out.regions = ScoreRegions(MetricObjects(gt), s.regions, options.regions);
   const RegionScores& rs = out.regions;
 
   for (const std::string& c : kResultClasses) {

@@ -42,7 +42,7 @@ Segmentation FromTruth(const scenegen::GroundTruth& gt) {
   s.width = gt.width;
   s.height = gt.height;
   for (const scenegen::GtObject& o : gt.objects) {
-    SegmentedRegion r;
+    Region r;
     r.id = o.id + 10;
     r.polygons = o.polygons;
     s.regions.push_back(r);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 #include "scenegen/render/projection.h"
 #include "scenegen/render/shaders.h"
 
@@ -303,11 +304,7 @@ void CheckGalliumDriver(const char* gallium_driver) {
 }
 
 bool RendererOptions::Check(std::string* error) const {
-  if (shadow_map_size < 16 || shadow_map_size > 8192) {
-    *error = "renderer: shadow_map_size = " + std::to_string(shadow_map_size) +
-             " is out of range [16, 8192]";
-    return false;
-  }
+  LINESEG_OPTION_IN("renderer", shadow_map_size, 16, 8192);
   return true;
 }
 
@@ -516,6 +513,76 @@ void Renderer::Impl::UploadWorld(const World& world) {
   CheckGlError("uploading the world");
 }
 
+namespace {
+
+// The scene program's camera and light uniforms.
+void SetViewUniforms(GLuint p, const World& world, const Camera& camera) {
+  // GL's near and far planes sit just outside the CPU clip (ClipToViewVolume), so float
+  // rounding of a vertex exactly on the near plane never makes GL clip it again.
+  Camera gl_camera = camera;
+  gl_camera.near_m *= 1.0 - 1e-3;
+  gl_camera.far_m *= 1.0 + 1e-3;
+  SetMatrix(p, "u_clip_from_cam", ClipFromCam(gl_camera));
+  const glm::dvec3 camera_in_world(glm::inverse(camera.cam_from_world) * glm::dvec4(0, 0, 0, 1));
+  SetVec3(p, "u_camera_in_world", camera_in_world);
+  SetVec3(p, "u_ambient", glm::dvec3(world.ambient));
+  std::vector<glm::vec4> light_position_falloff, light_radiance;
+  for (const PointLight& l : world.lights) {
+    light_position_falloff.emplace_back(glm::vec3(l.position), 1.0f / (l.falloff_m * l.falloff_m));
+    light_radiance.emplace_back(l.color * l.intensity, 0.0f);
+  }
+  const GLsizei num_lights = static_cast<GLsizei>(world.lights.size());
+  glUniform1i(glGetUniformLocation(p, "u_num_lights"), num_lights);
+  if (num_lights > 0) {
+    glUniform4fv(glGetUniformLocation(p, "u_light_position_falloff"), num_lights,
+                 &light_position_falloff[0][0]);
+    glUniform4fv(glGetUniformLocation(p, "u_light_radiance"), num_lights, &light_radiance[0][0]);
+  }
+}
+
+// The scene program's sun uniforms (the shadow map's projection, texel and depth bias).
+void SetSunUniforms(GLuint p, const Sunlight& sun, const glm::dmat4& sun_clip_from_world,
+                    double sun_texel_m) {
+  SetMatrix(p, "u_sun_clip_from_world", sun_clip_from_world);
+  SetVec3(p, "u_sun_direction", glm::normalize(sun.direction));
+  SetVec3(p, "u_sun_radiance", glm::dvec3(sun.color * sun.intensity));
+  glUniform1f(glGetUniformLocation(p, "u_sun_texel_m"), static_cast<float>(sun_texel_m));
+  // Depth is linear along the sun direction in an orthographic map: metres / range.
+  const double depth_range_m = 2.0 / glm::length(glm::dvec3(sun_clip_from_world[0][2],
+                                                            sun_clip_from_world[1][2],
+                                                            sun_clip_from_world[2][2]));
+  glUniform1f(glGetUniformLocation(p, "u_sun_depth_bias"),
+              static_cast<float>(kSunDepthBiasTexels * sun_texel_m / depth_range_m));
+}
+
+// The framebuffer's colour and id attachments as a RenderedView (radiance and ids; the
+// image is left to the camera effects).
+RenderedView ReadBackView(int w, int h) {
+  // Readback: GL rows start at the bottom; flip to the image convention (row 0 on top).
+  RenderedView view;
+  // RGBA as stored (a plain copy in Mesa; GL_RGB would take a per-pixel conversion path).
+  cv::Mat rgba(h, w, CV_32FC4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data);
+  cv::Mat ids(h, w, CV_16U);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, ids.data);
+  CheckGlError("reading the framebuffer back");
+  // Flip rows and swap RGB -> BGR in one pass.
+  view.radiance.create(h, w, CV_32FC3);
+  view.ids.create(h, w, CV_16U);
+  for (int j = 0; j < h; ++j) {
+    const cv::Vec4f* in = rgba.ptr<cv::Vec4f>(h - 1 - j);
+    cv::Vec3f* out = view.radiance.ptr<cv::Vec3f>(j);
+    for (int i = 0; i < w; ++i) out[i] = cv::Vec3f(in[i][2], in[i][1], in[i][0]);
+    std::memcpy(view.ids.ptr(j), ids.ptr(h - 1 - j), sizeof(uint16_t) * w);
+  }
+  return view;
+}
+
+}  // namespace
+
 Renderer::Renderer() : Renderer(RendererOptions()) {}
 
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -572,39 +639,10 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
 
   const GLuint p = sun ? im.scene_program_sun : im.scene_program;
   glUseProgram(p);
-  // GL's near and far planes sit just outside the CPU clip (ClipToViewVolume), so float
-  // rounding of a vertex exactly on the near plane never makes GL clip it again.
-  Camera gl_camera = camera;
-  gl_camera.near_m *= 1.0 - 1e-3;
-  gl_camera.far_m *= 1.0 + 1e-3;
-  SetMatrix(p, "u_clip_from_cam", ClipFromCam(gl_camera));
-  const glm::dvec3 camera_in_world(glm::inverse(camera.cam_from_world) * glm::dvec4(0, 0, 0, 1));
-  SetVec3(p, "u_camera_in_world", camera_in_world);
-  SetVec3(p, "u_ambient", glm::dvec3(world.ambient));
-  std::vector<glm::vec4> light_position_falloff, light_radiance;
-  for (const PointLight& l : world.lights) {
-    light_position_falloff.emplace_back(glm::vec3(l.position), 1.0f / (l.falloff_m * l.falloff_m));
-    light_radiance.emplace_back(l.color * l.intensity, 0.0f);
-  }
-  const GLsizei num_lights = static_cast<GLsizei>(world.lights.size());
-  glUniform1i(glGetUniformLocation(p, "u_num_lights"), num_lights);
-  if (num_lights > 0) {
-    glUniform4fv(glGetUniformLocation(p, "u_light_position_falloff"), num_lights,
-                 &light_position_falloff[0][0]);
-    glUniform4fv(glGetUniformLocation(p, "u_light_radiance"), num_lights, &light_radiance[0][0]);
-  }
+  SetViewUniforms(p, world, camera);
   glActiveTexture(GL_TEXTURE0 + shaders::kShadowMapUnit);
   if (sun) {
-    SetMatrix(p, "u_sun_clip_from_world", sun_clip_from_world);
-    SetVec3(p, "u_sun_direction", glm::normalize(world.sun.direction));
-    SetVec3(p, "u_sun_radiance", glm::dvec3(world.sun.color * world.sun.intensity));
-    glUniform1f(glGetUniformLocation(p, "u_sun_texel_m"), static_cast<float>(sun_texel_m));
-    // Depth is linear along the sun direction in an orthographic map: metres / range.
-    const double depth_range_m = 2.0 / glm::length(glm::dvec3(sun_clip_from_world[0][2],
-                                                              sun_clip_from_world[1][2],
-                                                              sun_clip_from_world[2][2]));
-    glUniform1f(glGetUniformLocation(p, "u_sun_depth_bias"),
-                static_cast<float>(kSunDepthBiasTexels * sun_texel_m / depth_range_m));
+    SetSunUniforms(p, world.sun, sun_clip_from_world, sun_texel_m);
     glBindTexture(GL_TEXTURE_2D, im.shadow_texture);
   } else {
     glBindTexture(GL_TEXTURE_2D, 0);
@@ -613,26 +651,7 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
                static_cast<GLsizei>(im.vertices.size() - num_casters));
   CheckGlError("rendering the view");
 
-  // Readback: GL rows start at the bottom; flip to the image convention (row 0 on top).
-  RenderedView view;
-  // RGBA as stored (a plain copy in Mesa; GL_RGB would take a per-pixel conversion path).
-  cv::Mat rgba(h, w, CV_32FC4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data);
-  cv::Mat ids(h, w, CV_16U);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, ids.data);
-  CheckGlError("reading the framebuffer back");
-  // Flip rows and swap RGB -> BGR in one pass.
-  view.radiance.create(h, w, CV_32FC3);
-  view.ids.create(h, w, CV_16U);
-  for (int j = 0; j < h; ++j) {
-    const cv::Vec4f* in = rgba.ptr<cv::Vec4f>(h - 1 - j);
-    cv::Vec3f* out = view.radiance.ptr<cv::Vec3f>(j);
-    for (int i = 0; i < w; ++i) out[i] = cv::Vec3f(in[i][2], in[i][1], in[i][0]);
-    std::memcpy(view.ids.ptr(j), ids.ptr(h - 1 - j), sizeof(uint16_t) * w);
-  }
+  RenderedView view = ReadBackView(w, h);
   view.image = ApplyCameraEffects(view.radiance, effects);
   return view;
 }

@@ -61,9 +61,11 @@ class Registry {
   void Add(FieldSpec f) { fields.push_back(std::move(f)); }
 };
 
-std::vector<FieldSpec> MakeFields() {
-  Registry r;
-  const std::vector<std::string> side_or_end = {"left", "right", "end"};
+// The walls a door, window or distractor may be in.
+std::vector<std::string> SideOrEnd() { return {"left", "right", "end"}; }
+
+// The corridor box and the doors in its walls.
+void AddShapeFields(Registry& r) {
   r.Str("description", "", "free text, ignored by the renderer");
 
   r.Num("geometry.width_m", 2.0, 1.0, 8.0, "m", "corridor width (wall to wall)");
@@ -73,7 +75,7 @@ std::vector<FieldSpec> MakeFields() {
          "far end: a wall, or open (the corridor ends in the background)");
 
   r.List("geometry.doors", "doors on the side or end walls");
-  r.Enum("geometry.doors[].wall", "left", side_or_end, "wall the door is in");
+  r.Enum("geometry.doors[].wall", "left", SideOrEnd(), "wall the door is in");
   r.Num("geometry.doors[].position_m", nullptr, -100, 100, "m",
         "REQUIRED. s of the door centre (see Wall coordinates); frame must fit in the wall");
   r.Num("geometry.doors[].width_m", 0.9, 0.4, 3.0, "m", "clear opening width (leaf width)");
@@ -87,7 +89,10 @@ std::vector<FieldSpec> MakeFields() {
         "0 = closed; else the leaf swings this far into the room behind the wall");
   r.Enum("geometry.doors[].hinge", "near", {"near", "far"},
          "hinge side: near = smaller s, far = larger s");
+}
 
+// Gaps in the walls: side branches and windows.
+void AddOpeningFields(Registry& r) {
   r.List("geometry.openings", "side branches (T-junction, L-turn): full-height gaps in a side "
                               "wall with a branch corridor behind");
   r.Enum("geometry.openings[].wall", "left", {"left", "right"}, "side wall of the branch");
@@ -98,13 +103,16 @@ std::vector<FieldSpec> MakeFields() {
 
   r.List("geometry.windows", "windows: holes with sky (the background) behind; sunlight "
                              "enters through them");
-  r.Enum("geometry.windows[].wall", "left", side_or_end, "wall the window is in");
+  r.Enum("geometry.windows[].wall", "left", SideOrEnd(), "wall the window is in");
   r.Num("geometry.windows[].position_m", nullptr, -100, 100, "m", "REQUIRED. s of the centre");
   r.Num("geometry.windows[].width_m", 1.2, 0.2, 10.0, "m", "window width");
   r.Num("geometry.windows[].sill_m", 0.9, 0.0, 5.0, "m", "height of the sill above the floor");
   r.Num("geometry.windows[].height_m", 1.2, 0.2, 5.0, "m", "window height");
   r.Num("geometry.windows[].depth_m", 0.2, 0.01, 1.0, "m", "reveal depth (wall thickness)");
+}
 
+// Baseboards, lamps and distractors.
+void AddFixtureFields(Registry& r) {
   r.Bool("geometry.baseboard.enabled", true, "baseboards along every wall");
   r.Num("geometry.baseboard.height_m", 0.1, 0.02, 0.3, "m", "baseboard height");
   r.Num("geometry.baseboard.depth_m", 0.015, 0.005, 0.05, "m", "how far it stands off the wall");
@@ -120,14 +128,17 @@ std::vector<FieldSpec> MakeFields() {
   r.Enum("geometry.distractors[].type", nullptr,
          {"notice_board", "poster", "extinguisher_box", "vent"},
          "REQUIRED. kind (sets the texture: cork noise, flat print, glossy, grille)");
-  r.Enum("geometry.distractors[].wall", "left", side_or_end, "wall it hangs on");
+  r.Enum("geometry.distractors[].wall", "left", SideOrEnd(), "wall it hangs on");
   r.Num("geometry.distractors[].position_m", nullptr, -100, 100, "m", "REQUIRED. s of the centre");
   r.Num("geometry.distractors[].bottom_m", 1.2, 0.0, 5.0, "m", "height of its lower edge");
   r.Num("geometry.distractors[].width_m", 0.6, 0.05, 3.0, "m", "width");
   r.Num("geometry.distractors[].height_m", 0.8, 0.05, 3.0, "m", "height");
   r.Num("geometry.distractors[].depth_m", 0.02, 0.003, 0.5, "m", "how far it stands off the wall");
   r.Color("geometry.distractors[].color", {0.70f, 0.55f, 0.35f}, "albedo");
+}
 
+// One material per surface kind.
+void AddMaterialFields(Registry& r) {
   r.Material("materials.floor", true, {0.42f, 0.40f, 0.37f}, "tiles", 0.05, 0.5, 0.008,
              {0.22f, 0.21f, 0.20f}, 0.1, 40);
   r.Material("materials.walls", true, {0.78f, 0.77f, 0.72f}, "flat", 0.04, 0.5, 0.0,
@@ -141,7 +152,10 @@ std::vector<FieldSpec> MakeFields() {
              {0.3f, 0.3f, 0.3f}, 0.1, 20);
   r.Material("materials.rooms", true, {0.45f, 0.45f, 0.43f}, "flat", 0.03, 0.5, 0.0,
              {0.3f, 0.3f, 0.3f}, 0.0, 8);
+}
 
+// The pinhole camera.
+void AddCameraFields(Registry& r) {
   r.Num("camera.x_m", 0.5, 0.0, 100.0, "m", "camera position along the corridor");
   r.Num("camera.y_m", 0.0, -4.0, 4.0, "m", "lateral offset from the axis, positive = left");
   r.Num("camera.height_m", 1.0, 0.05, 6.0, "m", "height of the optical centre above the floor");
@@ -153,7 +167,10 @@ std::vector<FieldSpec> MakeFields() {
   r.Int("camera.width", 384, 16, 4096, "px", "image width");
   r.Int("camera.height", 288, 16, 4096, "px", "image height");
   r.Num("camera.near_m", 0.05, 0.001, 1.0, "m", "near clipping plane");
+}
 
+// Ambient light, ceiling lamps, sun, exposure.
+void AddLightingFields(Registry& r) {
   r.Num("lighting.ambient", 0.15, 0.0, 2.0, "", "ambient radiance (white, times the albedo)");
   r.Num("lighting.color_temperature_k", 4000, 1700, 12000, "K",
         "colour temperature of the ceiling lamps (camera white-balanced for 5500 K)");
@@ -169,7 +186,10 @@ std::vector<FieldSpec> MakeFields() {
   r.Num("lighting.sun.elevation_deg", 35.0, 1.0, 89.0, "deg", "sun height above the horizon");
   r.Num("lighting.sun.intensity", 3.0, 0.0, 50.0, "", "sun radiance scale");
   r.Num("lighting.sun.color_temperature_k", 5500, 1700, 12000, "K", "sun colour temperature");
+}
 
+// Camera effects applied after rendering.
+void AddEffectsFields(Registry& r) {
   r.Num("effects.shot_noise", 0.01, 0.0, 0.5, "", "sigma = shot_noise * sqrt(value), value in [0,1]");
   r.Num("effects.read_noise", 0.003, 0.0, 0.2, "", "Gaussian sigma in [0,1] units");
   r.Num("effects.gamma", 2.2, 1.0, 3.0, "", "display gamma (encode with 1/gamma)");
@@ -177,6 +197,17 @@ std::vector<FieldSpec> MakeFields() {
   r.Num("effects.blur_sigma_px", 0.0, 0.0, 5.0, "px", "Gaussian blur sigma (0 = none)");
   r.Int("effects.jpeg_quality", 0, 0, 100, "", "0 = no JPEG round trip, else its quality");
   r.Int("effects.noise_seed", 1, 0, 2147483647, "", "seed of the noise");
+}
+
+std::vector<FieldSpec> MakeFields() {
+  Registry r;
+  AddShapeFields(r);
+  AddOpeningFields(r);
+  AddFixtureFields(r);
+  AddMaterialFields(r);
+  AddCameraFields(r);
+  AddLightingFields(r);
+  AddEffectsFields(r);
   return r.fields;
 }
 

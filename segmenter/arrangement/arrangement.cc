@@ -9,25 +9,17 @@
 
 #include "core/disjoint_sets.h"
 #include "core/error.h"
+#include "core/option_checks.h"
 #include "segmenter/arrangement/arrangement_steps.h"
 
 namespace lineseg {
 
 bool ArrangementOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (!(merge_distance_px > 0.0 && merge_distance_px <= 10.0)) {
-    e << "arrangement.merge_distance_px must be in (0, 10], got " << merge_distance_px;
-  } else if (!(snap_distance_px > 0.0 && snap_distance_px < merge_distance_px)) {
-    e << "arrangement.snap_distance_px must be in (0, merge_distance_px = " << merge_distance_px
-      << "), got " << snap_distance_px;
-  } else if (!(min_support_fraction > 0.0 && min_support_fraction <= 1.0)) {
-    e << "arrangement.min_support_fraction must be in (0, 1], got " << min_support_fraction;
-  } else if (!(min_segment_length_px >= 0.0)) {
-    e << "arrangement.min_segment_length_px must be >= 0, got " << min_segment_length_px;
-  }
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  LINESEG_OPTION_IN_OPEN_BELOW("arrangement", merge_distance_px, 0.0, 10.0);
+  LINESEG_OPTION_IN_OPEN("arrangement", snap_distance_px, 0.0, merge_distance_px);
+  LINESEG_OPTION_IN_OPEN_BELOW("arrangement", min_support_fraction, 0.0, 1.0);
+  LINESEG_OPTION_GE("arrangement", min_segment_length_px, 0.0);
+  return true;
 }
 
 VertexId Arrangement::AddVertex(const Vec2& position) {

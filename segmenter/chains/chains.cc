@@ -9,6 +9,7 @@
 
 #include "core/binary_image.h"
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
@@ -237,19 +238,10 @@ class ChainFollower {
 }  // namespace
 
 bool ChainOptions::Check(std::string* error) const {
-  std::ostringstream s;
-  if (curvature_span_points < 3 || curvature_span_points > kMaxSpan) {
-    s << "chains.curvature_span_points = " << curvature_span_points << " is outside [3, "
-      << kMaxSpan << "]";
-  } else if (!(max_string_height_px > 0.0 && max_string_height_px <= 10.0)) {
-    s << "chains.max_string_height_px = " << max_string_height_px << " is outside (0, 10]";
-  } else if (min_length_points < 2 || min_length_points > 100000) {
-    s << "chains.min_length_points = " << min_length_points << " is outside [2, 100000]";
-  } else {
-    return true;
-  }
-  if (error) *error = s.str();
-  return false;
+  LINESEG_OPTION_IN("chains", curvature_span_points, 3, kMaxSpan);
+  LINESEG_OPTION_IN_OPEN_BELOW("chains", max_string_height_px, 0.0, 10.0);
+  LINESEG_OPTION_IN("chains", min_length_points, 2, 100000);
+  return true;
 }
 
 double StringHeight(const cv::Point* points, int count) {

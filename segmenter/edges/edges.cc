@@ -11,15 +11,11 @@
 
 #include "core/error.h"
 #include "core/noise.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 namespace {
-
-bool Fail(std::string* error, const std::string& message) {
-  if (error) *error = message;
-  return false;
-}
 
 // tan(22.5 deg) in 15-bit fixed point, rounded: 0.41421356 * 2^15 = 13573.0.
 constexpr int kTan22Shift = 15;
@@ -176,43 +172,15 @@ cv::Mat CannyAperture3(const cv::Mat& grey, double low_threshold, double high_th
 }  // namespace
 
 bool EdgeOptions::Check(std::string* error) const {
-  std::ostringstream s;
-  if (!(low_threshold >= 0.0)) {
-    s << "edges.low_threshold = " << low_threshold << " must be >= 0";
-    return Fail(error, s.str());
-  }
-  if (!(high_threshold >= low_threshold)) {
-    s << "edges.high_threshold = " << high_threshold << " must be >= edges.low_threshold ("
-      << low_threshold << ")";
-    return Fail(error, s.str());
-  }
-  if (!(low_ratio > 0.0)) {
-    s << "edges.low_ratio = " << low_ratio << " must be > 0";
-    return Fail(error, s.str());
-  }
-  if (!(high_ratio >= low_ratio)) {
-    s << "edges.high_ratio = " << high_ratio << " must be >= edges.low_ratio (" << low_ratio
-      << ")";
-    return Fail(error, s.str());
-  }
-  if (!(min_low_threshold >= 0.0)) {
-    s << "edges.min_low_threshold = " << min_low_threshold << " must be >= 0";
-    return Fail(error, s.str());
-  }
-  if (aperture_size != 3 && aperture_size != 5 && aperture_size != 7) {
-    s << "edges.aperture_size = " << aperture_size << " must be 3, 5 or 7";
-    return Fail(error, s.str());
-  }
-  if (!(noise_free_sigma >= 0.0 && noise_free_sigma <= 255.0)) {
-    s << "edges.noise_free_sigma = " << noise_free_sigma << " must be in [0, 255]";
-    return Fail(error, s.str());
-  }
-  if (!(noise_low_factor >= 0.0 && noise_low_factor <= 1000.0) ||
-      !(noise_high_factor >= 0.0 && noise_high_factor <= 1000.0)) {
-    s << "edges.noise_low_factor / noise_high_factor = " << noise_low_factor << " / "
-      << noise_high_factor << " must be in [0, 1000]";
-    return Fail(error, s.str());
-  }
+  LINESEG_OPTION_GE("edges", low_threshold, 0.0);
+  LINESEG_OPTION_GE("edges", high_threshold, low_threshold);
+  LINESEG_OPTION_GT("edges", low_ratio, 0.0);
+  LINESEG_OPTION_GE("edges", high_ratio, low_ratio);
+  LINESEG_OPTION_GE("edges", min_low_threshold, 0.0);
+  LINESEG_OPTION_ONE_OF("edges", aperture_size, 3, 5, 7);
+  LINESEG_OPTION_IN("edges", noise_free_sigma, 0.0, 255.0);
+  LINESEG_OPTION_IN("edges", noise_low_factor, 0.0, 1000.0);
+  LINESEG_OPTION_IN("edges", noise_high_factor, 0.0, 1000.0);
   return true;
 }
 

@@ -4,19 +4,15 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 bool EdgeStepOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (!(offset_px >= 0.5 && offset_px <= 50)) {
-    e << "merge.step_offset_px must be in [0.5, 50] px, got " << offset_px;
-  } else if (!(spacing_px >= 0.25 && spacing_px <= 50)) {
-    e << "merge.step_spacing_px must be in [0.25, 50] px, got " << spacing_px;
-  }
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  // Read and written as merge.step_offset_px / merge.step_spacing_px (options_io.cc).
+  LINESEG_OPTION_IN("merge.step", offset_px, 0.5, 50.0);
+  LINESEG_OPTION_IN("merge.step", spacing_px, 0.25, 50.0);
+  return true;
 }
 
 std::vector<EdgeStep> MeasureEdgeSteps(const Arrangement& a, const cv::Mat& yuv,

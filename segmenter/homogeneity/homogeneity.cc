@@ -7,29 +7,22 @@
 
 #include "core/error.h"
 #include "core/noise.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 bool HomogeneityOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (!(weight_y >= 0 && weight_u >= 0 && weight_v >= 0) ||
-      !(weight_y + weight_u + weight_v > 0)) {
-    e << "homogeneity.weight_y/weight_u/weight_v must be >= 0 and not all 0, got " << weight_y
-      << ", " << weight_u << ", " << weight_v;
-  } else if (!(k > 0)) {
-    e << "homogeneity.k must be > 0, got " << k;
-  } else if (!(sigma_scale > 0 && sigma_scale <= 255)) {
-    e << "homogeneity.sigma_scale must be in (0, 255] grey levels, got " << sigma_scale;
-  } else if (!(min_homogeneity >= 0 && min_homogeneity <= k)) {
-    e << "homogeneity.min_homogeneity must be in [0, k = " << k << "], got " << min_homogeneity;
-  } else if (min_pixels < 1) {
-    e << "homogeneity.min_pixels must be >= 1, got " << min_pixels;
-  } else if (!(noise_factor >= 0 && noise_factor <= 100)) {
-    e << "homogeneity.noise_factor must be in [0, 100], got " << noise_factor;
-  }
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  LINESEG_OPTION_GE("homogeneity", weight_y, 0.0);
+  LINESEG_OPTION_GE("homogeneity", weight_u, 0.0);
+  LINESEG_OPTION_GE("homogeneity", weight_v, 0.0);
+  LINESEG_OPTION_RULE("homogeneity", weight_y + weight_u + weight_v > 0,
+                      "homogeneity.weight_y + weight_u + weight_v > 0");
+  LINESEG_OPTION_GT("homogeneity", k, 0.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("homogeneity", sigma_scale, 0.0, 255.0);
+  LINESEG_OPTION_IN("homogeneity", min_homogeneity, 0.0, k);
+  LINESEG_OPTION_GE("homogeneity", min_pixels, 1);
+  LINESEG_OPTION_IN("homogeneity", noise_factor, 0.0, 100.0);
+  return true;
 }
 
 double WeightedSigma(const Eigen::Vector3d& variance, const HomogeneityOptions& o) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
@@ -53,28 +54,15 @@ InfiniteLine FitLine(const LineAccumulator& sums, LineFitMethod method,
 }
 
 bool LineFitOptions::Check(std::string* error) const {
-  std::ostringstream s;
-  if (!(split_max_distance_px > 0.0 && split_max_distance_px <= 100.0)) {
-    s << "fit.split_max_distance_px = " << split_max_distance_px << " is outside (0, 100]";
-  } else if (min_points < 2 || min_points > 100000) {
-    s << "fit.min_points = " << min_points << " is outside [2, 100000]";
-  } else if (!(merge_max_angle_deg >= 0.0 && merge_max_angle_deg <= 45.0)) {
-    s << "fit.merge_max_angle_deg = " << merge_max_angle_deg << " is outside [0, 45]";
-  } else if (!(merge_max_offset_px >= 0.0 && merge_max_offset_px <= 50.0)) {
-    s << "fit.merge_max_offset_px = " << merge_max_offset_px << " is outside [0, 50]";
-  } else if (!(merge_max_gap_px >= 0.0 && merge_max_gap_px <= 10000.0)) {
-    s << "fit.merge_max_gap_px = " << merge_max_gap_px << " is outside [0, 10000]";
-  } else if (!(min_length_px >= 0.0 && min_length_px <= 100000.0)) {
-    s << "fit.min_length_px = " << min_length_px << " is outside [0, 100000]";
-  } else if (!(merge_min_support >= 0.0 && merge_min_support <= 1.0)) {
-    s << "fit.merge_min_support = " << merge_min_support << " is outside [0, 1]";
-  } else if (!(merge_max_rms_px > 0.0 && merge_max_rms_px <= 50.0)) {
-    s << "fit.merge_max_rms_px = " << merge_max_rms_px << " is outside (0, 50]";
-  } else {
-    return true;
-  }
-  if (error) *error = s.str();
-  return false;
+  LINESEG_OPTION_IN_OPEN_BELOW("fit", split_max_distance_px, 0.0, 100.0);
+  LINESEG_OPTION_IN("fit", min_points, 2, 100000);
+  LINESEG_OPTION_IN("fit", merge_max_angle_deg, 0.0, 45.0);
+  LINESEG_OPTION_IN("fit", merge_max_offset_px, 0.0, 50.0);
+  LINESEG_OPTION_IN("fit", merge_max_gap_px, 0.0, 10000.0);
+  LINESEG_OPTION_IN("fit", min_length_px, 0.0, 100000.0);
+  LINESEG_OPTION_IN("fit", merge_min_support, 0.0, 1.0);
+  LINESEG_OPTION_IN_OPEN_BELOW("fit", merge_max_rms_px, 0.0, 50.0);
+  return true;
 }
 
 namespace {

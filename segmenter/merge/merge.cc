@@ -9,35 +9,25 @@
 
 #include "core/disjoint_sets.h"
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 bool MergeOptions::Check(std::string* error) const {
-  std::ostringstream e;
-  if (!(weight_y >= 0 && weight_u >= 0 && weight_v >= 0) ||
-      !(weight_y + weight_u + weight_v > 0)) {
-    e << "merge.weight_y/weight_u/weight_v must be >= 0 and not all 0, got " << weight_y << ", "
-      << weight_u << ", " << weight_v;
-  } else if (!(max_colour_distance >= 0 && max_colour_distance <= 500)) {
-    e << "merge.max_colour_distance must be in [0, 500] levels, got " << max_colour_distance;
-  } else if (!(region_scale >= 0 && region_scale <= 1e9)) {
-    e << "merge.region_scale must be in [0, 1e9] levels x px, got " << region_scale;
-  } else if (!(min_step >= 0 && min_step <= 500)) {
-    e << "merge.min_step must be in [0, 500] levels, got " << min_step;
-  } else if (!(max_step >= 0 && max_step <= 500)) {
-    e << "merge.max_step must be in [0, 500] levels, got " << max_step;
-  } else if (!(noise_factor >= 0 && noise_factor <= 20)) {
-    e << "merge.noise_factor must be in [0, 20], got " << noise_factor;
-  } else if (!(max_region_distance >= 0 && max_region_distance <= 500)) {
-    e << "merge.max_region_distance must be in [0, 500] levels, got " << max_region_distance;
-  } else if (!(max_supported_step >= 0 && max_supported_step <= 500)) {
-    e << "merge.max_supported_step must be in [0, 500] levels, got " << max_supported_step;
-  } else if (!step.Check(error)) {
-    return false;
-  }
-  if (e.str().empty()) return true;
-  if (error) *error = e.str();
-  return false;
+  LINESEG_OPTION_GE("merge", weight_y, 0.0);
+  LINESEG_OPTION_GE("merge", weight_u, 0.0);
+  LINESEG_OPTION_GE("merge", weight_v, 0.0);
+  LINESEG_OPTION_RULE("merge", weight_y + weight_u + weight_v > 0,
+                      "merge.weight_y + weight_u + weight_v > 0");
+  LINESEG_OPTION_IN("merge", max_colour_distance, 0.0, 500.0);
+  LINESEG_OPTION_IN("merge", region_scale, 0.0, 1e9);
+  LINESEG_OPTION_IN("merge", min_step, 0.0, 500.0);
+  LINESEG_OPTION_IN("merge", max_step, 0.0, 500.0);
+  LINESEG_OPTION_IN("merge", noise_factor, 0.0, 20.0);
+  LINESEG_OPTION_IN("merge", max_region_distance, 0.0, 500.0);
+  LINESEG_OPTION_IN("merge", max_supported_step, 0.0, 500.0);
+  LINESEG_OPTION_NESTED(step);
+  return true;
 }
 
 double ColourDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const MergeOptions& o) {
@@ -68,20 +58,24 @@ void NumberRegions(DisjointSets* sets, const std::vector<char>& assigned, MergeR
   }
 }
 
-MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<FaceStats>& stats,
-                            const MergeOptions& options, const std::vector<EdgeStep>& steps) {
-  const int n = static_cast<int>(stats.size());
-  // In the main pass: kept faces, and failed faces when included.
-  std::vector<char> in_main(n, 0);
-  for (int f = 0; f < n; ++f) {
-    in_main[f] = stats[f].kept || (options.include_failed_faces && !stats[f].too_small);
-  }
-  struct Candidate {
-    double w;
-    int edge, fa, fb;
-    bool operator<(const Candidate& o) const { return w < o.w || (w == o.w && edge < o.edge); }
-  };
-  std::vector<Candidate> main_edges, other_edges;
+// A candidate merge across one arrangement edge: its step weight w (StepWeight).
+struct Candidate {
+  double w;
+  int edge, fa, fb;
+  bool operator<(const Candidate& o) const { return w < o.w || (w == o.w && edge < o.edge); }
+};
+
+// The edges between two faces of the main pass (`main`, ascending w, without those whose
+// step exceeds max_step, or max_supported_step on a detected segment), and the edges with
+// a face outside it (`other`, ascending w; all of them when attach_small_faces).
+struct Candidates {
+  std::vector<Candidate> main, other;
+};
+
+Candidates CollectCandidates(const Arrangement& arrangement, const std::vector<char>& in_main,
+                             const MergeOptions& options, const std::vector<EdgeStep>& steps) {
+  const int n = static_cast<int>(in_main.size());
+  Candidates c;
   for (int e = 0; e < arrangement.NumEdges(); ++e) {
     const HalfEdgeId h(2 * e);
     const int fa = arrangement.Face(h).value, fb = arrangement.Face(Arrangement::Twin(h)).value;
@@ -90,78 +84,110 @@ MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<Fa
     if (in_main[fa] && in_main[fb]) {
       if (!std::isfinite(w) || w > options.max_step) continue;
       if (arrangement.edge(h).supported && w > options.max_supported_step) continue;
-      main_edges.push_back({w, e, fa, fb});
+      c.main.push_back({w, e, fa, fb});
     } else if (in_main[fa] != in_main[fb] || options.attach_small_faces) {
-      other_edges.push_back({w, e, fa, fb});
+      c.other.push_back({w, e, fa, fb});
     }
   }
-  std::sort(main_edges.begin(), main_edges.end());
+  std::sort(c.main.begin(), c.main.end());
+  std::sort(c.other.begin(), c.other.end());
+  return c;
+}
 
-  DisjointSets sets(n);
-  std::vector<Eigen::Vector3d> sum(n);
-  std::vector<int64_t> count(n);
-  std::vector<double> internal(n, 0.0);  // Int(C) per root
-  for (int f = 0; f < n; ++f) sum[f] = stats[f].sum, count[f] = stats[f].count;
-  const auto tolerance = [&](int root) {
-    return internal[root] + options.region_scale / std::max<int64_t>(1, count[root]);
-  };
-  const auto unite = [&](int ra, int rb) {
+// Regions being grown: union-find over the faces, with each root's colour sum, pixel count
+// and internal difference Int(C) (the largest w merged into it).
+struct GrowingRegions {
+  explicit GrowingRegions(const std::vector<FaceStats>& stats)
+      : sets(static_cast<int>(stats.size())), internal(stats.size(), 0.0) {
+    for (const FaceStats& s : stats) sum.push_back(s.sum), count.push_back(s.count);
+  }
+  int Unite(int ra, int rb) {
     const int root = sets.Unite(ra, rb), other = root == ra ? rb : ra;
     sum[root] += sum[other];
     count[root] += count[other];
     return root;
+  }
+  Eigen::Vector3d Mean(int root) const { return sum[root] / static_cast<double>(count[root]); }
+
+  DisjointSets sets;
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<int64_t> count;
+  std::vector<double> internal;
+};
+
+// The main pass, in ascending w: two regions merge when w is within both tolerances
+// Int(C) + region_scale / |C| (or below min_step), unless their mean colours differ by more
+// than max_region_distance.
+void MergeMainPass(const std::vector<Candidate>& main, const MergeOptions& options,
+                   GrowingRegions* g, MergeResult* result) {
+  const auto tolerance = [&](int root) {
+    return g->internal[root] + options.region_scale / std::max<int64_t>(1, g->count[root]);
   };
   const bool colour_guard = options.max_region_distance < 500;
-  MergeResult result;
-  for (const Candidate& c : main_edges) {
-    const int ra = sets.Find(c.fa), rb = sets.Find(c.fb);
+  for (const Candidate& c : main) {
+    const int ra = g->sets.Find(c.fa), rb = g->sets.Find(c.fb);
     if (ra == rb) continue;
     if (c.w > std::max(options.min_step, std::min(tolerance(ra), tolerance(rb)))) continue;
-    if (colour_guard && count[ra] > 0 && count[rb] > 0 &&
-        ColourDistance(sum[ra] / count[ra], sum[rb] / count[rb], options) >
-            options.max_region_distance) {
+    if (colour_guard && g->count[ra] > 0 && g->count[rb] > 0 &&
+        ColourDistance(g->Mean(ra), g->Mean(rb), options) > options.max_region_distance) {
       continue;
     }
-    const double int_ab = std::max({internal[ra], internal[rb], c.w});
-    internal[unite(ra, rb)] = int_ab;
-    ++result.num_merges;
+    const double int_ab = std::max({g->internal[ra], g->internal[rb], c.w});
+    g->internal[g->Unite(ra, rb)] = int_ab;
+    ++result->num_merges;
   }
+}
 
-  std::vector<char> assigned = in_main;
-  if (options.attach_small_faces) {
-    // Attach passes: every unassigned face joins the assigned neighbour region closest to
-    // it in colour (D between the face's mean and the region's; w for a face without
-    // pixels), ties by edge order; repeated until no face changes (a chain of slivers
-    // attaches from its assigned end).
-    std::sort(other_edges.begin(), other_edges.end());
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      std::vector<double> best(n, std::numeric_limits<double>::infinity());
-      std::vector<int> best_root(n, -1);
-      for (const Candidate& c : other_edges) {
-        for (int side = 0; side < 2; ++side) {
-          const int f = side ? c.fb : c.fa, g = side ? c.fa : c.fb;
-          if (assigned[f] || !assigned[g]) continue;
-          const int rg = sets.Find(g);
-          const double score =
-              stats[f].count > 0 && count[rg] > 0
-                  ? ColourDistance(stats[f].mean, sum[rg] / count[rg], options)
-                  : c.w;
-          if (score < best[f] || best_root[f] < 0) best[f] = score, best_root[f] = rg;
-        }
-      }
-      for (int f = 0; f < n; ++f) {
-        if (assigned[f] || best_root[f] < 0) continue;
-        unite(sets.Find(best_root[f]), f);
-        assigned[f] = 1;
-        changed = true;
+// Attach passes: every unassigned face joins the assigned neighbour region closest to it in
+// colour (D between the face's mean and the region's; w for a face without pixels), ties by
+// edge order; repeated until no face changes (a chain of slivers attaches from its assigned
+// end). Faces with no assigned neighbour at all (an island of slivers) keep their own region.
+void AttachUnassignedFaces(const std::vector<Candidate>& other,
+                           const std::vector<FaceStats>& stats, const MergeOptions& options,
+                           GrowingRegions* g, std::vector<char>* assigned) {
+  const int n = static_cast<int>(stats.size());
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    std::vector<double> best(n, std::numeric_limits<double>::infinity());
+    std::vector<int> best_root(n, -1);
+    for (const Candidate& c : other) {
+      for (int side = 0; side < 2; ++side) {
+        const int f = side ? c.fb : c.fa, h = side ? c.fa : c.fb;
+        if ((*assigned)[f] || !(*assigned)[h]) continue;
+        const int rh = g->sets.Find(h);
+        const double score = stats[f].count > 0 && g->count[rh] > 0
+                                 ? ColourDistance(stats[f].mean, g->Mean(rh), options)
+                                 : c.w;
+        if (score < best[f] || best_root[f] < 0) best[f] = score, best_root[f] = rh;
       }
     }
-    // Faces with no assigned neighbour at all (an island of slivers): their own region.
-    for (int f = 0; f < n; ++f) assigned[f] = 1;
+    for (int f = 0; f < n; ++f) {
+      if ((*assigned)[f] || best_root[f] < 0) continue;
+      g->Unite(g->sets.Find(best_root[f]), f);
+      (*assigned)[f] = 1;
+      changed = true;
+    }
   }
-  NumberRegions(&sets, assigned, &result);
+  for (int f = 0; f < n; ++f) (*assigned)[f] = 1;
+}
+
+MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<FaceStats>& stats,
+                            const MergeOptions& options, const std::vector<EdgeStep>& steps) {
+  const int n = static_cast<int>(stats.size());
+  // In the main pass: kept faces, and failed faces when included.
+  std::vector<char> in_main(n, 0);
+  for (int f = 0; f < n; ++f) {
+    in_main[f] = stats[f].kept || (options.include_failed_faces && !stats[f].too_small);
+  }
+  const Candidates candidates = CollectCandidates(arrangement, in_main, options, steps);
+  GrowingRegions regions(stats);
+  MergeResult result;
+  MergeMainPass(candidates.main, options, &regions, &result);
+  std::vector<char> assigned = in_main;
+  if (options.attach_small_faces)
+    AttachUnassignedFaces(candidates.other, stats, options, &regions, &assigned);
+  NumberRegions(&regions.sets, assigned, &result);
   for (int f = 0; f < n; ++f) {
     if (result.region_of_face[f] >= 0) continue;
     ++result.num_unassigned_faces;

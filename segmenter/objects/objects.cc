@@ -135,16 +135,19 @@ MultiPolygon TraceOutline(const Arrangement& arrangement, const std::vector<char
 std::vector<Region> BuildObjects(const Arrangement& arrangement,
                                  const std::vector<ConvexPolygon>& polygons,
                                  const std::vector<FaceStats>& stats, const MergeResult& merge,
-                                 const ObjectsOptions& options) {
+                                 const ObjectsOptions& options,
+                                 std::vector<std::vector<FaceId>>* faces_of_region) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   const int num_regions = merge.num_regions;
   std::vector<Region> regions(num_regions);
+  std::vector<std::vector<FaceId>> faces(num_regions);
   std::vector<Eigen::Vector3d> sums(num_regions, Eigen::Vector3d::Zero());
   for (int f = 0; f < static_cast<int>(merge.region_of_face.size()); ++f) {
     const int r = merge.region_of_face[f];
     if (r < 0) continue;
-    regions[r].faces.push_back(FaceId(f));
+    faces[r].push_back(FaceId(f));
+    ++regions[r].faces;
     regions[r].pixel_count += stats[f].count;
     regions[r].area += polygons[f].area;
     sums[r] += stats[f].sum;
@@ -171,7 +174,9 @@ std::vector<Region> BuildObjects(const Arrangement& arrangement,
   for (size_t k = 0; k < order.size(); ++k) new_id[order[k]] = static_cast<int>(k);
   std::vector<Region> out;
   out.reserve(order.size());
+  if (faces_of_region) faces_of_region->clear();
   for (size_t k = 0; k < order.size(); ++k) {
+    if (faces_of_region) faces_of_region->push_back(std::move(faces[order[k]]));
     Region region = std::move(regions[order[k]]);
     region.id = static_cast<int>(k);
     std::vector<int> nb;

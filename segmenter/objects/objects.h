@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/region.h"
 #include "segmenter/arrangement/arrangement.h"
 #include "segmenter/homogeneity/homogeneity.h"
 #include "segmenter/merge/merge.h"
@@ -33,21 +34,14 @@ struct ObjectsOptions {
   bool Check(std::string* error) const;
 };
 
-struct Region {
-  int id = 0;                 // index in the returned list
-  MultiPolygon polygons;      // exact outline, holes included
-  Eigen::Vector3d mean_yuv = Eigen::Vector3d::Zero();  // pixel-weighted mean (Y, U, V)
-  double area = 0.0;          // geometric area of the outline [px^2]
-  int64_t pixel_count = 0;    // pixels whose centre lies inside
-  std::vector<FaceId> faces;  // its convex faces, ascending
-  std::vector<int> neighbours;  // ids of regions sharing an edge with it, ascending
-};
-
-// Regions sorted by decreasing area (ties by smallest face id), ids = positions.
+// Regions (core/region.h) sorted by decreasing area (ties by smallest face id), ids =
+// positions. When `faces_of_region` is given, (*faces_of_region)[id] lists the convex faces
+// of region id, ascending (Region::faces is their number).
 std::vector<Region> BuildObjects(const Arrangement& arrangement,
                                  const std::vector<ConvexPolygon>& polygons,
                                  const std::vector<FaceStats>& stats, const MergeResult& merge,
-                                 const ObjectsOptions& options);
+                                 const ObjectsOptions& options,
+                                 std::vector<std::vector<FaceId>>* faces_of_region = nullptr);
 
 // The outline of the set of bounded faces with in_region[f] true, traced as above.
 MultiPolygon TraceOutline(const Arrangement& arrangement, const std::vector<char>& in_region,

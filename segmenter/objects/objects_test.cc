@@ -53,16 +53,20 @@ TEST(Objects, TheRingAroundTheCentreIsOneRegionWithAHole) {
   const Grid g = MakeGrid();
   ASSERT_EQ(g.faces.size(), 9u);
   ASSERT_GE(g.centre, 0);
-  const std::vector<Region> regions = BuildObjects(
-      g.arrangement, g.faces, g.stats, AllInOneRegionExcept(g, g.centre), ObjectsOptions{});
+  std::vector<std::vector<FaceId>> faces;
+  const std::vector<Region> regions =
+      BuildObjects(g.arrangement, g.faces, g.stats, AllInOneRegionExcept(g, g.centre),
+                   ObjectsOptions{}, &faces);
   ASSERT_EQ(regions.size(), 2u);
+  ASSERT_EQ(faces.size(), 2u);
   // Sorted by decreasing area: the ring first.
   const Region& ring = regions[0];
   const Region& centre = regions[1];
   EXPECT_DOUBLE_EQ(ring.area, 90.0 * 60.0 - 30.0 * 20.0);
   EXPECT_DOUBLE_EQ(centre.area, 30.0 * 20.0);
-  EXPECT_EQ(ring.faces.size(), 8u);
-  EXPECT_EQ(centre.faces, std::vector<FaceId>{FaceId(g.centre)});
+  EXPECT_EQ(ring.faces, 8);
+  EXPECT_EQ(faces[ring.id].size(), 8u);
+  EXPECT_EQ(faces[centre.id], std::vector<FaceId>{FaceId(g.centre)});
   EXPECT_EQ(ring.pixel_count, 8 * 600);
   // One outer ring and one hole; the lines crossing the outline leave collinear vertices
   // that are dropped, so both are rectangles of 4 vertices.
@@ -95,7 +99,7 @@ TEST(Objects, RegionsBelowTheMinimumPixelCountAreDropped) {
   const std::vector<Region> regions =
       BuildObjects(g.arrangement, g.faces, g.stats, AllInOneRegionExcept(g, g.centre), o);
   ASSERT_EQ(regions.size(), 1u);
-  EXPECT_EQ(regions[0].faces.size(), 8u);
+  EXPECT_EQ(regions[0].faces, 8);
 }
 
 TEST(Objects, OptionsOutOfRangeAreRefused) {

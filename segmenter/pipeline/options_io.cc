@@ -31,7 +31,6 @@ BoundOption Enum(const char* section, const char* key, E* value,
 }
 
 std::string SectionOf(const OptionSpec& spec) { return spec.path.substr(0, spec.path.find('.')); }
-std::string KeyOf(const OptionSpec& spec) { return spec.path.substr(spec.path.find('.') + 1); }
 
 // Every option of the pipeline, one function per section, in the order of the stages. The
 // ranges are the stages' Check() ranges (a test holds both to each other); cross-field rules
@@ -281,9 +280,7 @@ std::vector<OptionSpec> SegmenterOptionSpecs() {
 
 Json OptionsToJson(const PaperSegmenterOptions& options) {
   PaperSegmenterOptions copy = options;
-  Json j = Json::object();
-  for (const BoundOption& f : BindSegmenterOptions(&copy)) j[SectionOf(f.spec)][KeyOf(f.spec)] = f.get();
-  return j;
+  return BoundOptionsToJson(BindSegmenterOptions(&copy));
 }
 
 void ApplyOptionsJson(const Json& j, const std::string& where, PaperSegmenterOptions* options) {

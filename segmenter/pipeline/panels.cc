@@ -107,8 +107,10 @@ std::vector<std::pair<std::string, cv::Mat>> RenderStagePanels(const Segmentatio
     const std::vector<int>& region_of_face = debug.polygons.merge.region_of_face;
     // Region index of stage 9 -> sorted id of stage 10, for consistent colours.
     std::vector<int> id_of_region(debug.polygons.merge.num_regions, -1);
-    for (const Region& r : debug.polygons.regions) {
-      if (!r.faces.empty()) id_of_region[region_of_face[r.faces[0].value]] = r.id;
+    const std::vector<std::vector<FaceId>>& region_faces = debug.polygons.region_faces;
+    for (size_t id = 0; id < region_faces.size(); ++id) {
+      if (!region_faces[id].empty())
+        id_of_region[region_of_face[region_faces[id][0].value]] = static_cast<int>(id);
     }
     const std::vector<cv::Vec3b> colours =
         RandomColours(static_cast<int>(debug.polygons.regions.size()), seed + 1);

@@ -6,21 +6,16 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 #include "core/timer.h"
 #include "segmenter/pipeline/options_io.h"
 
 namespace lineseg {
 
 bool PaperSegmenterOptions::Check(std::string* error) const {
-  if (!lines.Check(error) || !polygons.Check(error)) return false;
-  if (!(max_megapixels >= 0.01 && max_megapixels <= 100)) {
-    if (error) {
-      std::ostringstream e;
-      e << "pipeline.max_megapixels must be in [0.01, 100], got " << max_megapixels;
-      *error = e.str();
-    }
-    return false;
-  }
+  LINESEG_OPTION_NESTED(lines);
+  LINESEG_OPTION_NESTED(polygons);
+  LINESEG_OPTION_IN("pipeline", max_megapixels, 0.01, 100.0);
   return true;
 }
 
@@ -34,16 +29,6 @@ void ScaleRing(double s, Ring* ring) {
 
 }  // namespace
 
-std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions) {
-  std::vector<SegmentedRegion> out;
-  out.reserve(regions.size());
-  for (const Region& r : regions) {
-    out.push_back({r.id, r.polygons, r.mean_yuv, r.area, static_cast<int>(r.faces.size()),
-                   r.neighbours});
-  }
-  return out;
-}
-
 Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
                               const PreprocessedImage& preprocessed,
                               const PolygonStagesOptions& options, PolygonStagesResult* debug) {
@@ -52,7 +37,7 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
   s.width = preprocessed.yuv.cols;
   s.height = preprocessed.yuv.rows;
   s.lines = lines;
-  s.regions = ToSegmentedRegions(r.regions);
+  s.regions = r.regions;
   s.timing_ms.intersections = r.ms_intersections;
   s.timing_ms.polygons = r.ms_polygons;
   s.timing_ms.homogeneity = r.ms_homogeneity;
@@ -87,7 +72,7 @@ void ScaleToInput(double scale, int input_width, int input_height, Segmentation*
     l.p0 = (l.p0 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
     l.p1 = (l.p1 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
   }
-  for (SegmentedRegion& r : s->regions) {
+  for (Region& r : s->regions) {
     for (Polygon& p : r.polygons) {
       ScaleRing(inv, &p.outer);
       for (Ring& h : p.holes) ScaleRing(inv, &h);

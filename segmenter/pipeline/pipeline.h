@@ -40,16 +40,6 @@ struct Timing {  // milliseconds, wall clock
   std::vector<std::pair<std::string, double>> extra;
 };
 
-// One region as written to lineseg.segmentation/1.
-struct SegmentedRegion {
-  int id = 0;
-  MultiPolygon polygons;
-  Eigen::Vector3d mean_yuv = Eigen::Vector3d::Zero();
-  double area = 0.0;
-  int faces = 0;
-  std::vector<int> neighbours;
-};
-
 // The result of one image, exactly the content of lineseg.segmentation/1
 // (segmenter/pipeline/segmentation_io.h).
 struct Segmentation {
@@ -58,7 +48,7 @@ struct Segmentation {
   std::string method = "paper";
   nlohmann::json params;            // every option in effect
   std::vector<LineSegment> lines;   // the line source's segments
-  std::vector<SegmentedRegion> regions;
+  std::vector<Region> regions;       // core/region.h
   Timing timing_ms;
   // Empty when the arrangement passed Validate() (stage 7; or validation is off), else its
   // message, e.g. a face bent past the convexity tolerance (segmenter/README.md, stage 7).
@@ -92,8 +82,5 @@ cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scal
 // Maps a segmentation computed at `scale` back to input coordinates (pixel centres:
 // x_in + 0.5 = (x_proc + 0.5) / scale) and sets its width and height to the input's.
 void ScaleToInput(double scale, int input_width, int input_height, Segmentation* s);
-
-// Converts stage 10's regions into the output form.
-std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions);
 
 }  // namespace lineseg

@@ -41,7 +41,7 @@ cv::Mat WallScene() {
 
 double BestIoU(const Segmentation& s, const MultiPolygon& truth) {
   double best = 0;
-  for (const SegmentedRegion& r : s.regions) best = std::max(best, IoU(r.polygons, truth));
+  for (const Region& r : s.regions) best = std::max(best, IoU(r.polygons, truth));
   return best;
 }
 
@@ -87,7 +87,7 @@ TEST(Pipeline, SixteenBitAndDownscaledImagesKeepInputCoordinates) {
   EXPECT_EQ(s.width, 2 * kWidth);
   EXPECT_EQ(s.height, 2 * kHeight);
   double total = 0;
-  for (const SegmentedRegion& r : s.regions) total += Area(r.polygons);
+  for (const Region& r : s.regions) total += Area(r.polygons);
   EXPECT_LE(total, 4.0 * kWidth * kHeight * (1 + 1e-9));
   // The door, in input coordinates (pixels 140..239, 80..287).
   EXPECT_GE(BestIoU(s, {PixelRect(140, 80, 239, 287)}), kMinDetectedIoU);

@@ -52,7 +52,8 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   } else {
     r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
   }
-  r.regions = BuildObjects(r.arrangement, r.faces, r.homogeneity.stats, r.merge, options.objects);
+  r.regions = BuildObjects(r.arrangement, r.faces, r.homogeneity.stats, r.merge, options.objects,
+                           &r.region_faces);
   r.ms_merge = MsSince(t);
   return r;
 }

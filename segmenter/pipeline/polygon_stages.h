@@ -38,6 +38,7 @@ struct PolygonStagesResult {
   HomogeneityResult homogeneity;     // labels image and per-face statistics
   MergeResult merge;
   std::vector<Region> regions;
+  std::vector<std::vector<FaceId>> region_faces;  // region_faces[id]: its faces, ascending
   std::string validation_error;  // empty when valid (or not validated)
   // Wall-clock milliseconds of each stage.
   double ms_intersections = 0.0;  // stage 6

@@ -71,8 +71,8 @@ TEST(PolygonStages, WallWithADoorGivesTheWallAndTheDoor) {
   EXPECT_GE(iou_wall, kMinIoU);
   EXPECT_GE(iou_door, kMinIoU);
   ASSERT_TRUE(w && d && w != d);
-  EXPECT_EQ(w->faces.size(), 5u);  // the wall is 5 convex faces merged
-  EXPECT_EQ(d->faces.size(), 1u);
+  EXPECT_EQ(w->faces, 5);  // the wall is 5 convex faces merged
+  EXPECT_EQ(d->faces, 1);
   EXPECT_EQ(w->neighbours, std::vector<int>{d->id});
   EXPECT_EQ(d->neighbours, std::vector<int>{w->id});
   EXPECT_EQ(d->pixel_count, 40 * 80);
@@ -118,7 +118,8 @@ TEST(PolygonStages, HalvesSeparatedByAnUnsupportedExtensionMerge) {
   const PolygonStagesResult r = TwoHalves(20.0);
   EXPECT_EQ(r.faces.size(), 2u);
   ASSERT_EQ(r.regions.size(), 1u);
-  EXPECT_EQ(r.regions[0].faces.size(), 2u);
+  EXPECT_EQ(r.regions[0].faces, 2);
+  EXPECT_EQ(r.region_faces[0].size(), 2u);
   EXPECT_EQ(r.regions[0].pixel_count, kWidth * kHeight);
   ASSERT_EQ(r.regions[0].polygons.size(), 1u);
   EXPECT_EQ(r.regions[0].polygons[0].outer.size(), 4u);  // the image rectangle
@@ -162,7 +163,8 @@ TEST(PolygonStages, OutlinesEqualTheClipperUnionOfTheirFaces) {
     int multi_face = 0;
     for (const Region& region : r.regions) {
       std::vector<MultiPolygon> parts;
-      for (FaceId f : region.faces) parts.push_back({Polygon{r.faces[f.value].ring, {}}});
+      for (FaceId f : r.region_faces[region.id])
+        parts.push_back({Polygon{r.faces[f.value].ring, {}}});
       const MultiPolygon clipper_union = Union(parts);
       // Clipper rounds to 1/1024 px: the IoU of equal shapes is 1 - O(perimeter/1024/area).
       EXPECT_GE(IoU(region.polygons, clipper_union), 1.0 - 1e-3) << "seed " << seed;
@@ -172,7 +174,7 @@ TEST(PolygonStages, OutlinesEqualTheClipperUnionOfTheirFaces) {
       for (const Polygon& p : clipper_union) clipper_holes += p.holes.size();
       EXPECT_EQ(holes, clipper_holes) << "seed " << seed;
       EXPECT_EQ(region.polygons.size(), clipper_union.size()) << "seed " << seed;
-      multi_face += region.faces.size() > 1;
+      multi_face += region.faces > 1;
     }
     EXPECT_GT(multi_face, 0) << "seed " << seed;
   }

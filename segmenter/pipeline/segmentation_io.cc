@@ -49,7 +49,7 @@ Json SegmentationToJson(const Segmentation& s) {
   j["lines"] = Json::array();
   for (const LineSegment& l : s.lines) j["lines"].push_back(ToJson(l));
   j["regions"] = Json::array();
-  for (const SegmentedRegion& r : s.regions) {
+  for (const Region& r : s.regions) {
     Json jr;
     jr["id"] = r.id;
     jr["polygons"] = ToJson(r.polygons);
@@ -97,7 +97,7 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
   for (size_t i = 0; i < regions.size(); ++i) {
     const std::string w = where + ".regions[" + std::to_string(i) + "]";
     const Json& jr = regions[i];
-    SegmentedRegion r;
+    Region r;
     r.id = Integer(jr, "id", w);
     r.polygons = MultiPolygonFromJson(Require(jr, "polygons", w), w + ".polygons");
     const Json& mean = Require(jr, "mean_yuv", w);

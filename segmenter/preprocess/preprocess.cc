@@ -6,30 +6,15 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/option_checks.h"
 
 namespace lineseg {
 
 bool PreprocessOptions::Check(std::string* error) const {
-  if (!(smoothing_sigma_px >= 0.0 && smoothing_sigma_px <= 10.0)) {
-    if (error) {
-      std::ostringstream s;
-      s << "preprocess.smoothing_sigma_px = " << smoothing_sigma_px << " is outside [0, 10]";
-      *error = s.str();
-    }
-    return false;
-  }
-  if (!(exposure_min_median >= 0 && exposure_min_median <= exposure_max_median &&
-        exposure_max_median <= 255) ||
-      !(exposure_max_gain >= 1 && exposure_max_gain <= 64)) {
-    if (error) {
-      std::ostringstream s;
-      s << "preprocess.exposure_min_median / exposure_max_median / exposure_max_gain = "
-        << exposure_min_median << " / " << exposure_max_median << " / " << exposure_max_gain
-        << ": need 0 <= min <= max <= 255 and gain in [1, 64]";
-      *error = s.str();
-    }
-    return false;
-  }
+  LINESEG_OPTION_IN("preprocess", smoothing_sigma_px, 0.0, 10.0);
+  LINESEG_OPTION_IN("preprocess", exposure_min_median, 0.0, exposure_max_median);
+  LINESEG_OPTION_LE("preprocess", exposure_max_median, 255.0);
+  LINESEG_OPTION_IN("preprocess", exposure_max_gain, 1.0, 64.0);
   return true;
 }
 
