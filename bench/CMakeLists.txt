@@ -25,3 +25,7 @@ target_compile_definitions(scenegen_bench PRIVATE LINESEG_SOURCE_DIR="${PROJECT_
 add_executable(segment_bench segment_bench.cc)
 target_link_libraries(segment_bench PRIVATE lineseg_segmenter_pipeline benchmark::benchmark)
 target_compile_definitions(segment_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")
+
+# Stage 6 growth (issue 13): full arrangement vs kinetic partition, 10..2000 random segments.
+add_executable(partition_bench partition_bench.cc)
+target_link_libraries(partition_bench PRIVATE lineseg_eval_speed benchmark::benchmark)

@@ -1,5 +1,6 @@
 // lineseg bench FRAMES... [--size WxH|native] [--runs N] [--methods LIST] [--lines LIST]
 //               [--params FILE.json] [--out FILE.json]
+// lineseg bench --growth [--growth-counts LIST] [--growth-hits K] [--size WxH] [--runs N]
 // Speed comparison over the same frames, one thread, all in one run (issue 4): the whole
 // pipeline per method (from the decoded frame to regions) and the line stage per line
 // source (from the preprocessed grey frame to segments), with cv::Canny (stage 2) as the
@@ -23,6 +24,7 @@
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/timer.h"
+#include "eval/speed/partition_growth.h"
 #include "eval/speed/speed_comparison.h"
 #include "segmenter/edges/edges.h"
 #include "segmenter/preprocess/preprocess.h"
@@ -100,10 +102,21 @@ int RunBench(int argc, char** argv) {
       "single thread, all in one run: medians with interquartile ranges."};
   app.name("lineseg bench");
   std::vector<std::string> inputs;
+  bool growth = false;
+  std::string growth_counts = "10,20,50,100,200,500,1000,2000";
+  int growth_hits = 2, growth_max_full = 1000;
   std::string size_text = "384x288", methods_text = "lineseg,paper,issa,felzenszwalb,meanshift",
               lines_text = "paper,issa,lsd,edlines,fld,houghp", params_file, out_file;
   int runs = 3;
-  app.add_option("frames", inputs, "images, folders of images, or folders of frame folders (NAME/image.png)")->required();
+  app.add_option("frames", inputs, "images, folders of images, or folders of frame folders (NAME/image.png)");
+  app.add_flag("--growth", growth,
+               "instead: time stage 6 + faces of both partitions against the number of random "
+               "segments at 640x480 (or --size), with fitted exponents");
+  app.add_option("--growth-counts", growth_counts, "--growth: segment counts, comma-separated");
+  app.add_option("--growth-hits", growth_hits, "--growth: K of the kinetic partition")
+      ->check(CLI::Range(1, kMaxKineticHits));
+  app.add_option("--growth-max-full", growth_max_full,
+                 "--growth: the full arrangement is timed up to this many segments");
   app.add_option("--size", size_text,
                  "frame size WxH every frame is resized to (cv::INTER_AREA), or native; the "
                  "paper's is 384x288");
@@ -113,6 +126,46 @@ int RunBench(int argc, char** argv) {
   app.add_option("--params", params_file, "JSON options, as for lineseg segment --params");
   app.add_option("--out", out_file, "also write the table as JSON (lineseg.bench/1)");
   CLI11_PARSE(app, argc, argv);
+
+  if (growth) {
+    const cv::Size growth_size = size_text == "384x288" || size_text == "native"
+                                     ? cv::Size(640, 480)
+                                     : ParseSize(size_text);
+    std::vector<int> counts;
+    for (const std::string& c : SplitCommas(growth_counts)) {
+      char* end = nullptr;
+      const long v = std::strtol(c.c_str(), &end, 10);
+      if (end == c.c_str() || *end != 0 || v < 1 || v > 1000000) {
+        throw Error("--growth-counts: '" + c + "' is not a count in [1, 1000000]");
+      }
+      counts.push_back(static_cast<int>(v));
+    }
+    cv::setNumThreads(1);
+    const GrowthResult r = MeasurePartitionGrowth(counts, growth_size.width, growth_size.height,
+                                                  growth_hits, std::max(1, runs),
+                                                  growth_max_full);
+    std::printf("%s", FormatGrowth(r).c_str());
+    if (!out_file.empty()) {
+      Json points = Json::array();
+      for (const GrowthPoint& p : r.points) {
+        points.push_back({{"segments", p.segments},
+                          {"full_ms", RoundTo(p.full_ms, 4)},
+                          {"full_faces", p.full_faces},
+                          {"kinetic_ms", RoundTo(p.kinetic_ms, 4)},
+                          {"kinetic_faces", p.kinetic_faces}});
+      }
+      WriteJsonFile(out_file, {{"schema", "lineseg.growth/1"},
+                               {"width", r.width},
+                               {"height", r.height},
+                               {"kinetic_hits", r.kinetic_hits},
+                               {"full_exponent", RoundTo(r.full_exponent, 4)},
+                               {"kinetic_exponent", RoundTo(r.kinetic_exponent, 4)},
+                               {"points", points}});
+      std::printf("wrote %s\n", out_file.c_str());
+    }
+    return 0;
+  }
+  if (inputs.empty()) throw Error("no frames (lineseg bench FRAMES... or --growth)");
 
   const cv::Size size = ParseSize(size_text);
   MethodOptions base;
@@ -178,12 +231,24 @@ int RunBench(int argc, char** argv) {
                        const cv::Mat edges = DetectEdges(grey_of(f), edge_options);
                        return TimedRun{MsSince(t), {}, cv::countNonZero(edges)};
                      }});
+  // OpenCV's own cv::Canny with the same thresholds (the reference of the speed targets;
+  // "canny" above is stage 2, our single-pass implementation of the same map).
+  entries.push_back({"lines", "cv_canny", [edge_options, grey_of](const BenchFrame& f) {
+                       const auto t = Clock::now();
+                       cv::Mat edges;
+                       cv::Canny(grey_of(f), edges, edge_options.low_threshold,
+                                 edge_options.high_threshold, edge_options.aperture_size,
+                                 edge_options.l2_gradient);
+                       return TimedRun{MsSince(t), {}, cv::countNonZero(edges)};
+                     }});
 
   std::printf("lineseg bench: %zu frames from %s, 1 thread (cv::setNumThreads(1))\n",
               frames.size(), inputs.size() == 1 ? inputs[0].c_str() : "several inputs");
   const SpeedComparison c = CompareSpeed(frames, entries, runs);
   std::printf("%s", FormatSpeedTable(c, "paper").c_str());
-  std::printf("(count: regions for methods, segments for line sources, edge pixels for canny)\n");
+  std::printf(
+      "(count: regions for methods, segments for line sources, edge pixels for canny and "
+      "cv_canny)\n");
 
   std::printf("%s", FormatSpeedRatios(c, {{"method", "paper", "issa"},
                                             {"lines", "paper", "edlines"},

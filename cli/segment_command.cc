@@ -1,12 +1,19 @@
 // lineseg segment IMAGE... --out DIR [--params FILE.json] [--set section.option=value]...
 //                 [--stages] [--method paper|issa|felzenszwalb|meanshift]
 //                 [--lines paper|issa|lsd|edlines|fld|houghp] [--lines-only]
+//                 [--jobs N] [--max-side N]
 // Runs the paper's pipeline on each image and writes DIR/<stem>.json
 // (lineseg.segmentation/1) and, with --stages, the Fig. 6 panels DIR/<stem>.<panel>.png.
 #include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "baselines/registry/baseline_params.h"
 #include "baselines/registry/registry.h"
@@ -33,6 +40,8 @@ struct SegmentArgs {
   bool stages = false, list_params = false, lines_only = false;
   uint64_t seed = 6;
   std::string method = "lineseg", lines;
+  int jobs = 1;      // images processed at once
+  int max_side = 0;  // longer side limit [px] before segmenting (0: none)
 };
 
 // The flags of `lineseg segment` into `args`.
@@ -57,6 +66,15 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
                       " (default: the method's own)");
   app->add_flag("--lines-only", args->lines_only,
                 "stop after the line stage: write the lines and their timing, no regions");
+  app->add_option("--jobs", args->jobs,
+                  "images processed in parallel, each on one thread (outputs identical to "
+                  "--jobs 1 but for timing_ms)")
+      ->check(CLI::Range(1, 256));
+  app->add_option("--max-side", args->max_side,
+                  "downscale (cv::INTER_AREA) so that the longer side is at most N px before "
+                  "segmenting; output in input coordinates (0: no limit but "
+                  "pipeline.max_megapixels)")
+      ->check(CLI::Range(0, 100000));
 }
 
 // The method's options with --lines, --params and --set applied, checked. Throws Error.
@@ -89,23 +107,51 @@ void CheckDistinctStems(const std::vector<std::string>& images) {
 // Segments one image and writes its panels (with --stages) and then its JSON, whose presence
 // means the image is complete. `paper_stages`: the method runs the paper's stages 1-10
 // (SegmentImage, which can return the panels' intermediates). Throws Error.
+// What one image printed: stdout and stderr text, printed in input order.
+struct ImageMessages {
+  std::string out, err;
+};
+
+std::string Format(const char* format, auto... values) {
+  char buffer[2048];
+  std::snprintf(buffer, sizeof(buffer), format, values...);
+  return buffer;
+}
+
 void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
-                     const MethodOptions& method_options, bool paper_stages) {
+                     const MethodOptions& method_options, bool paper_stages,
+                     ImageMessages* messages) {
   const PaperSegmenterOptions& options = method_options.paper;
-  const cv::Mat image = ReadImage(image_path);
-  if (image.empty() || image.cols == 0 || image.rows == 0) {
+  const cv::Mat input = ReadImage(image_path);
+  if (input.empty() || input.cols == 0 || input.rows == 0) {
     throw Error(image_path + ": empty image");
+  }
+  // --max-side: the image the method sees, and the factor back to the input.
+  cv::Mat image = input;
+  double side_scale = 1.0;
+  if (args.max_side > 0 && std::max(input.cols, input.rows) > args.max_side) {
+    side_scale = static_cast<double>(args.max_side) / std::max(input.cols, input.rows);
+    cv::resize(input, image,
+               cv::Size(std::max(1, static_cast<int>(std::lround(input.cols * side_scale))),
+                        std::max(1, static_cast<int>(std::lround(input.rows * side_scale)))),
+               0, 0, cv::INTER_AREA);
+    side_scale = static_cast<double>(image.cols) / input.cols;
+    messages->err += Format(
+        "lineseg segment: %s is %dx%d, downscaled to %dx%d (--max-side %d); output in input "
+        "coordinates\n",
+        image_path.c_str(), input.cols, input.rows, image.cols, image.rows, args.max_side);
   }
   const double megapixels = image.cols * static_cast<double>(image.rows) / 1e6;
   if (megapixels > options.max_megapixels) {
-    std::fprintf(stderr,
-                 "lineseg segment: %s is %.1f MP, downscaled to %.1f MP "
-                 "(pipeline.max_megapixels); output in input coordinates\n",
-                 image_path.c_str(), megapixels, options.max_megapixels);
+    messages->err += Format(
+        "lineseg segment: %s is %.1f MP, downscaled to %.1f MP (pipeline.max_megapixels); "
+        "output in input coordinates\n",
+        image_path.c_str(), megapixels, options.max_megapixels);
   }
   SegmentationDebug debug;
   Segmentation s = paper_stages ? SegmentImage(image, options, args.stages ? &debug : nullptr)
                                 : SegmentImageWithMethod(image, method_options);
+  if (side_scale != 1.0) ScaleToInput(side_scale, input.cols, input.rows, &s);
   s.method = method_options.Entry()->name;
   s.image = fs::path(image_path).filename().string();
   const fs::path stem = fs::path(image_path).stem();
@@ -115,11 +161,15 @@ void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
     }
   }
   WriteSegmentation(fs::path(args.out_dir) / (stem.string() + ".json"), s);
-  std::printf("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(), s.lines.size(),
-              s.regions.size(), s.timing_ms.total);
+  messages->out += Format("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(),
+                          s.lines.size(), s.regions.size(), s.timing_ms.total);
   if (!s.validation_error.empty()) {
-    std::fprintf(stderr, "lineseg segment: warning: %s: arrangement check: %s\n",
-                 image_path.c_str(), s.validation_error.c_str());
+    messages->err += Format("lineseg segment: warning: %s: arrangement check: %s\n",
+                            image_path.c_str(), s.validation_error.c_str());
+  }
+  if (!s.partition_warning.empty()) {
+    messages->err += Format("lineseg segment: warning: %s: %s\n", image_path.c_str(),
+                            s.partition_warning.c_str());
   }
 }
 
@@ -156,14 +206,44 @@ int RunSegment(int argc, char** argv) {
   EnsureWritableDirectory(args.out_dir);
   CheckDistinctStems(args.images);
 
-  int failures = 0;
-  for (const std::string& image_path : args.images) {
+  // --jobs N: N workers take the images in turn; each image runs on one thread (OpenCV's
+  // own threads off), so its output is that of --jobs 1. With --jobs > 1 the messages print
+  // in input order once every image is done.
+  const int num_images = static_cast<int>(args.images.size());
+  const int jobs = std::min(args.jobs, num_images);
+  if (jobs > 1) cv::setNumThreads(1);
+  std::vector<ImageMessages> messages(num_images);
+  std::vector<char> failed(num_images, 0);
+  auto run_one = [&](int i) {
     try {
-      SegmentOneImage(image_path, args, method_options, paper_stages);
-    } catch (const Error& e) {
-      ++failures;
-      std::fprintf(stderr, "lineseg segment: error: %s\n", e.what());
+      SegmentOneImage(args.images[i], args, method_options, paper_stages, &messages[i]);
+    } catch (const std::exception& e) {
+      failed[i] = 1;
+      messages[i].err += Format("lineseg segment: error: %s\n", e.what());
     }
+  };
+  int failures = 0;
+  auto print = [&](int i) {
+    std::fputs(messages[i].out.c_str(), stdout);
+    std::fflush(stdout);
+    std::fputs(messages[i].err.c_str(), stderr);
+    failures += failed[i];
+  };
+  if (jobs <= 1) {
+    for (int i = 0; i < num_images; ++i) {
+      run_one(i);
+      print(i);
+    }
+  } else {
+    std::atomic<int> next{0};
+    std::vector<std::thread> workers;
+    for (int w = 0; w < jobs; ++w) {
+      workers.emplace_back([&] {
+        for (int i = next++; i < num_images; i = next++) run_one(i);
+      });
+    }
+    for (std::thread& t : workers) t.join();
+    for (int i = 0; i < num_images; ++i) print(i);
   }
   if (failures > 0) {
     std::fprintf(stderr, "lineseg segment: %d of %zu images failed\n", failures,

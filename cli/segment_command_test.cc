@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/file_io.h"
 #include "core/image_io.h"
 #include "segmenter/pipeline/segmentation_io.h"
@@ -114,6 +116,75 @@ TEST(SegmentCommand, RefusesBadOptionsAndUnwritableOutputByName) {
   // The output folder below a regular file cannot be created.
   EXPECT_NE(RunLineseg(image + " --out " + (dir / "good.png" / "sub").string(), dir, &err), 0);
   EXPECT_NE(err.find("sub"), std::string::npos) << err;
+}
+
+
+// The segmentation JSON without its timing (which differs from run to run).
+nlohmann::json WithoutTiming(const fs::path& file) {
+  nlohmann::json j = nlohmann::json::parse(ReadFile(file));
+  j.erase("timing_ms");
+  return j;
+}
+
+// Distinct images: the door shifted, so every output differs.
+cv::Mat ShiftedDoor(int shift) {
+  cv::Mat bgr = DoorImage();
+  bgr(cv::Rect(10 + 5 * shift, 5, 30, 40)).setTo(cv::Scalar(90 + 10 * shift, 140, 60));
+  return bgr;
+}
+
+TEST(SegmentCommand, JobsGiveTheOutputsOfOneJob) {
+  const fs::path dir = TempDir("jobs");
+  std::string images;
+  for (int i = 0; i < 6; ++i) {
+    const fs::path p = dir / ("door" + std::to_string(i) + ".png");
+    WriteImage(p, ShiftedDoor(i));
+    images += p.string() + " ";
+  }
+  std::string err;
+  ASSERT_EQ(RunLineseg(images + "--out " + (dir / "one").string() + " --jobs 1", dir, &err), 0)
+      << err;
+  ASSERT_EQ(RunLineseg(images + "--out " + (dir / "three").string() + " --jobs 3", dir, &err), 0)
+      << err;
+  for (int i = 0; i < 6; ++i) {
+    const std::string name = "door" + std::to_string(i) + ".json";
+    EXPECT_EQ(WithoutTiming(dir / "one" / name), WithoutTiming(dir / "three" / name)) << name;
+  }
+  // Different images give different outputs (the comparison could fail).
+  EXPECT_NE(WithoutTiming(dir / "one" / "door0.json"), WithoutTiming(dir / "one" / "door1.json"));
+}
+
+TEST(SegmentCommand, MaxSideSegmentsSmallerWithOutputInInputCoordinates) {
+  const fs::path dir = TempDir("max_side");
+  cv::Mat big;
+  cv::resize(DoorImage(), big, cv::Size(320, 240), 0, 0, cv::INTER_NEAREST);
+  WriteImage(dir / "big.png", big);
+  std::string err;
+  ASSERT_EQ(RunLineseg((dir / "big.png").string() + " --out " + (dir / "out").string() +
+                           " --max-side 160",
+                       dir, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("downscaled to 160x120 (--max-side 160)"), std::string::npos) << err;
+  const Segmentation s = ReadSegmentation(dir / "out" / "big.json");
+  EXPECT_EQ(s.width, 320);
+  EXPECT_EQ(s.height, 240);
+  // The regions cover the input image: their areas sum to 320 x 240, not 160 x 120.
+  double area = 0;
+  for (const SegmentedRegion& r : s.regions) area += r.area;
+  EXPECT_GT(area, 0.5 * 320 * 240);
+  EXPECT_LE(area, 320 * 240 * (1 + 1e-9));
+  // The door's left edge (x = 59.5 at 160 px, 119.5 here) is among the lines, scaled.
+  bool door_edge = false;
+  for (const LineSegment& l : s.lines) {
+    door_edge |= std::abs(l.p0.x() - 119.5) < 2.5 && std::abs(l.p1.x() - 119.5) < 2.5;
+  }
+  EXPECT_TRUE(door_edge);
+  EXPECT_NE(RunLineseg((dir / "big.png").string() + " --out " + (dir / "o2").string() +
+                           " --max-side -3",
+                       dir, &err),
+            0);
+  EXPECT_NE(err.find("max-side"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ lineseg_add_test(segmenter/lines SUFFIX york SOURCES lines/paper_lines_york_test
 
 # Stages 6-10: arrangement (with its validator), convex faces, homogeneity, merge, objects.
 lineseg_add_library(segmenter_arrangement
-  SOURCES arrangement/arrangement.cc arrangement/validate.cc DEPS lineseg_core)
+  SOURCES arrangement/arrangement.cc arrangement/kinetic.cc arrangement/validate.cc
+  DEPS lineseg_core)
 lineseg_add_library(segmenter_polygons SOURCES polygons/polygons.cc
   DEPS lineseg_segmenter_arrangement)
 lineseg_add_library(segmenter_homogeneity SOURCES homogeneity/homogeneity.cc
@@ -37,7 +38,7 @@ lineseg_add_library(segmenter_objects SOURCES objects/objects.cc DEPS lineseg_se
 
 lineseg_add_test(segmenter/arrangement
   SOURCES arrangement/arrangement_test.cc arrangement/arrangement_steps_test.cc
-          arrangement/validate_test.cc
+          arrangement/validate_test.cc arrangement/kinetic_test.cc
   DEPS lineseg_segmenter_polygons)
 lineseg_add_test(segmenter/polygons SOURCES polygons/polygons_test.cc
   DEPS lineseg_segmenter_polygons)

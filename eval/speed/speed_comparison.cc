@@ -50,6 +50,17 @@ SpeedComparison CompareSpeed(const std::vector<BenchFrame>& frames,
     row.p75_ms = Percentile(totals[i], 75.0);
     row.min_ms = *std::min_element(totals[i].begin(), totals[i].end());
     row.max_ms = *std::max_element(totals[i].begin(), totals[i].end());
+    std::vector<double> frame_medians;
+    for (size_t f = 0; f < frames.size(); ++f) {
+      std::vector<double> of_frame;
+      for (int r = 0; r < runs; ++r) of_frame.push_back(totals[i][r * frames.size() + f]);
+      frame_medians.push_back(Median(of_frame));
+      if (frame_medians.back() >= row.frame_max_ms) {
+        row.frame_max_ms = frame_medians.back();
+        row.worst_frame = frames[f].name;
+      }
+    }
+    row.frame_p90_ms = Percentile(frame_medians, 90.0);
     for (const std::string& stage : stage_names[i])
       row.stage_median_ms.emplace_back(stage, Median(stages[i][stage]));
     row.mean_count = count_sum[i] / row.samples;
@@ -73,9 +84,9 @@ std::string FormatSpeedTable(const SpeedComparison& c, const std::string& refere
     const BenchRow* ref = nullptr;
     for (const BenchRow& r : c.rows)
       if (r.group == group && r.name == reference) ref = &r;
-    std::snprintf(line, sizeof(line), "\n%-14s %10s %21s %8s %10s %9s   %s\n",
-                  group.c_str(), "median ms", "IQR ms (p25-p75)", "fps",
-                  ref ? ("x " + reference).c_str() : "", "count", "stage medians ms");
+    std::snprintf(line, sizeof(line), "\n%-14s %10s %21s %9s %9s %8s %10s %9s   %s\n",
+                  group.c_str(), "median ms", "IQR ms (p25-p75)", "frame p90", "worst",
+                  "fps", ref ? ("x " + reference).c_str() : "", "count", "stage medians ms");
     text += line;
     for (const BenchRow& r : c.rows) {
       if (r.group != group) continue;
@@ -92,10 +103,11 @@ std::string FormatSpeedTable(const SpeedComparison& c, const std::string& refere
                       stage.c_str(), ms);
         stage_text += buf;
       }
-      std::snprintf(line, sizeof(line), "  %-12s %10.3f %10.3f - %-8.3f %8.1f %10s %9.1f   %s\n",
-                    r.name.c_str(), r.median_ms, r.p25_ms, r.p75_ms,
-                    FramesPerSecond(r.median_ms), ratio.c_str(), r.mean_count,
-                    stage_text.c_str());
+      std::snprintf(line, sizeof(line),
+                    "  %-12s %10.3f %10.3f - %-8.3f %9.3f %9.3f %8.1f %10s %9.1f   %s\n",
+                    r.name.c_str(), r.median_ms, r.p25_ms, r.p75_ms, r.frame_p90_ms,
+                    r.frame_max_ms, FramesPerSecond(r.median_ms), ratio.c_str(),
+                    r.mean_count, stage_text.c_str());
       text += line;
     }
   }
@@ -115,6 +127,9 @@ Json ToJson(const SpeedComparison& c) {
                     {"p75_ms", RoundTo(r.p75_ms, 4)},
                     {"min_ms", RoundTo(r.min_ms, 4)},
                     {"max_ms", RoundTo(r.max_ms, 4)},
+                    {"frame_p90_ms", RoundTo(r.frame_p90_ms, 4)},
+                    {"frame_max_ms", RoundTo(r.frame_max_ms, 4)},
+                    {"worst_frame", r.worst_frame},
                     {"stage_median_ms", stages},
                     {"mean_count", RoundTo(r.mean_count, 3)}});
   }

@@ -39,6 +39,10 @@ struct BenchRow {
   std::string group, name;
   int samples = 0;
   double median_ms = 0.0, p25_ms = 0.0, p75_ms = 0.0, min_ms = 0.0, max_ms = 0.0;
+  // Over the frames, of each frame's median over the runs: the 90th percentile and the
+  // largest, with that frame's name (a real photo's worst case, not one noisy sample).
+  double frame_p90_ms = 0.0, frame_max_ms = 0.0;
+  std::string worst_frame;
   std::vector<std::pair<std::string, double>> stage_median_ms;  // in first-run order
   double mean_count = 0.0;
 };

@@ -10,6 +10,7 @@
 #include "core/disjoint_sets.h"
 #include "core/error.h"
 #include "segmenter/arrangement/arrangement_steps.h"
+#include "segmenter/arrangement/kinetic.h"
 
 namespace lineseg {
 
@@ -24,6 +25,11 @@ bool ArrangementOptions::Check(std::string* error) const {
     e << "arrangement.min_support_fraction must be in (0, 1], got " << min_support_fraction;
   } else if (!(min_segment_length_px >= 0.0)) {
     e << "arrangement.min_segment_length_px must be >= 0, got " << min_segment_length_px;
+  } else if (!(kinetic_hits >= 1 && kinetic_hits <= kMaxKineticHits)) {
+    e << "arrangement.kinetic_hits must be in [1, " << kMaxKineticHits << "], got "
+      << kinetic_hits;
+  } else if (!(full_max_segments >= 0)) {
+    e << "arrangement.full_max_segments must be >= 0, got " << full_max_segments;
   }
   if (e.str().empty()) return true;
   if (error) *error = e.str();
@@ -82,9 +88,9 @@ void Arrangement::ClearFaces() {
 
 namespace {
 
-// Below this |sin| of the angle between two unit directions, lines are parallel for the
-// intersection: their crossing would lie more than ~1e9 px away (image sizes are < 1e5 px).
-constexpr double kParallelSin = 1e-9;
+// A vertex is within a line's extent (bounded partition) to this parameter tolerance [px]
+// (kinetic.cc, kExtentEps).
+constexpr double kExtentTolerance = 1e-6;
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -409,16 +415,10 @@ std::vector<Crossing> FindCrossings(const std::vector<LineCandidate>& lines,
   for (int i = 0; i < num_lines; ++i) {
     for (int j = i + 1; j < num_lines; ++j) {
       const ArrangementLine& a = lines[i].line;
-      const ArrangementLine& b = lines[j].line;
-      const double den = Cross(a.direction, b.direction);
-      if (std::abs(den) < kParallelSin) continue;
-      // a.point + s a.dir = b.point + u b.dir  =>  s = cross(b.point - a.point, b.dir) / den.
-      const double s = Cross(b.point - a.point, b.direction) / den;
+      double s = 0.0;
+      if (!CrossLines(a, lines[j].line, &s)) continue;
       const Vec2 p = a.point + s * a.direction;
-      if (p.x() < rect.x0 - snap || p.x() > rect.x1 + snap || p.y() < rect.y0 - snap ||
-          p.y() > rect.y1 + snap) {
-        continue;
-      }
+      if (!InExpandedRect(p, rect, snap)) continue;
       crossings.push_back({p, i, j});
     }
   }
@@ -553,7 +553,8 @@ void SortLine(std::vector<VertexOnLine>* on_line) {
 // their crossing, so the walk finds them all.) Iterating m's vertices in order keeps the
 // walks in one array.
 void WalkShallowCrossings(const std::vector<LineCandidate>& lines, const LineIncidence& inc,
-                          double snap, std::vector<std::pair<int, int>>* added) {
+                          double snap, const LineExtents* extents,
+                          std::vector<std::pair<int, int>>* added) {
   const int num_lines = static_cast<int>(lines.size());
   for (int m = 0; m < num_lines; ++m) {
     const auto& on_m = inc.on_line[m];
@@ -566,6 +567,10 @@ void WalkShallowCrossings(const std::vector<LineCandidate>& lines, const LineInc
             if (DistanceToLine(Vec2(on_m[q].x, on_m[q].y), line_l) > snap) break;
             const int w = on_m[q].vertex;
             if (inc.OnLine(w, l)) break;
+            if (extents != nullptr && l >= kNumBorders) {
+              const double t = (Vec2(on_m[q].x, on_m[q].y) - line_l.point).dot(line_l.direction);
+              if (!extents->Holds(l, t, kExtentTolerance)) continue;
+            }
             added->emplace_back(l, w);
           }
         }
@@ -627,7 +632,8 @@ bool AddIncidences(const std::vector<LineCandidate>& lines,
 }  // namespace
 
 LineIncidence PutVerticesOnNearbyLines(const std::vector<LineCandidate>& lines,
-                                       VertexBuilds vertices, double snap) {
+                                       VertexBuilds vertices, double snap,
+                                       const LineExtents* extents) {
   LineIncidence inc;
   inc.vertices = std::move(vertices);
   inc.on_line.resize(lines.size());
@@ -643,7 +649,7 @@ LineIncidence PutVerticesOnNearbyLines(const std::vector<LineCandidate>& lines,
   constexpr int kMaxSnapPasses = 8;
   for (int pass = 0; pass < kMaxSnapPasses; ++pass) {
     std::vector<std::pair<int, int>> added;  // (line, vertex)
-    WalkShallowCrossings(lines, inc, snap, &added);
+    WalkShallowCrossings(lines, inc, snap, extents, &added);
     AddBorderStretches(inc, &added);
     if (!AddIncidences(lines, std::move(added), &inc)) break;
   }
@@ -901,7 +907,7 @@ void LinkTurnRight(Arrangement* arrangement) {
 }  // namespace arrangement_steps
 
 Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width, int height,
-                             const ArrangementOptions& options) {
+                             const ArrangementOptions& options, ArrangementReport* report) {
   using namespace arrangement_steps;  // NOLINT: the steps read as a page of calls
   std::string error;
   if (!options.Check(&error)) throw Error(error);
@@ -913,14 +919,34 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   const double snap = options.snap_distance_px;
 
   const std::vector<LineCandidate> lines = CollectLines(segments, rect, options);
-  const std::vector<Crossing> crossings = FindCrossings(lines, rect, snap);
+  const bool fallback = options.partition == PartitionKind::kFull &&
+                        options.full_max_segments > 0 &&
+                        static_cast<int64_t>(segments.size()) > options.full_max_segments;
+  const bool kinetic = options.partition == PartitionKind::kKinetic || fallback;
+  KineticPartition partition;
+  std::vector<Crossing> crossings;
+  if (kinetic) {
+    partition =
+        GrowKinetic(lines, rect, fallback ? kFallbackKineticHits : options.kinetic_hits, snap);
+    crossings = FindCrossingsWithinExtents(lines, partition, rect, snap);
+  } else {
+    crossings = FindCrossings(lines, rect, snap);
+  }
+  if (report != nullptr) {
+    report->partition = kinetic ? PartitionKind::kKinetic : PartitionKind::kFull;
+    report->fell_back = fallback;
+    report->kinetic_hits = fallback ? kFallbackKineticHits : options.kinetic_hits;
+    report->num_lines = static_cast<int>(lines.size()) - kNumBorders;
+    report->num_crossings = static_cast<int64_t>(crossings.size());
+  }
   VertexBuilds vertices = SnapCrossings(crossings, rect, snap);
 
   Arrangement arrangement(width, height);
   for (const LineCandidate& line : lines) arrangement.AddLine(line.line);
   for (const Vec2& position : vertices.position) arrangement.AddVertex(position);
 
-  const LineIncidence incidence = PutVerticesOnNearbyLines(lines, std::move(vertices), snap);
+  const LineIncidence incidence = PutVerticesOnNearbyLines(
+      lines, std::move(vertices), snap, kinetic ? &partition.extents : nullptr);
   std::vector<EdgeBuild> edges = BuildEdgesAlongLines(lines, incidence);
   if (options.split_crossings) {
     SplitCrossingEdges(DisplacedVertices(incidence), &arrangement, &edges);

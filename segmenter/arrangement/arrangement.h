@@ -56,6 +56,19 @@ inline constexpr HalfEdgeId kInvalidHalfEdge{};
 inline constexpr FaceId kInvalidFace{};
 inline constexpr LineId kInvalidLine{};
 
+// Which partition stage 6 builds.
+enum class PartitionKind {
+  // The paper's: every line extended across the whole image (O(n^2) crossings and faces).
+  kFull,
+  // The bounded partition of kinetic.h: every segment grows from both ends and stops at its
+  // kinetic_hits-th hit of another grown segment or at the border (KIPPI).
+  kKinetic,
+};
+
+inline constexpr int kMaxKineticHits = 1000000;
+// K of the bounded partition that a full arrangement falls back to (full_max_segments).
+inline constexpr int kFallbackKineticHits = 2;
+
 struct ArrangementOptions {
   // Two lines are the same line when both endpoints of each one's chord across the image
   // lie within this distance of the other line [px]. Parallel edges closer than about a
@@ -83,8 +96,29 @@ struct ArrangementOptions {
   // York photos at 384x288, stage 6 median 7.4 -> 10.8 ms (45 rendered corridors: 0.49 ->
   // 0.94 ms), while the suites' accuracy is unchanged to 3 decimals.
   bool split_crossings = false;
+  // The partition: the paper's full arrangement (default) or the bounded kinetic one.
+  PartitionKind partition = PartitionKind::kFull;
+  // K of the kinetic partition: a growing end stops at its K-th hit of another segment's
+  // extent (or at the border). 1 gives the fewest faces; large K tends to the full
+  // arrangement. Range [1, 1e6]; typical 1-3.
+  int kinetic_hits = 2;
+  // The full arrangement costs O(n^2) in the number of segments n (a cluttered photograph of
+  // 2000 segments: ~2 million crossings, seconds). Past this many input segments it falls
+  // back to the kinetic partition with K = kFallbackKineticHits and says so
+  // (ArrangementReport::fell_back). 0: never falls back. Default 1500 (York Urban at 640x480
+  // has at most 809 segments a photo; a rendered corridor ~100).
+  int full_max_segments = 1500;
 
   bool Check(std::string* error) const;
+};
+
+// What BuildArrangement built (optional output).
+struct ArrangementReport {
+  PartitionKind partition = PartitionKind::kFull;  // the one built
+  bool fell_back = false;  // full asked, kinetic built (full_max_segments exceeded)
+  int kinetic_hits = 0;    // K used when kinetic
+  int num_lines = 0;       // detected lines after merging (borders not counted)
+  int64_t num_crossings = 0;
 };
 
 // One line of the arrangement: an image border or a merged group of detected segments.
@@ -186,7 +220,10 @@ class Arrangement {
 // borders in a width x height image: vertices, half-edge pairs with origin/twin, the
 // turn-right next/prev links and edge support. Faces are left unset (stage 7,
 // segmenter/polygons/polygons.h). Throws Error on invalid options or image size.
+// `options.partition` = kKinetic builds the bounded partition of kinetic.h instead: the same
+// structure from the lines' grown extents. `report`, when given, says which was built.
 Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width, int height,
-                             const ArrangementOptions& options);
+                             const ArrangementOptions& options,
+                             ArrangementReport* report = nullptr);
 
 }  // namespace lineseg

@@ -37,6 +37,23 @@ struct ImageRect {
   }
 };
 
+// True when p lies in `rect` expanded by `margin` on every side.
+inline bool InExpandedRect(const Vec2& p, const ImageRect& rect, double margin) {
+  return p.x() >= rect.x0 - margin && p.x() <= rect.x1 + margin && p.y() >= rect.y0 - margin &&
+         p.y() <= rect.y1 + margin;
+}
+
+// The crossing a.point + *s a.direction of two lines; false when they are parallel
+// (|sin angle| < 1e-9: the crossing would lie more than ~1e9 px away, image sides < 1e5 px).
+inline bool CrossLines(const ArrangementLine& a, const ArrangementLine& b, double* s) {
+  auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double den = cross(a.direction, b.direction);
+  if (std::abs(den) < 1e-9) return false;
+  // a.point + s a.dir = b.point + u b.dir  =>  s = cross(b.point - a.point, b.dir) / den.
+  *s = cross(b.point - a.point, b.direction) / den;
+  return true;
+}
+
 // A line of the arrangement with its chord across the image rectangle.
 struct LineCandidate {
   ArrangementLine line;
@@ -54,6 +71,15 @@ struct LineCandidate {
 // Support intervals come back sorted and disjoint, segment lists sorted.
 std::vector<LineCandidate> CollectLines(const std::vector<LineSegment>& segments,
                                         const ImageRect& rect, const ArrangementOptions& options);
+
+// The part [lo[l], hi[l]] of each line l that the bounded partition keeps (kinetic.h); the
+// full arrangement keeps every chord whole.
+struct LineExtents {
+  std::vector<double> lo, hi;
+  bool Holds(int l, double t, double tolerance) const {
+    return t >= lo[l] - tolerance && t <= hi[l] + tolerance;
+  }
+};
 
 // The crossing of lines line_a < line_b.
 struct Crossing {
@@ -136,9 +162,11 @@ struct LineIncidence {
 // ~2 snap / sin(angle) around their crossing, so a vertex of one there splits the other too
 // (found by walking along each line from each of its vertices while the distance to the
 // other line of that vertex stays <= snap); (b) two consecutive vertices of a line that are
-// both on the same border make the border's vertices between them the line's too.
+// both on the same border make the border's vertices between them the line's too. With
+// `extents` (the bounded partition), (a) only puts a vertex on a line within its extent.
 LineIncidence PutVerticesOnNearbyLines(const std::vector<LineCandidate>& lines,
-                                       VertexBuilds vertices, double snap);
+                                       VertexBuilds vertices, double snap,
+                                       const LineExtents* extents = nullptr);
 
 // An edge before it enters the DCEL.
 struct EdgeBuild {

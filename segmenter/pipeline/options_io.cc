@@ -151,6 +151,15 @@ std::vector<BoundOption> ArrangementFields(ArrangementOptions* ar) {
              "shorter segments are not extended (0: all are)"),
       Bool("arrangement", "split_crossings", &ar->split_crossings,
            "split edges that cross without a shared vertex (planar at every knot)"),
+      Enum("arrangement", "partition", &ar->partition,
+           {{PartitionKind::kFull, "full"}, {PartitionKind::kKinetic, "kinetic"}},
+           "full: every line across the image (paper); kinetic: segments grow until their "
+           "K-th hit (bounded)"),
+      Number("arrangement", "kinetic_hits", &ar->kinetic_hits, 1, kMaxKineticHits, "hits",
+             "kinetic: a growing end stops at its K-th hit of another segment or the border"),
+      Number("arrangement", "full_max_segments", &ar->full_max_segments, 0, kInf, "segments",
+             "full: past this many segments build the kinetic partition instead, K = 2 "
+             "(0: never)"),
   };
 }
 

@@ -58,6 +58,13 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
   s.timing_ms.homogeneity = r.ms_homogeneity;
   s.timing_ms.merge = r.ms_merge;
   s.validation_error = r.validation_error;
+  if (r.arrangement_report.fell_back) {
+    s.partition_warning = "full arrangement refused for " + std::to_string(lines.size()) +
+                          " segments (> arrangement.full_max_segments = " +
+                          std::to_string(options.arrangement.full_max_segments) +
+                          "): built the kinetic partition, K = " +
+                          std::to_string(r.arrangement_report.kinetic_hits);
+  }
   if (debug) *debug = std::move(r);
   return s;
 }

@@ -64,6 +64,9 @@ struct Segmentation {
   // message, e.g. a face bent past the convexity tolerance (segmenter/README.md, stage 7).
   // The regions are still written; the message says where they may be off.
   std::string validation_error;
+  // Empty unless stage 6 built another partition than asked: the full arrangement past
+  // arrangement.full_max_segments segments falls back to the kinetic one, and says so here.
+  std::string partition_warning;
 };
 
 // Intermediates for the Fig. 6 panels and for tests (at the processed scale).

@@ -27,7 +27,8 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   }
   PolygonStagesResult r;
   auto t = SteadyClock::now();
-  r.arrangement = BuildArrangement(lines, yuv.cols, yuv.rows, options.arrangement);
+  r.arrangement =
+      BuildArrangement(lines, yuv.cols, yuv.rows, options.arrangement, &r.arrangement_report);
   r.ms_intersections = MsSince(t);
 
   t = SteadyClock::now();

@@ -39,6 +39,7 @@ struct PolygonStagesResult {
   MergeResult merge;
   std::vector<Region> regions;
   std::string validation_error;  // empty when valid (or not validated)
+  ArrangementReport arrangement_report;  // which partition stage 6 built
   // Wall-clock milliseconds of each stage.
   double ms_intersections = 0.0;  // stage 6
   double ms_polygons = 0.0;       // stage 7 (+ validation)

@@ -71,6 +71,7 @@ Json SegmentationToJson(const Segmentation& s) {
                     {"total", RoundTo(t.total, 4)}};
   for (const auto& [name, ms] : t.extra) j["timing_ms"][name] = RoundTo(ms, 4);
   if (!s.validation_error.empty()) j["validation_error"] = s.validation_error;
+  if (!s.partition_warning.empty()) j["partition_warning"] = s.partition_warning;
   return j;
 }
 
@@ -132,6 +133,9 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
     s.timing_ms.extra.emplace_back(name, Number(t, name.c_str(), wt));
   }
   if (j.contains("validation_error")) s.validation_error = String(j, "validation_error", where);
+  if (j.contains("partition_warning")) {
+    s.partition_warning = String(j, "partition_warning", where);
+  }
   return s;
 }
 
