@@ -169,15 +169,18 @@ int RunBench(int argc, char** argv) {
 
   const cv::Size size = ParseSize(size_text);
   MethodOptions base;
-  if (!params_file.empty()) ApplyMethodOptionsJson(ReadJsonFile(params_file), params_file, &base);
+  Json params_json;
+  if (!params_file.empty()) {
+    params_json = ReadJsonFile(params_file);
+    ApplyMethodOptionsJson(params_json, params_file, &base);
+  }
 
   // Entries first, so that a bad name fails before frames are read.
   std::vector<MethodOptions> method_options, line_options;
   for (const std::string& m : SplitCommas(methods_text)) {
-    MethodOptions o = base;
-    const MethodOptions named = MethodOptionsFor(m);
-    o.method = named.method;
-    o.lines = named.lines;
+    // The method's own options (its preset: lineseg's differ from paper's), then --params.
+    MethodOptions o = MethodOptionsFor(m);
+    if (!params_file.empty()) ApplyMethodOptionsJson(params_json, params_file, &o);
     std::string error;
     if (!o.Check(&error)) throw Error("--methods: " + error);
     method_options.push_back(o);

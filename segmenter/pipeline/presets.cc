@@ -18,6 +18,14 @@ PaperSegmenterOptions ImprovedSegmenterOptions() {
   merge.min_step = 6.0;
   merge.max_step = 20.0;
   merge.max_supported_step = 8.0;
+  // Stage 6 (issue 13): the bounded kinetic partition, K = 6. K chosen on the training
+  // seeds (--random 40 --seed 17) and the default suite: the oracle ceiling on the detected
+  // lines stays within 0.014 of the full arrangement's in every class, the actual IoU rises
+  // (training all 0.571 -> 0.622), and stage 6 no longer grows with the square of the
+  // segments (segmenter/README.md, stage 6b).
+  ArrangementOptions& arrangement = o.polygons.arrangement;
+  arrangement.partition = PartitionKind::kKinetic;
+  arrangement.kinetic_hits = 6;
   return o;
 }
 

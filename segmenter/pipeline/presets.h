@@ -8,7 +8,9 @@
 //            segmenter/preprocess/preprocess.h); the lines are the paper's;
 //   stage 9  the evidence rule: edge steps, texture lines crossed, FH-style region
 //            tolerance, failed and small faces given to a neighbour instead of dropped
-//            (merge.rule = evidence; segmenter/merge/merge.h).
+//            (merge.rule = evidence; segmenter/merge/merge.h);
+//   stage 6  the bounded kinetic partition with K = 6 (arrangement.partition = kinetic;
+//            segmenter/arrangement/kinetic.h) instead of every line across the image.
 // Options of issue 11 left out by measurement: the Canny noise floor (edges.noise_*; it
 // lowers the York recall), the noise-adaptive homogeneity scale (no effect once failed
 // faces take part in the merge) and the merge's noise subtraction (merge.noise_factor).
