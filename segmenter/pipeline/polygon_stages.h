@@ -40,6 +40,7 @@ struct PolygonStagesResult {
   std::vector<Region> regions;
   std::vector<std::vector<FaceId>> region_faces;  // region_faces[id]: its faces, ascending
   std::string validation_error;  // empty when valid (or not validated)
+  ArrangementReport arrangement_report;  // which partition stage 6 built
   // Wall-clock milliseconds of each stage.
   double ms_intersections = 0.0;  // stage 6
   double ms_polygons = 0.0;       // stage 7 (+ validation)
