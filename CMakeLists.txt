@@ -16,9 +16,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# What to build. The segmenter library (core + segmenter/) needs OpenCV, Eigen and the
+# header-only nlohmann-json alone: with -DLINESEG_BUILD_SCENEGEN=OFF -DLINESEG_BUILD_TESTS=OFF
+# nothing else is looked for. Everything above it needs the renderer (scenegen/).
+include(CMakeDependentOption)
 option(LINESEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LINESEG_BUILD_SCENEGEN "Build the OSMesa corridor renderer (needs OSMesa, GLM, OpenImageIO)" ON)
+cmake_dependent_option(LINESEG_BUILD_EVAL
+  "Build baselines/, eval/ and the lineseg CLI (needs the renderer, CLI11, Clipper)" ON
+  "LINESEG_BUILD_SCENEGEN" OFF)
+cmake_dependent_option(LINESEG_BUILD_REPORTS "Build and test reports/ (needs Python 3 with matplotlib)"
+  ON "LINESEG_BUILD_EVAL" OFF)
 option(LINESEG_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(LINESEG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+cmake_dependent_option(LINESEG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON
+  "LINESEG_BUILD_EVAL" OFF)
+option(LINESEG_BUILD_PYTHON "Build the Python module (import lineseg) when pybind11 is found" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(LINESEG_SANITIZE)
@@ -27,24 +39,50 @@ if(LINESEG_SANITIZE)
 endif()
 
 # --- Dependencies: Debian packages only, found the standard way (ci/install-deps). ---
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+# The segmenter's: OpenCV (core, imgproc), Eigen, nlohmann-json (header-only).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenImageIO CONFIG REQUIRED)
-find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
-find_package(PkgConfig REQUIRED)
-# OSMesa alone: libGL must never be linked into the renderer (with libGL first, OSMesa
-# context creation yields no GL version and shader compilation fails).
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-find_path(POLYCLIPPING_INCLUDE_DIR polyclipping/clipper.hpp REQUIRED)
-find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
-add_library(polyclipping::polyclipping UNKNOWN IMPORTED)
-set_target_properties(polyclipping::polyclipping PROPERTIES
-  IMPORTED_LOCATION "${POLYCLIPPING_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${POLYCLIPPING_INCLUDE_DIR}")
 find_package(Threads REQUIRED)
+# Image files (core/image_io) and polygon booleans (core/polygon_ops): the harness and the
+# tests need them, the segmenter does not.
+set(LINESEG_BUILD_HARNESS_CORE OFF)
+if(LINESEG_BUILD_SCENEGEN OR LINESEG_BUILD_TESTS)
+  set(LINESEG_BUILD_HARNESS_CORE ON)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+  find_package(OpenImageIO CONFIG REQUIRED)
+  find_path(POLYCLIPPING_INCLUDE_DIR polyclipping/clipper.hpp REQUIRED)
+  find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
+  add_library(polyclipping::polyclipping UNKNOWN IMPORTED)
+  set_target_properties(polyclipping::polyclipping PROPERTIES
+    IMPORTED_LOCATION "${POLYCLIPPING_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${POLYCLIPPING_INCLUDE_DIR}")
+endif()
+if(LINESEG_BUILD_SCENEGEN)
+  find_package(glm CONFIG REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  # OSMesa alone: libGL must never be linked into the renderer (with libGL first, OSMesa
+  # context creation yields no GL version and shader compilation fails).
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+if(LINESEG_BUILD_EVAL)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+if(LINESEG_BUILD_EVAL OR LINESEG_BUILD_TESTS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif()
+if(LINESEG_BUILD_PYTHON)
+  # The module is built for Python3_EXECUTABLE (/usr/bin/python3 in the presets); pybind11
+  # uses the Python3 found here (with its Development.Module component).
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_Development.Module_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(NOT pybind11_FOUND)
+    message(STATUS "pybind11 or the Python headers not found (Debian: pybind11-dev, "
+                   "python3-dev): the Python module is not built")
+  endif()
+endif()
 
 if(LINESEG_BUILD_TESTS)
   enable_testing()
@@ -55,6 +93,7 @@ if(LINESEG_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/LinesegHelpers.cmake)
 
 # Data paths handed to tests and tools (never relative to the working directory).
@@ -65,12 +104,28 @@ set(LINESEG_YORK_DIR "${LINESEG_SHARED_DIR}/data/yorkurban-train" CACHE PATH
 
 # Bottom to top; see ARCHITECTURE.md. Nothing includes upward.
 add_subdirectory(core)
-add_subdirectory(scenegen)
+if(LINESEG_BUILD_SCENEGEN)
+  add_subdirectory(scenegen)
+endif()
 add_subdirectory(segmenter)
-add_subdirectory(baselines)
-add_subdirectory(eval)
-add_subdirectory(cli)
-add_subdirectory(reports)
+add_subdirectory(lineseg api)  # binary dir api/: build/release/lineseg is the CLI
+if(LINESEG_BUILD_EVAL)
+  add_subdirectory(baselines)
+  add_subdirectory(eval)
+  add_subdirectory(cli)
+endif()
+if(LINESEG_BUILD_REPORTS)
+  add_subdirectory(reports)
+endif()
 if(LINESEG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(LINESEG_BUILD_PYTHON AND pybind11_FOUND)
+  add_subdirectory(python)
+endif()
+
+# install(): the segmenter library, its public headers, CMake package and pkg-config file.
+include(cmake/LinesegInstall.cmake)
+if(LINESEG_BUILD_TESTS)
+  add_subdirectory(examples)
 endif()

@@ -1,5 +1,9 @@
 # bench: see ARCHITECTURE.md
 
+# Every program may use all of core/ (image files, polygon booleans, OpenCV as core links it),
+# also where the library it measures links only lineseg_core_base (the segmenter).
+link_libraries(lineseg_core)
+
 # Baselines (issue 4): the ISSA line source and the pixel-based region segmenters.
 add_executable(baselines_bench baselines_bench.cc)
 target_link_libraries(baselines_bench PRIVATE lineseg_baselines_issa lineseg_baselines_pixel_segmenters

@@ -3,6 +3,7 @@ add_executable(lineseg
   main.cc
   methods_command.cc
   bench_command.cc
+  data_dir.cc
   eval_command.cc
   flags.cc
   render_command.cc
@@ -12,13 +13,25 @@ add_executable(lineseg
   version_command.cc)
 target_include_directories(lineseg PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}"
-  # lineseg report: the interpreter the presets pin (/usr/bin/python3, with matplotlib) and
-  # the tree holding reports/make_report.py and scenes/.
-  LINESEG_PYTHON="${Python3_EXECUTABLE}" LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # lineseg report: the interpreter the presets pin (/usr/bin/python3, with matplotlib).
+  LINESEG_PYTHON="${Python3_EXECUTABLE}")
 target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_line_eval
   lineseg_baselines_registry lineseg_eval_speed lineseg_eval_suite lineseg_eval_golden lineseg_eval_report
   lineseg_scenegen_views lineseg_scenegen_render CLI11::CLI11)
 set_target_properties(lineseg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The CLI's data (cli/data_dir.h), no source path compiled in: in the build tree
+# share/lineseg/{scenes,golden,reports} link to the source tree; installed, they are copies
+# in PREFIX/share/lineseg beside PREFIX/bin/lineseg.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/lineseg)
+foreach(dir scenes golden reports)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/lineseg/${dir} SYMBOLIC)
+endforeach()
+install(TARGETS lineseg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/golden
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lineseg)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports DESTINATION ${CMAKE_INSTALL_DATADIR}/lineseg
+        PATTERN testdata EXCLUDE PATTERN "*_test.py" EXCLUDE PATTERN CMakeLists.txt EXCLUDE)
 
 if(LINESEG_BUILD_TESTS)
   add_test(NAME cli/help COMMAND lineseg --help)
@@ -33,6 +46,21 @@ if(LINESEG_BUILD_TESTS)
   add_test(NAME cli/unknown_command COMMAND lineseg frobnicate)
   set_tests_properties(cli/unknown_command PROPERTIES WILL_FAIL TRUE)
   set_tests_properties(cli/help cli/unknown_command PROPERTIES LABELS unit)
+  # lineseg --version and lineseg help [command] (issue 14).
+  add_test(NAME cli/version_flag COMMAND lineseg --version)
+  set_tests_properties(cli/version_flag PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "^lineseg ${PROJECT_VERSION}\nOpenCV 4")
+  add_test(NAME cli/help_list COMMAND lineseg help)
+  set_tests_properties(cli/help_list PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "usage: lineseg <command>.*\n  help .*\n  version .*\n  render .*\n  segment ")
+  add_test(NAME cli/help_segment COMMAND lineseg help segment)
+  set_tests_properties(cli/help_segment PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "lineseg segment.*--list-params.*--set")
+  add_test(NAME cli/help_unknown_command
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:lineseg>;help;frobnicate"
+                   -DEXPECT_RC=2 "-DEXPECT_REGEX=lineseg help: unknown command 'frobnicate'"
+                   -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+  set_tests_properties(cli/help_unknown_command PROPERTIES LABELS unit)
 endif()
 
 if(LINESEG_BUILD_TESTS)

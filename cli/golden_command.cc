@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/data_dir.h"
 #include "cli/flags.h"
 #include "core/error.h"
 #include "eval/golden/golden.h"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 struct GoldenArgs {
   std::string suites = "default,seeds", methods = "lineseg,paper,issa";
-  std::string golden_dir = LINESEG_SOURCE_DIR "/golden", source_dir = LINESEG_SOURCE_DIR;
+  std::string golden_dir, source_dir;  // default: DataDir()/golden and DataDir()
   std::string frames_dir;
   std::vector<std::string> params;
   bool allow_new = false;
@@ -148,10 +149,11 @@ int RunGolden(int argc, char** argv) {
         ->capture_default_str();
     sub->add_option("--methods", args.methods, "comma-separated: paper, issa")
         ->capture_default_str();
-    sub->add_option("--golden-dir", args.golden_dir, "folder of <suite>/<method>.json")
-        ->capture_default_str();
-    sub->add_option("--source-dir", args.source_dir, "source tree holding scenes/")
-        ->capture_default_str();
+    sub->add_option("--golden-dir", args.golden_dir,
+                    "folder of <suite>/<method>.json (default: the data folder's golden/, "
+                    "in the build tree the source's; cli/data_dir.h)");
+    sub->add_option("--source-dir", args.source_dir,
+                    "folder holding scenes/ (default: the data folder, cli/data_dir.h)");
     sub->add_option("--frames", args.frames_dir,
                     "render into / reuse frames from this folder (default: the temp folder)");
     sub->add_option("--param", args.params, "method parameter method:key=value");
@@ -159,6 +161,8 @@ int RunGolden(int argc, char** argv) {
       sub->add_flag("--allow-new", args.allow_new, "accept scenes the goldens have not seen");
   }
   CLI11_PARSE(app, argc, argv);
+  if (args.source_dir.empty()) args.source_dir = DataDir().string();
+  if (args.golden_dir.empty()) args.golden_dir = (DataDir() / "golden").string();
   if (app.got_subcommand("check")) return RunCheck(args);
   if (app.got_subcommand("render")) return RunGoldenRender(args);
   return RunUpdate(args);

@@ -17,9 +17,13 @@ struct Command {
   std::function<int(int, char**)> run;
 };
 
+int RunHelp(int argc, char** argv);
+
 const std::vector<Command>& Commands() {
   using namespace lineseg::cli;
   static const std::vector<Command> commands = {
+      {"help", "list the commands, or show one command's options: lineseg help <command>",
+       RunHelp},
       {"version", "print the version and the libraries' versions", RunVersion},
       {"render", "render corridor scenes with exact ground truth (polygons, lines)", RunRender},
       {"segment", "segment images into objects with the paper's method", RunSegment},
@@ -37,8 +41,31 @@ const std::vector<Command>& Commands() {
 }
 
 void PrintUsage(FILE* out) {
-  std::fprintf(out, "usage: lineseg <command> [options]   (lineseg <command> --help)\n\n");
+  std::fprintf(out,
+               "usage: lineseg <command> [options]   (lineseg help <command>: its options)\n"
+               "       lineseg --version\n\n");
   for (const Command& c : Commands()) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+}
+
+// lineseg help [COMMAND]: the list of commands, or COMMAND --help.
+int RunHelp(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "help")) {
+    PrintUsage(stdout);
+    return 0;
+  }
+  if (argc > 2) {
+    std::fprintf(stderr, "lineseg help: expected one command, got %d arguments\n", argc - 1);
+    return 2;
+  }
+  for (const Command& c : Commands()) {
+    if (c.name != std::string(argv[1])) continue;
+    std::string name = c.name, flag = "--help";
+    char* args[] = {name.data(), flag.data(), nullptr};
+    return c.run(2, args);
+  }
+  std::fprintf(stderr, "lineseg help: unknown command '%s'\n\n", argv[1]);
+  PrintUsage(stderr);
+  return 2;
 }
 
 }  // namespace
@@ -48,7 +75,15 @@ int main(int argc, char** argv) {
     PrintUsage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
-  const std::string verb = argv[1];
+  // lineseg --version: the same as lineseg version.
+  std::string verb = argv[1];
+  if (verb == "--version" || verb == "-V") {
+    if (argc > 2) {
+      std::fprintf(stderr, "lineseg: --version takes no arguments\n");
+      return 2;
+    }
+    verb = "version";
+  }
   for (const Command& c : Commands()) {
     if (verb != c.name) continue;
     try {

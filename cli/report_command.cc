@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/data_dir.h"
 #include "cli/flags.h"
 #include "eval/report/report.h"
 
@@ -40,12 +41,13 @@ int RunReport(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   args.out_dir = out_dir;
   args.scenes_dir = scenes_dir;
-  args.default_scenes_dir = std::filesystem::path(LINESEG_SOURCE_DIR) / "scenes";
+  const std::filesystem::path data_dir = DataDir();
+  args.default_scenes_dir = data_dir / "scenes";
   args.methods = SplitCommas(methods);
-  // The interpreter the presets pin (/usr/bin/python3, with matplotlib) and the tree holding
-  // reports/make_report.py.
+  // The interpreter the presets pin (/usr/bin/python3, with matplotlib) and the data folder
+  // holding reports/make_report.py (cli/data_dir.h).
   args.python = LINESEG_PYTHON;
-  args.report_script = std::filesystem::path(LINESEG_SOURCE_DIR) / "reports" / "make_report.py";
+  args.report_script = data_dir / "reports" / "make_report.py";
   std::filesystem::path index_html;
   const int code = eval::MakeReport(args, &index_html);
   if (code == 0) std::printf("%s\n", index_html.c_str());

@@ -3,7 +3,7 @@
 function(lineseg_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(lineseg_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(lineseg_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(lineseg_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_link_libraries(lineseg_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
@@ -22,7 +22,9 @@ function(lineseg_add_test folder)
     set(target ${target}_${ARG_SUFFIX})
   endif()
   add_executable(${target} ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
+  # Every test may use all of core/ (polygon booleans, image files), also where its library
+  # links only lineseg_core_base (the segmenter's).
+  target_link_libraries(${target} PRIVATE ${ARG_DEPS} lineseg_core GTest::gmock GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LINESEG_YORK_DIR="${LINESEG_YORK_DIR}"

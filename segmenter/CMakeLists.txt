@@ -2,10 +2,10 @@
 # pipeline that chains them. See ARCHITECTURE.md and segmenter/README.md.
 
 # Stages 1-5: the paper's line detector.
-lineseg_add_library(segmenter_preprocess SOURCES preprocess/preprocess.cc DEPS lineseg_core)
-lineseg_add_library(segmenter_edges SOURCES edges/edges.cc DEPS lineseg_core)
-lineseg_add_library(segmenter_thinning SOURCES thinning/thinning.cc DEPS lineseg_core)
-lineseg_add_library(segmenter_chains SOURCES chains/chains.cc DEPS lineseg_core)
+lineseg_add_library(segmenter_preprocess SOURCES preprocess/preprocess.cc DEPS lineseg_core_base)
+lineseg_add_library(segmenter_edges SOURCES edges/edges.cc DEPS lineseg_core_base)
+lineseg_add_library(segmenter_thinning SOURCES thinning/thinning.cc DEPS lineseg_core_base)
+lineseg_add_library(segmenter_chains SOURCES chains/chains.cc DEPS lineseg_core_base)
 lineseg_add_library(segmenter_lines
   SOURCES lines/lines.cc lines/paper_lines.cc
   DEPS lineseg_segmenter_preprocess lineseg_segmenter_edges lineseg_segmenter_thinning
@@ -19,12 +19,14 @@ lineseg_add_test(segmenter/thinning SOURCES thinning/thinning_test.cc
 lineseg_add_test(segmenter/chains SOURCES chains/chains_test.cc DEPS lineseg_segmenter_chains)
 lineseg_add_test(segmenter/lines SOURCES lines/lines_test.cc lines/paper_lines_test.cc
   DEPS lineseg_segmenter_lines)
-lineseg_add_test(segmenter/lines SUFFIX york SOURCES lines/paper_lines_york_test.cc
-  DEPS lineseg_segmenter_lines lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy TIMEOUT 300)
+if(LINESEG_BUILD_EVAL)
+  lineseg_add_test(segmenter/lines SUFFIX york SOURCES lines/paper_lines_york_test.cc
+    DEPS lineseg_segmenter_lines lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy TIMEOUT 300)
+endif()
 
 # Stages 6-10: arrangement (with its validator), convex faces, homogeneity, merge, objects.
 lineseg_add_library(segmenter_arrangement
-  SOURCES arrangement/arrangement.cc arrangement/validate.cc DEPS lineseg_core)
+  SOURCES arrangement/arrangement.cc arrangement/validate.cc DEPS lineseg_core_base)
 lineseg_add_library(segmenter_polygons SOURCES polygons/polygons.cc
   DEPS lineseg_segmenter_arrangement)
 lineseg_add_library(segmenter_homogeneity SOURCES homogeneity/homogeneity.cc
@@ -57,8 +59,10 @@ lineseg_add_test(segmenter/pipeline
   DEPS lineseg_segmenter_pipeline)
 lineseg_add_test(segmenter/merge SUFFIX evidence SOURCES merge/evidence_merge_test.cc
   DEPS lineseg_segmenter_pipeline)
-lineseg_add_test(segmenter/pipeline SUFFIX presets_york SOURCES pipeline/presets_york_test.cc
-  DEPS lineseg_segmenter_pipeline lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy
-  TIMEOUT 300)
+if(LINESEG_BUILD_EVAL)
+  lineseg_add_test(segmenter/pipeline SUFFIX presets_york SOURCES pipeline/presets_york_test.cc
+    DEPS lineseg_segmenter_pipeline lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy
+    TIMEOUT 300)
+endif()
 lineseg_add_test(segmenter/pipeline SUFFIX york SOURCES pipeline/pipeline_york_test.cc
   DEPS lineseg_segmenter_pipeline LABELS accuracy TIMEOUT 300)
