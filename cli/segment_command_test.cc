@@ -171,7 +171,7 @@ TEST(SegmentCommand, MaxSideSegmentsSmallerWithOutputInInputCoordinates) {
   EXPECT_EQ(s.height, 240);
   // The regions cover the input image: their areas sum to 320 x 240, not 160 x 120.
   double area = 0;
-  for (const SegmentedRegion& r : s.regions) area += r.area;
+  for (const Region& r : s.regions) area += r.area;
   EXPECT_GT(area, 0.5 * 320 * 240);
   EXPECT_LE(area, 320 * 240 * (1 + 1e-9));
   // The door's left edge (x = 59.5 at 160 px, 119.5 here) is among the lines, scaled.

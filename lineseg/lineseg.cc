@@ -39,7 +39,7 @@ std::vector<LineSegment> DetectLines(const cv::Mat& image, const SegmenterOption
 
 cv::Mat LabelImage(const Segmentation& segmentation) {
   cv::Mat labels(segmentation.height, segmentation.width, CV_32S, cv::Scalar(-1));
-  for (const SegmentedRegion& r : segmentation.regions) {
+  for (const Region& r : segmentation.regions) {
     RasterizeMultiPolygon(r.polygons, r.id, &labels);
   }
   return labels;

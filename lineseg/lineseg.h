@@ -7,14 +7,14 @@
 //   #include <lineseg/lineseg.h>
 //   cv::Mat image = cv::imread("room.jpg");              // 8-bit grey/BGR/BGRA or 16-bit
 //   lineseg::Segmentation s = lineseg::SegmentImage(image, lineseg::SegmenterOptions{});
-//   for (const lineseg::SegmentedRegion& r : s.regions) { /* r.polygons, r.area, ... */ }
+//   for (const lineseg::Region& r : s.regions) { /* r.polygons, r.area, ... */ }
 //
 // The image: a cv::Mat of depth CV_8U or CV_16U with 1 (grey), 3 (BGR) or 4 (BGRA) channels,
 // in OpenCV's channel order. Images over SegmenterOptions::max_megapixels (16 MP) are
 // downscaled for processing; every coordinate of the result is in input pixels.
 //
 // The result, lineseg::Segmentation (segmenter/pipeline/pipeline.h):
-//   regions    the objects found (stage 10): each a SegmentedRegion with `id`, `polygons`
+//   regions    the objects found (stage 10): each a Region with `id`, `polygons`
 //              (a MultiPolygon: outer rings and holes, core/geometry.h for the
 //              orientation and pixel-centre conventions), `mean_yuv` (mean colour, Y U V in
 //              0..255), `area` (px^2), `faces` (convex faces merged), `neighbours` (ids);

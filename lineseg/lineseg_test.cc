@@ -59,7 +59,7 @@ TEST(LabelImage, PixelCentresInsideARegionCarryItsId) {
   Segmentation s;
   s.width = 8;
   s.height = 6;
-  SegmentedRegion r;
+  Region r;
   r.id = 5;
   // Covers the centres x = 2..4, y = 1..2: 3 x 2 pixels.
   r.polygons = {{{Vec2(1.5, 0.5), Vec2(4.5, 0.5), Vec2(4.5, 2.5), Vec2(1.5, 2.5)}, {}}};
@@ -96,7 +96,7 @@ TEST(SegmentImage, ADoorInAWallAsAUserCallsIt) {
     EXPECT_EQ(lines[i].p0, s.lines[i].p0);
     EXPECT_EQ(lines[i].p1, s.lines[i].p1);
   }
-  for (const SegmentedRegion& r : s.regions) {
+  for (const Region& r : s.regions) {
     if (r.id != door) continue;
     EXPECT_NEAR(r.mean_yuv[0], 0.299 * 120 + 0.587 * 70 + 0.114 * 50, 3.0);
   }

@@ -173,7 +173,7 @@ py::object Namespace(py::dict fields) {
 
 py::object SegmentationObject(const Segmentation& s) {
   py::list regions;
-  for (const SegmentedRegion& r : s.regions) {
+  for (const Region& r : s.regions) {
     py::list polygons;
     for (const Polygon& p : r.polygons) {
       py::list rings;

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     lineseg::Segmentation s = lineseg::SegmentImage(image, lineseg::SegmenterOptions{});
     std::printf("%s: %dx%d, %zu lines, %zu regions, %.1f ms (lineseg %s)\n", argv[1], s.width,
                 s.height, s.lines.size(), s.regions.size(), s.timing_ms.total, lineseg::kVersion);
-    for (const lineseg::SegmentedRegion& r : s.regions) {
+    for (const lineseg::Region& r : s.regions) {
       if (r.area < 0.05 * s.width * s.height) continue;
       std::printf("  region %d: %.0f px^2, mean Y %.0f\n", r.id, r.area, r.mean_yuv[0]);
     }
