@@ -94,7 +94,8 @@ if(LINESEG_BUILD_TESTS)
 endif()
 
 # `lineseg segment` end to end (runs the executable built above).
-lineseg_add_test(cli SOURCES segment_command_test.cc DEPS lineseg_segmenter_pipeline)
+lineseg_add_test(cli SOURCES segment_command_test.cc robustness_test.cc
+  DEPS lineseg_segmenter_pipeline lineseg_scenegen_groundtruth)
 if(LINESEG_BUILD_TESTS)
   add_dependencies(test_cli lineseg)
 endif()

@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "cli/flags.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/timer.h"
@@ -113,6 +114,7 @@ int RunBench(int argc, char** argv) {
   app.add_option("--params", params_file, "JSON options, as for lineseg segment --params");
   app.add_option("--out", out_file, "also write the table as JSON (lineseg.bench/1)");
   CLI11_PARSE(app, argc, argv);
+  if (app.count("--out") > 0) CheckOutputFile(out_file);  // before minutes of timing
 
   const cv::Size size = ParseSize(size_text);
   MethodOptions base;

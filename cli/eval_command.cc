@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_io.h"
+#include "core/polygon_ops.h"
 #include "eval/datasets/line_dataset.h"
 #include "eval/line_eval/line_eval.h"
 #include "eval/suite/suite_eval.h"
@@ -44,6 +45,9 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
         if (show_progress) std::fprintf(stderr, "\r  image %d/%d", done, total);
         if (show_progress && done == total) std::fprintf(stderr, "\n");
       });
+  for (const std::string& f : result.failures) {
+    std::fprintf(stderr, "lineseg eval lines: error: %s\n", f.c_str());
+  }
   std::printf("%s", FormatLineEvalTable(result).c_str());
   if (!out_dir.empty()) {
     WriteJsonFile(fs::path(out_dir) / "lines_results.json",
@@ -51,6 +55,11 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
     WriteFileAtomic(fs::path(out_dir) / "lines_results.csv", LineEvalToCsv(result));
     std::printf("wrote %s and %s\n", (fs::path(out_dir) / "lines_results.json").c_str(),
                 (fs::path(out_dir) / "lines_results.csv").c_str());
+  }
+  if (!result.failures.empty()) {
+    std::fprintf(stderr, "lineseg eval lines: %zu of %zu images failed\n",
+                 result.failures.size(), dataset.size());
+    return 1;
   }
   return 0;
 }
@@ -90,9 +99,17 @@ int RunEvalSuite(SuiteArgs args) {
     }
     frames = std::move(swept);
   }
-  EnsureWritableDirectory(args.out_dir);
   const fs::path frames_dir =
       args.frames_dir.empty() ? fs::path(args.out_dir) / "frames" : fs::path(args.frames_dir);
+  // Both folders checked before either is created: a file named as --frames is refused
+  // without leaving an empty output folder behind.
+  for (const fs::path& dir : {fs::path(args.out_dir), frames_dir}) {
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+      throw Error("output folder " + dir.string() + " exists and is not a folder");
+  }
+  EnsureWritableDirectory(args.out_dir);
+  EnsureWritableDirectory(frames_dir);
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
   const bool show_progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
   eval::SuiteResult result =
@@ -113,11 +130,30 @@ int RunEvalSuite(SuiteArgs args) {
   return 0;
 }
 
+// Refuses a polygon whose rings are not polygon boundaries (a bow tie, a zero-area ring),
+// naming the file, the object and the ring.
+void CheckPolygons(const MultiPolygon& mp, const std::string& where) {
+  for (size_t p = 0; p < mp.size(); ++p) {
+    for (size_t r = 0; r <= mp[p].holes.size(); ++r) {
+      const std::string why = RingProblem(r == 0 ? mp[p].outer : mp[p].holes[r - 1]);
+      if (!why.empty()) {
+        throw Error(where + ".polygons[" + std::to_string(p) + "][" + std::to_string(r) +
+                    "] is not a polygon ring: " + why);
+      }
+    }
+  }
+}
+
 // Scores one segmentation file against one gt.json and prints the rows.
 int RunEvalFrame(const std::string& gt_file, const std::string& segmentation_file,
                  const eval::EvalOptions& options) {
   const scenegen::GroundTruth gt = scenegen::ReadGroundTruth(gt_file);
   const Segmentation s = ReadSegmentation(segmentation_file);
+  for (size_t i = 0; i < gt.objects.size(); ++i)
+    CheckPolygons(gt.objects[i].polygons, gt_file + ": objects[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < s.regions.size(); ++i)
+    CheckPolygons(s.regions[i].polygons,
+                  segmentation_file + ": regions[" + std::to_string(i) + "]");
   if (s.width != gt.width || s.height != gt.height)
     throw Error(segmentation_file + ": size " + std::to_string(s.width) + "x" +
                 std::to_string(s.height) + " differs from " + gt_file + "'s " +
@@ -146,7 +182,7 @@ int RunEval(int argc, char** argv) {
   SuiteArgs suite;
   app.add_option("--suite", suite.scenes_dir, "folder of scene JSON files (e.g. scenes/)");
   app.add_option("--random", suite.random_count, "also N procedural corridors");
-  app.add_option("--seed", suite.seed, "seed of the procedural corridors")->capture_default_str();
+  AddSeedOption(&app, &suite.seed, "seed of the procedural corridors");
   app.add_option("--methods", suite.methods,
                  "comma-separated: paper, issa, felzenszwalb, meanshift, lines:<source>")
       ->capture_default_str();

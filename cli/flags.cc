@@ -1,5 +1,9 @@
 #include "cli/flags.h"
 
+#include <charconv>
+
+#include "core/error.h"
+
 namespace lineseg::cli {
 
 std::vector<std::string> SplitCommas(const std::string& list) {
@@ -14,6 +18,28 @@ std::vector<std::string> SplitCommas(const std::string& list) {
     start = comma + 1;
   }
   return out;
+}
+
+uint64_t ParseSeed(const std::string& flag, const std::string& text) {
+  uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || ec != std::errc() || ptr != end) {
+    throw Error(flag + " " + text.substr(0, 40) +
+                ": a seed is a whole number in 0..18446744073709551615");
+  }
+  return value;
+}
+
+CLI::Option* AddSeedOption(CLI::App* app, uint64_t* seed, const std::string& help) {
+  return app->add_option_function<std::string>(
+      "--seed", [seed](const std::string& text) { *seed = ParseSeed("--seed", text); },
+      help + " (default " + std::to_string(*seed) + ")");
+}
+
+std::string NameInMessage(const std::string& item, const std::string& message) {
+  return message.find(item) == std::string::npos ? item + ": " + message : message;
 }
 
 }  // namespace lineseg::cli

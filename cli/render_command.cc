@@ -8,6 +8,7 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "scenegen/views/views.h"
@@ -30,7 +31,7 @@ int RunRender(int argc, char** argv) {
   app.add_option("scenes", files, "scene JSON files (scenes/*.json)");
   app.add_option("--random", random_count, "also draw N procedural corridors")
       ->check(CLI::Range(0, 100000));
-  app.add_option("--seed", seed, "seed of the procedural corridors (same seed, same scenes)");
+  AddSeedOption(&app, &seed, "seed of the procedural corridors (same seed, same scenes)");
   app.add_option("--set", overrides,
                  "override a field in every scene, e.g. --set lighting.exposure=0.3 (repeatable)");
   app.add_option("--out", out, "output folder");

@@ -26,7 +26,7 @@ int RunReport(int argc, char** argv) {
       ->required();
   app.add_option("--suite", scenes_dir, "folder of scene JSON files (default: the source tree's scenes/ unless --random)");
   app.add_option("--random", args.random_count, "also N procedural corridors");
-  app.add_option("--seed", args.seed, "seed of the procedural corridors")->capture_default_str();
+  AddSeedOption(&app, &args.seed, "seed of the procedural corridors");
   app.add_option("--methods", methods,
                  "comma-separated: paper, issa, felzenszwalb, meanshift, lines:<source>")
       ->capture_default_str();

@@ -11,6 +11,7 @@
 #include "baselines/registry/baseline_params.h"
 #include "baselines/registry/registry.h"
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
@@ -47,7 +48,7 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
   app->add_option("--set", args->assignments, "override one option: section.option=value")
       ->take_all();
   app->add_flag("--stages", args->stages, "also write the Fig. 6 panels as PNG");
-  app->add_option("--seed", args->seed, "seed of the panels' random colours");
+  AddSeedOption(app, &args->seed, "seed of the panels' random colours");
   // The method registry (baselines/registry/registry.h).
   app->add_option("--method", args->method,
                   "one of " + MethodNameList(", ") + " (default lineseg, the improved method; "
@@ -140,7 +141,10 @@ int RunSegment(int argc, char** argv) {
     return 0;
   }
   if (args.images.empty()) throw Error("no input images (lineseg segment IMAGE... --out DIR)");
-  if (args.out_dir.empty()) throw Error("--out is required");
+  if (args.out_dir.empty()) {
+    throw Error(app.count("--out") > 0 ? "--out '': the output folder name is empty"
+                                       : "--out is required");
+  }
 
   const MethodOptions method_options = ResolveMethodOptions(args);
   // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
@@ -160,9 +164,15 @@ int RunSegment(int argc, char** argv) {
   for (const std::string& image_path : args.images) {
     try {
       SegmentOneImage(image_path, args, method_options, paper_stages);
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {
+      // Whatever its type (ours, OpenCV's assertions, bad_alloc): this image fails, named,
+      // and the batch goes on.
       ++failures;
-      std::fprintf(stderr, "lineseg segment: error: %s\n", e.what());
+      std::fprintf(stderr, "lineseg segment: error: %s\n",
+                   NameInMessage(image_path, e.what()).c_str());
+    } catch (...) {
+      ++failures;
+      std::fprintf(stderr, "lineseg segment: error: %s: unknown failure\n", image_path.c_str());
     }
   }
   if (failures > 0) {

@@ -47,18 +47,38 @@ void EnsureWritableDirectory(const fs::path& dir) {
   }
 }
 
-void WriteFileAtomic(const fs::path& path, const std::string& contents) {
+void CheckOutputFile(const fs::path& path) {
+  std::error_code ec;
+  if (path.empty()) throw Error("empty output file name");
+  if (fs::is_directory(path, ec)) {
+    throw Error("cannot write " + path.string() + ": a folder of that name is in the way");
+  }
   EnsureWritableDirectory(path.parent_path());
+}
+
+namespace {
+// strerror of errno, or `fallback` when errno says nothing (0).
+std::string SystemReason(int error, const char* fallback) {
+  return error != 0 ? std::strerror(error) : fallback;
+}
+}  // namespace
+
+void WriteFileAtomic(const fs::path& path, const std::string& contents) {
+  CheckOutputFile(path);
   const fs::path tmp = TemporarySibling(path);
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
     if (!out) {
+      throw Error("cannot write " + path.string() + ": " + SystemReason(errno, "open failed"));
+    }
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.close();  // flushes; a full disk or a file size limit shows here at the latest
+    if (out.fail()) {
+      const int error = errno;
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
+      throw Error("cannot write " + path.string() + ": " + SystemReason(error, "write failed"));
     }
   }
   std::error_code ec;

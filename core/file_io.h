@@ -22,6 +22,10 @@ std::filesystem::path TemporarySibling(const std::filesystem::path& path);
 // Creates `dir` (and parents) and checks that it is writable; throws Error otherwise.
 void EnsureWritableDirectory(const std::filesystem::path& dir);
 
+// Checks before any work that `path` can be written as a file: not an existing folder, and
+// its folder creatable and writable (created here). Throws Error naming the path otherwise.
+void CheckOutputFile(const std::filesystem::path& path);
+
 // The regular files in `dir` whose extension is `extension` (e.g. ".jpg"), sorted by path
 // for determinism. Empty when `dir` is empty or not a folder.
 std::vector<std::filesystem::path> ListFilesWithExtension(const std::filesystem::path& dir,

@@ -1,5 +1,6 @@
 #include "core/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <opencv2/imgproc.hpp>
@@ -14,18 +15,39 @@ namespace fs = std::filesystem;
 cv::Mat ReadImage(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("image not found: " + path.string());
-  auto in = OIIO::ImageInput::open(path.string());
+  if (fs::is_directory(path, ec)) {
+    throw Error("expected an image file, found a folder: " + path.string());
+  }
+  // Alpha is read as stored (unassociated), so that dropping it leaves the colours as they
+  // are; OpenImageIO would otherwise premultiply them by alpha.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) {
     throw Error("cannot read image " + path.string() + ": " + OIIO::geterror());
   }
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, c = spec.nchannels;
   if (w <= 0 || h <= 0 || c <= 0) throw Error("image " + path.string() + " is empty");
+  if (static_cast<double>(w) * h > kMaxImagePixels) {
+    const long limit_mp = static_cast<long>(kMaxImagePixels / 1e6);
+    throw Error("image " + path.string() + " is " + std::to_string(w) + "x" + std::to_string(h) +
+                ", above the input limit of " + std::to_string(limit_mp) + " megapixels");
+  }
+  if (c > kMaxImageChannels) {
+    throw Error("image " + path.string() + " has " + std::to_string(c) +
+                " channels, above the limit of " + std::to_string(kMaxImageChannels));
+  }
   const bool wide = spec.format.size() > 1;
   OIIO::TypeDesc type = wide ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   cv::Mat raw(h, w, CV_MAKETYPE(wide ? CV_16U : CV_8U, c));
-  if (!in->read_image(0, 0, 0, c, type, raw.data)) {
-    throw Error("cannot decode image " + path.string() + ": " + in->geterror());
+  // A truncated or corrupt file may decode "successfully" with an error recorded (libjpeg
+  // fills the missing rows): has_error() catches that too.
+  const bool read = in->read_image(0, 0, 0, c, type, raw.data);
+  const std::string error = in->geterror();
+  if (!read || !error.empty()) {
+    throw Error("cannot decode image " + path.string() + ": " +
+                (error.empty() ? std::string("unknown decoder error") : error.substr(0, 300)));
   }
   in->close();
   cv::Mat out;
@@ -79,25 +101,27 @@ void WriteImage(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
     default: throw Error("WriteImage: unsupported channel count for " + path.string());
   }
   if (!rgb.isContinuous()) rgb = rgb.clone();
-  const fs::path tmp = TemporarySibling(path);
   const OIIO::TypeDesc type =
       image.depth() == CV_16U ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   OIIO::ImageSpec spec(rgb.cols, rgb.rows, rgb.channels(), type);
   spec.attribute("CompressionQuality", jpeg_quality);
   spec.attribute("Software", "lineseg");
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(type, rgb.data) ||
-      !out->close()) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw Error("cannot write image " + path.string() + ": " + OIIO::geterror());
+  // Colours as given (unassociated alpha), as ReadImage reads them back.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  // Encoded into memory, then written by WriteFileAtomic (temporary name, every write
+  // checked, then renamed): a full disk fails the call instead of leaving a truncated file.
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  auto out = OIIO::ImageOutput::create(path.string(), &proxy);
+  if (!out || !out->supports("ioproxy")) {
+    throw Error("cannot write image " + path.string() + ": no in-memory encoder for " +
+                path.extension().string() + " (" + OIIO::geterror() + ")");
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error("cannot move image into place at " + path.string() + ": " + ec.message());
+  if (!out->open(path.string(), spec) || !out->write_image(type, rgb.data) || !out->close()) {
+    throw Error("cannot encode image " + path.string() + ": " + out->geterror());
   }
+  out.reset();
+  WriteFileAtomic(path, std::string(bytes.begin(), bytes.end()));
 }
 
 }  // namespace lineseg

@@ -8,9 +8,14 @@
 
 namespace lineseg {
 
+// Input limits of ReadImage, checked from the header before any pixel is allocated.
+constexpr double kMaxImagePixels = 100e6;  // 100 megapixels (e.g. 12000 x 8333)
+constexpr int kMaxImageChannels = 16;
+
 // Reads an image as stored: 1, 3 or 4 channels (2 becomes 1, grey+alpha), depth CV_8U or
-// CV_16U (floating-point files are scaled from [0,1] to CV_16U). Throws Error naming the
-// file when it is missing or not a readable image.
+// CV_16U (floating-point files are scaled from [0,1] to CV_16U). Alpha is read unassociated
+// (colours as stored, not premultiplied). Throws Error naming the file when it is missing, a
+// folder, above the limits, or not a readable image (including a truncated one).
 cv::Mat ReadImage(const std::filesystem::path& path);
 
 // Converts any image from ReadImage to 8-bit BGR (grey is replicated, alpha dropped,

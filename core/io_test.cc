@@ -85,6 +85,71 @@ TEST(JsonIo, MalformedJsonAndWrongSchemaAreReported) {
   }
 }
 
+// Returns the Error message of f(), or "" when f() does not throw Error.
+template <typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonIo, DeepNestingIsRefusedByDepthWithAShortMessage) {
+  const TempDir d("deep");
+  // 100 000 nested arrays crashed the reader (stack overflow while echoing the value).
+  WriteFileAtomic(d / "deep.json", "{\"a\": " + std::string(100000, '[') + "]}");
+  const std::string why = ErrorOf([&] { ReadJsonFile(d / "deep.json"); });
+  EXPECT_NE(why.find("deep.json"), std::string::npos) << why;
+  EXPECT_NE(why.find("nested deeper than 100 levels at a[0][0]"), std::string::npos) << why;
+  EXPECT_LT(why.size(), 400u);
+  // kMaxJsonDepth levels are still read.
+  const std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_EQ(ParseJson(ok, "ok").dump(), ok);
+  const std::string deeper = "[" + ok + "]";
+  EXPECT_NE(ErrorOf([&] { ParseJson(deeper, "x"); }), "");
+  nlohmann::json j;
+  EXPECT_NE(ErrorOf([&] { TryParseJson(deeper, "--set a.b", &j); }).find("--set a.b"),
+            std::string::npos);
+}
+
+TEST(JsonIo, NumberBeyondADoubleNamesFileAndField) {
+  const TempDir d("overflow");
+  WriteFileAtomic(d / "big.json", "{\"lighting\": {\"lamps\": [{\"x\": 1}, {\"x\": 1e309}]}}");
+  const std::string why = ErrorOf([&] { ReadJsonFile(d / "big.json"); });
+  EXPECT_NE(why.find("big.json: lighting.lamps[1].x = 1e309 is beyond the range of a double"),
+            std::string::npos)
+      << why;
+  nlohmann::json j;
+  EXPECT_NE(ErrorOf([&] { TryParseJson("-1e400", "--set a.b", &j); }).find("--set a.b"),
+            std::string::npos);
+  // Not JSON at all: TryParseJson says so without throwing (a bare --set word).
+  EXPECT_FALSE(TryParseJson("fld", "--set lines.source", &j));
+  EXPECT_TRUE(TryParseJson("[1, 2.5]", "x", &j));
+  EXPECT_EQ(j, nlohmann::json::parse("[1, 2.5]"));
+}
+
+TEST(JsonIo, ExcerptsAreShortWhateverTheValue) {
+  nlohmann::json big = nlohmann::json::array();
+  for (int i = 0; i < 100000; ++i) big.push_back(i);
+  const std::string e = JsonExcerpt(big);
+  EXPECT_LE(e.size(), 64u);
+  EXPECT_EQ(e.substr(0, 7), "[0,1,2,");
+  EXPECT_EQ(e.substr(e.size() - 3), "...");
+  EXPECT_EQ(JsonExcerpt(nlohmann::json::parse(R"({"a":[1,2],"b":"c"})")), R"({"a":[1,2],"b":"c"})");
+  EXPECT_LE(JsonExcerpt(std::string(10000, 'x')).size(), 70u);
+}
+
+TEST(JsonIo, CoordinatesOutsideTheLimitAreRefused) {
+  EXPECT_NE(ErrorOf([] { Vec2FromJson(nlohmann::json::parse("[1e300, 0]"), "objects[0]"); })
+                .find("objects[0]: coordinate 1e+300 is outside"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { LineSegmentFromJson(nlohmann::json::parse("[0, 0, 0, -2e7]"), "l"); }),
+            "");
+  EXPECT_EQ(Vec2FromJson(nlohmann::json::parse("[-1e6, 3]"), "p"), Vec2(-1e6, 3));
+}
+
 TEST(ImageIo, SixteenBitPngRoundTrips) {
   const TempDir d("image");
   cv::Mat ids(5, 7, CV_16U);
@@ -109,6 +174,61 @@ TEST(ImageIo, NotAnImageIsAnError) {
   const TempDir d("notimage");
   WriteFileAtomic(d / "x.png", "this is not a png");
   EXPECT_THROW(ReadImage(d / "x.png"), Error);
+}
+
+// A textured 64x48 image (so that JPEG has something to encode in every row).
+cv::Mat Texture() {
+  cv::Mat img(48, 64, CV_8UC3);
+  cv::RNG rng(3);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  return img;
+}
+
+TEST(ImageIo, TruncatedJpegIsRefusedByName) {
+  const TempDir d("truncated");
+  WriteImage(d / "full.jpg", Texture());
+  const std::string bytes = ReadFile(d / "full.jpg");
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(ReadImage(d / "full.jpg").size(), cv::Size(64, 48));
+  WriteFileAtomic(d / "half.jpg", bytes.substr(0, bytes.size() / 2));
+  const std::string why = ErrorOf([&] { ReadImage(d / "half.jpg"); });
+  EXPECT_NE(why.find("half.jpg"), std::string::npos) << why;
+}
+
+TEST(ImageIo, AlphaIsDroppedNotPremultiplied) {
+  const TempDir d("alpha");
+  cv::Mat bgra(4, 4, CV_8UC4, cv::Scalar(40, 120, 200, 0));  // fully transparent
+  bgra.at<cv::Vec4b>(1, 1) = cv::Vec4b(10, 20, 30, 128);
+  WriteImage(d / "rgba.png", bgra);
+  const cv::Mat back = ReadImage(d / "rgba.png");
+  ASSERT_EQ(back.type(), CV_8UC4);
+  EXPECT_EQ(back.at<cv::Vec4b>(0, 0), cv::Vec4b(40, 120, 200, 0));
+  const cv::Mat bgr = ToBgr8(back);
+  EXPECT_EQ(bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(40, 120, 200));
+  EXPECT_EQ(bgr.at<cv::Vec3b>(1, 1), cv::Vec3b(10, 20, 30));
+}
+
+TEST(ImageIo, AFolderIsNamedAsAFolder) {
+  const TempDir d("folder");
+  fs::create_directories(d / "photo.png");
+  EXPECT_NE(ErrorOf([&] { ReadImage(d / "photo.png"); }).find("found a folder"),
+            std::string::npos);
+}
+
+TEST(ImageIo, ImagesAboveThePixelLimitAreRefusedFromTheHeader) {
+  const TempDir d("huge");
+  // A PNG header claiming 20000 x 20000 grey pixels (400 MP) and no pixel data: refused by
+  // its size before anything is allocated.
+  const unsigned char png[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x00, 0x4e, 0x20, 0x00, 0x00, 0x4e, 0x20, 0x08, 0x00, 0x00, 0x00,
+      0x00, 0xc6, 0x1b, 0x19, 0xe5, 0x00, 0x00, 0x00, 0x08, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01, 0x48, 0x06, 0x89, 0xd2, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  WriteFileAtomic(d / "huge.png", std::string(reinterpret_cast<const char*>(png), sizeof(png)));
+  const std::string why = ErrorOf([&] { ReadImage(d / "huge.png"); });
+  EXPECT_NE(why.find("huge.png is 20000x20000, above the input limit of 100 megapixels"),
+            std::string::npos)
+      << why;
 }
 
 }  // namespace

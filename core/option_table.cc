@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_io.h"
 
 namespace lineseg {
 namespace {
@@ -70,7 +71,7 @@ std::string OptionRangeText(const OptionSpec& f) {
 Json CheckOptionValue(const OptionSpec& f, const Json& v, const std::string& path,
                       const std::string& where) {
   auto bad = [&](const std::string& expected) {
-    return Error(where + ": " + path + " = " + v.dump() + " is invalid: expected " + expected);
+    return Error(where + ": " + path + " = " + JsonExcerpt(v) + " is invalid: expected " + expected);
   };
   switch (f.type) {
     case OptionType::kNumber:
@@ -79,7 +80,7 @@ Json CheckOptionValue(const OptionSpec& f, const Json& v, const std::string& pat
       const double d = v.get<double>();
       if (f.type == OptionType::kInteger && d != std::floor(d)) throw bad("an integer");
       if (!InRange(f, d)) {
-        throw Error(where + ": " + path + " = " + v.dump() + " is out of range " +
+        throw Error(where + ": " + path + " = " + JsonExcerpt(v) + " is out of range " +
                     OptionRangeText(f));
       }
       if (f.type == OptionType::kInteger) return Json(static_cast<int64_t>(d));
@@ -102,7 +103,7 @@ Json CheckOptionValue(const OptionSpec& f, const Json& v, const std::string& pat
       if (!v.is_array() || v.size() != 3) throw bad("[r, g, b] with components in [0, 1]");
       for (const Json& c : v) {
         if (!c.is_number() || c.get<double>() < f.min || c.get<double>() > f.max) {
-          throw Error(where + ": " + path + " = " + v.dump() +
+          throw Error(where + ": " + path + " = " + JsonExcerpt(v) +
                       " is out of range: each component must be in " + OptionRangeText(f));
         }
       }

@@ -207,4 +207,32 @@ void RasterizeMultiPolygon(const MultiPolygon& mp, int label, cv::Mat* image) {
   }
 }
 
+namespace {
+// Sign of the cross product (b - a) x (c - a): +1, -1 or 0.
+int Orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double v = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  return (v > 0) - (v < 0);
+}
+}  // namespace
+
+std::string RingProblem(const Ring& ring) {
+  const size_t n = ring.size();
+  size_t distinct = 0;
+  for (size_t i = 0; i < n; ++i) distinct += ring[i] != ring[(i + 1) % n];
+  if (distinct < 3) return "fewer than 3 distinct points";
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &a = ring[i], &b = ring[(i + 1) % n];
+    for (size_t k = i + 2; k < n; ++k) {
+      if (i == 0 && k == n - 1) continue;  // adjacent through the closing edge
+      const Vec2 &c = ring[k], &d = ring[(k + 1) % n];
+      if (Orientation(a, b, c) * Orientation(a, b, d) < 0 &&
+          Orientation(c, d, a) * Orientation(c, d, b) < 0) {
+        return "edges " + std::to_string(i) + " and " + std::to_string(k) + " cross";
+      }
+    }
+  }
+  if (SignedArea(ring) == 0.0) return "zero area (its points are collinear)";
+  return "";
+}
+
 }  // namespace lineseg

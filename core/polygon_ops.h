@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "core/geometry.h"
@@ -39,6 +40,11 @@ struct BoundingBox {
   }
 };
 BoundingBox BoundsOf(const MultiPolygon& multi_polygon);
+
+// What makes `ring` unusable as a polygon boundary, or "" when it is well formed: fewer than
+// 3 distinct points, two of its edges crossing (a proper crossing; touching at a vertex is
+// allowed, as Clipper's own output may), or zero area.
+std::string RingProblem(const Ring& ring);
 
 // Intersection-over-union of two MultiPolygons; 0 when both are empty.
 double IoU(const MultiPolygon& a, const MultiPolygon& b);

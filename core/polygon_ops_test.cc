@@ -93,5 +93,16 @@ TEST(PolygonOps, RasterizeTilesTheImageWithoutGapsOrOverlaps) {
   EXPECT_EQ(cv::countNonZero(a & b), 0);
 }
 
+TEST(PolygonOps, RingProblemNamesBowTiesAndDegenerateRings) {
+  EXPECT_EQ(RingProblem({Vec2(0, 0), Vec2(4, 0), Vec2(4, 3)}), "");
+  EXPECT_EQ(RingProblem({Vec2(0, 0), Vec2(4, 0), Vec2(0, 3), Vec2(4, 3)}), "edges 1 and 3 cross");
+  EXPECT_EQ(RingProblem({Vec2(0, 0), Vec2(1, 1), Vec2(2, 2)}), "zero area (its points are collinear)");
+  EXPECT_EQ(RingProblem({Vec2(0, 0), Vec2(1, 1), Vec2(1, 1)}), "fewer than 3 distinct points");
+  // Two squares touching at one vertex (as Clipper may write them): allowed.
+  EXPECT_EQ(RingProblem({Vec2(0, 0), Vec2(2, 0), Vec2(2, 2), Vec2(4, 2), Vec2(4, 4), Vec2(2, 4),
+                         Vec2(2, 2), Vec2(0, 2)}),
+            "");
+}
+
 }  // namespace
 }  // namespace lineseg

@@ -223,6 +223,11 @@ std::vector<LineSegment> DetectLinesEdLines(const cv::Mat& grey,
 std::vector<LineSegment> DetectLinesFld(const cv::Mat& grey, const FldSourceOptions& options) {
   RequireValid(options, "fld");
   RequireGrey(grey, "fld");
+  // OpenCV 4.6's FastLineDetector fails an assertion (cv::Exception) on such images.
+  if (grey.cols <= 5 || grey.rows <= 5) {
+    throw Error("fld: the image is " + std::to_string(grey.cols) + "x" +
+                std::to_string(grey.rows) + " px; fld needs more than 5 px each way");
+  }
   cv::Ptr<cv::ximgproc::FastLineDetector> fld = cv::ximgproc::createFastLineDetector(
       options.length_threshold, static_cast<float>(options.distance_threshold),
       options.canny_low, options.canny_high, options.canny_aperture, options.merge);

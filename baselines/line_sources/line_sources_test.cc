@@ -102,6 +102,20 @@ TEST_P(EachSource, RejectsColourAndEmptyImages) {
   EXPECT_THROW(DetectLines(cv::Mat(), Options()), Error);
 }
 
+// Images of a few pixels (a batch over a photo folder meets thumbnails): no lines or an
+// Error, never another exception (fld's OpenCV assertion was one).
+TEST_P(EachSource, TinyImagesGiveNoLinesOrAnError) {
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(5, 60), cv::Size(60, 5), cv::Size(6, 6)}) {
+    cv::Mat image(size, CV_8U, cv::Scalar(40));
+    image(cv::Rect(0, 0, (size.width + 1) / 2, size.height)).setTo(200);
+    try {
+      DetectLines(image, Options());
+    } catch (const Error&) {
+      EXPECT_LE(std::min(size.width, size.height), 5) << GetParam() << " " << size;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(LineSources, EachSource, ::testing::ValuesIn(LineSourceNames()),
                          [](const auto& info) { return info.param; });
 

@@ -2,6 +2,7 @@
 
 
 #include "core/error.h"
+#include "core/json_io.h"
 #include "core/option_table.h"
 
 namespace lineseg {
@@ -132,7 +133,7 @@ std::vector<AngleBand> BandsFromJson(const Json& v, const std::string& where) {
     const Json& b = v[i];
     if (!b.is_array() || b.size() != 2 || !b[0].is_number() || !b[1].is_number())
       throw Error(where + "[" + std::to_string(i) + "]: expected [min_deg, max_deg], found " +
-                  b.dump());
+                  JsonExcerpt(b));
     bands.push_back({b[0].get<double>(), b[1].get<double>()});
   }
   return bands;

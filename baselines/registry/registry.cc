@@ -8,6 +8,7 @@
 #include "baselines/registry/baseline_params.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/json_io.h"
 #include "core/timer.h"
 #include "segmenter/lines/paper_lines.h"
 #include "segmenter/pipeline/options_io.h"
@@ -273,7 +274,7 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   }
   s.timing_ms.preprocess = ms_preprocess;
   s.method = entry.name;
-  ScaleToInput(scale, input.cols, input.rows, &s);
+  ScaleToInput(image.size(), input.cols, input.rows, &s);
   s.params = MethodOptionsToJson(options);
   s.timing_ms.total = MsSince(t_total);
   return s;
@@ -344,8 +345,8 @@ void ApplyMethodOptionAssignment(const std::string& assignment, MethodOptions* o
   }
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   const std::string text = assignment.substr(eq + 1);
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = text;
+  nlohmann::json value;
+  if (!TryParseJson(text, "--set " + section + "." + key, &value)) value = text;
   ApplyMethodOptionsJson({{section, {{key, value}}}}, "--set", options);
 }
 

@@ -166,12 +166,24 @@ Golden GoldenFromJson(const Json& j, const std::string& where, bool read_v1) {
   } catch (const Json::exception& e) {
     throw Error(where + ": malformed golden file: " + e.what());
   }
+  // A golden of no scene would pass every check without comparing anything.
+  if (g.metrics.empty()) throw Error(where + ": \"scenes\" is empty; a golden needs scenes");
   return g;
 }
 
 Golden ReadGolden(const fs::path& path, bool read_v1) {
   if (!fs::exists(path)) throw Error(path.string() + ": no golden file (run lineseg golden update --allow-new)");
-  return GoldenFromJson(ReadJsonFile(path), path.string(), read_v1);
+  Golden g = GoldenFromJson(ReadJsonFile(path), path.string(), read_v1);
+  // golden/<suite>/<method>.json: a golden copied to another place would be compared
+  // against another method's or suite's results.
+  const std::string suite = path.parent_path().filename().string();
+  const std::string method = path.stem().string();
+  if (g.suite != suite || g.method != method) {
+    throw Error(path.string() + ": the golden of suite '" + g.suite +
+                "' method '" + g.method + "' is filed as suite '" + suite + "' method '" +
+                method + "' (golden/<suite>/<method>.json)");
+  }
+  return g;
 }
 
 fs::path GoldenPath(const fs::path& golden_dir, const std::string& suite, const std::string& method) {
@@ -196,7 +208,7 @@ std::vector<std::string> DifferingOptions(const Json& a, const Json& b, const st
     return out;
   }
   if (a == b) return {};
-  return {path + ": " + a.dump() + " -> " + b.dump()};
+  return {path + ": " + JsonExcerpt(a) + " -> " + JsonExcerpt(b)};
 }
 
 GoldenCheck CheckGolden(const Golden& golden, const Golden& fresh, const GoldenTolerance& tol) {

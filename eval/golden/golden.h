@@ -88,6 +88,8 @@ nlohmann::ordered_json GoldenToJson(const Golden& golden);
 // read_v1 (`lineseg golden update` only, to show what changes), a lineseg.golden/1 file is
 // read too: its metrics and parameters, without a producer.
 Golden GoldenFromJson(const nlohmann::json& j, const std::string& where, bool read_v1 = false);
+// A golden without scenes is refused. ReadGolden also refuses a file whose suite and method
+// fields disagree with its place, <suite>/<method>.json.
 Golden ReadGolden(const std::filesystem::path& path, bool read_v1 = false);
 std::filesystem::path GoldenPath(const std::filesystem::path& golden_dir, const std::string& suite,
                                  const std::string& method);

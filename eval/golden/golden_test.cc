@@ -119,6 +119,36 @@ TEST(GoldenFile, RoundTripAndSortedText) {
   EXPECT_EQ(text.find("ms_total"), std::string::npos) << text;
 }
 
+TEST(GoldenFile, NoScenesIsRefusedRatherThanPassingAsZeroScenes) {
+  nlohmann::json j = nlohmann::json::parse(GoldenToJson(MakeTestGolden(0, 0)).dump());
+  j["scenes"] = nlohmann::json::object();
+  try {
+    GoldenFromJson(j, "golden/default/paper.json");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("golden/default/paper.json: \"scenes\" is empty"));
+  }
+}
+
+TEST(GoldenFile, AGoldenFiledUnderAnotherMethodOrSuiteIsRefused) {
+  const fs::path dir = fs::path(LINESEG_BINARY_DIR) / "golden_place_test";
+  fs::remove_all(dir);
+  WriteFileAtomic(dir / "default" / "paper.json", GoldenToJson(MakeTestGolden(0, 0)).dump(2));
+  EXPECT_EQ(ReadGolden(dir / "default" / "paper.json").method, "paper");
+  // The paper golden copied over issa's, and into the seeds suite.
+  for (const char* place : {"default/issa.json", "seeds/paper.json"}) {
+    fs::create_directories((dir / place).parent_path());
+    fs::copy_file(dir / "default" / "paper.json", dir / place);
+    try {
+      ReadGolden(dir / place);
+      FAIL() << place << ": no error";
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("the golden of suite 'default' method 'paper' is filed as"))
+          << place;
+    }
+  }
+}
+
 TEST(GoldenFile, TheOldSchemaIsRefusedWithAnInstructionToReEarnIt) {
   nlohmann::json j = nlohmann::json::parse(GoldenToJson(MakeTestGolden(0, 0)).dump());
   j["schema"] = "lineseg.golden/1";

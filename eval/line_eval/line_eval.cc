@@ -72,31 +72,47 @@ LineEvalResult EvaluateLineSources(const std::vector<LineDatasetImage>& dataset,
   result.sources.resize(n_sources);
   for (size_t k = 0; k < n_sources; ++k) result.sources[k].source = options.sources[k];
 
+  int scored = 0;
   for (size_t i = 0; i < dataset.size(); ++i) {
-    const cv::Mat grey = ReadGrey(dataset[i].image_path);
-    for (size_t k = 0; k < n_sources; ++k) {
-      LineSourceOptions o = options.source_options;
-      o.source = options.sources[k];
-      std::vector<LineSegment> detected;
-      std::vector<double> ms;
-      for (int r = 0; r < options.repeats; ++r) {
-        const Clock::time_point t0 = Clock::now();
-        std::vector<LineSegment> lines = DetectLines(grey, o);
-        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        if (r == 0) detected = std::move(lines);
+    // Every source on this image first: an image on which one source fails is left out of
+    // every source's figures (so that they stay over the same images) and named.
+    std::vector<LineEvalImage> rows;
+    try {
+      const cv::Mat grey = ReadGrey(dataset[i].image_path);
+      for (size_t k = 0; k < n_sources; ++k) {
+        LineSourceOptions o = options.source_options;
+        o.source = options.sources[k];
+        std::vector<LineSegment> detected;
+        std::vector<double> ms;
+        for (int r = 0; r < options.repeats; ++r) {
+          const Clock::time_point t0 = Clock::now();
+          std::vector<LineSegment> lines = DetectLines(grey, o);
+          ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+          if (r == 0) detected = std::move(lines);
+        }
+        rows.push_back({dataset[i].name, o.source,
+                        ScoreLines(dataset[i].lines, detected, options.match), Median(ms)});
       }
-      LineEvalImage image{dataset[i].name, o.source,
-                          ScoreLines(dataset[i].lines, detected, options.match), Median(ms)};
-      result.sources[k].total += image.scores;
-      recall_sum[k] += image.scores.Recall();
-      precision_sum[k] += image.scores.Precision();
-      image_ms[k].push_back(image.ms);
-      result.images.push_back(std::move(image));
+    } catch (const std::exception& e) {
+      const std::string path = dataset[i].image_path.string();
+      const std::string what = e.what();
+      result.failures.push_back(what.find(path) == std::string::npos ? path + ": " + what
+                                                                      : what);
+      rows.clear();
     }
+    for (size_t k = 0; k < rows.size(); ++k) {
+      result.sources[k].total += rows[k].scores;
+      recall_sum[k] += rows[k].scores.Recall();
+      precision_sum[k] += rows[k].scores.Precision();
+      image_ms[k].push_back(rows[k].ms);
+      result.images.push_back(std::move(rows[k]));
+    }
+    scored += !rows.empty();
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(dataset.size()));
   }
+  result.image_count = scored;
   for (size_t k = 0; k < n_sources; ++k) {
-    const double n = std::max<size_t>(1, dataset.size());
+    const double n = std::max(1, scored);
     result.sources[k].mean_image_recall = recall_sum[k] / n;
     result.sources[k].mean_image_precision = precision_sum[k] / n;
     result.sources[k].timing = SummarizeTimings(image_ms[k]);
@@ -129,6 +145,7 @@ Json LineEvalToJson(const LineEvalResult& result, const LineEvalOptions& options
   j["schema"] = "lineseg.line_eval/1";
   j["dataset"] = dataset;
   j["images"] = result.image_count;
+  j["failed"] = result.failures;
   j["match"] = {{"max_distance_px", options.match.max_distance_px},
                 {"max_angle_deg", options.match.max_angle_deg}};
   j["repeats"] = options.repeats;

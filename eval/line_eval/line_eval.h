@@ -53,7 +53,8 @@ struct LineEvalSource {
 struct LineEvalResult {
   std::vector<LineEvalSource> sources;  // in LineEvalOptions::sources order
   std::vector<LineEvalImage> images;    // image-major, then source order
-  int image_count = 0;
+  int image_count = 0;                // images scored
+  std::vector<std::string> failures;  // "path: why" of each image that could not be scored
 };
 
 // `progress`, when set, is called after each image with (done, total).

@@ -259,9 +259,9 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
     Json stored;
     bool same = false;
     try {
-      stored = Json::parse(ReadFile(scene_file));
+      stored = ParseJson(ReadFile(scene_file), scene_file.string());
       same = stored == frame.scene_json;
-    } catch (const Json::exception&) {
+    } catch (const std::exception&) {
       same = false;  // unreadable: render again
     }
     if (same) return ReadFrameFolder(frame, dir);

@@ -110,7 +110,7 @@ GroundTruth GroundTruthFromJson(const nlohmann::json& j, const std::string& wher
     const Json& kind = Field(lines[i], "kind", at);
     if (!kind.is_string() ||
         std::find(kLineKinds.begin(), kLineKinds.end(), kind.get<std::string>()) == kLineKinds.end()) {
-      throw Error(at + ".kind = " + kind.dump() +
+      throw Error(at + ".kind = " + JsonExcerpt(kind) +
                   " is not one of wall-floor, wall-ceiling, wall-wall, door-frame, opening");
     }
     line.kind = kind.get<std::string>();

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_io.h"
+#include "scenegen/scene/scene_facts.h"
 
 namespace lineseg::scenegen {
 namespace {
@@ -110,7 +112,8 @@ std::vector<FieldSpec> MakeFields() {
   r.Num("geometry.baseboard.depth_m", 0.015, 0.005, 0.05, "m", "how far it stands off the wall");
 
   r.Bool("geometry.lamps.enabled", true, "ceiling lamp panels (and their point lights)");
-  r.Num("geometry.lamps.spacing_m", 3.0, 0.5, 20.0, "m", "distance between lamp centres");
+  r.Num("geometry.lamps.spacing_m", 3.0, 0.5, 20.0, "m",
+        "distance between lamp centres (at most 64 lamps: about length_m / spacing_m)");
   r.Num("geometry.lamps.first_m", 1.5, 0.0, 100.0, "m", "x of the first lamp centre");
   r.Num("geometry.lamps.length_m", 0.6, 0.1, 3.0, "m", "panel size along the corridor");
   r.Num("geometry.lamps.width_m", 0.6, 0.1, 3.0, "m", "panel size across the corridor");
@@ -279,7 +282,7 @@ Json NormalizeNode(const Json* in, const Node& node, const std::string& path,
   if (in == nullptr) in = &empty;
   if (!in->is_object()) {
     throw Error(where + ": " + (path.empty() ? std::string("the scene") : path) +
-                " must be a JSON object { ... }, got " + in->dump());
+                " must be a JSON object { ... }, got " + JsonExcerpt(*in));
   }
   for (const auto& [key, value] : in->items()) {
     if (!node.children.count(key)) ThrowUnknown(where, path, key, node);
@@ -554,6 +557,13 @@ class GeometryChecker {
     if (g_.lamps && g_.lamp_thickness_m >= g_.height_m - 0.5) {
       Fail("geometry.lamps.thickness_m hangs too low");
     }
+    const size_t lamps = LampCentres(scene_).size();
+    if (lamps > static_cast<size_t>(kMaxLamps)) {
+      Fail("geometry.lamps.spacing_m = " + Num2Str(g_.lamp_spacing_m) + " puts " +
+           std::to_string(lamps) + " lamps along geometry.length_m = " + Num2Str(g_.length_m) +
+           "; at most " + std::to_string(kMaxLamps) + " (the renderer's light limit): use " +
+           "spacing_m >= " + Num2Str(std::ceil(100.0 * g_.length_m / kMaxLamps) / 100.0));
+    }
   }
 
   // The camera (with its near plane) is inside the corridor, off the walls, the floor, the
@@ -622,8 +632,8 @@ void ApplyOverride(nlohmann::json* normalized, const std::string& assignment) {
   }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = text;
+  Json value;
+  if (!TryParseJson(text, "--set " + key, &value)) value = text;
 
   Json* node = normalized;
   std::string done;

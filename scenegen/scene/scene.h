@@ -128,6 +128,10 @@ Scene SceneFromJson(const nlohmann::json& raw, const std::string& name, const st
 // Impossible geometry: a door (with its frame) wider than its wall or taller than the
 // corridor, overlapping doors/openings/windows/distractors, items on a missing end wall,
 // a camera outside the corridor. Throws Error naming the field paths.
+// The most ceiling lamps a scene may have: the renderer's point-light limit (MAX_LIGHTS of
+// scenegen/render/shaders.h). geometry.lamps.spacing_m, first_m and length_m decide the count.
+constexpr int kMaxLamps = 64;
+
 void CheckSceneGeometry(const Scene& scene, const std::string& where);
 
 // Applies "path=value" (e.g. "lighting.exposure=0.3", "geometry.doors[0].open_angle_deg=40")

@@ -78,6 +78,16 @@ TEST(Scene, OutOfRangeNamesFieldAndRange) {
               HasSubstr("missing required field 'geometry.doors[0].position_m'"));
 }
 
+TEST(Scene, MoreLampsThanTheRendererCanLightAreRefusedByName) {
+  // Both in range, but 100 m at 0.5 m spacing is about 200 lamps.
+  EXPECT_THAT(ErrorOf({{"geometry", {{"length_m", 100.0}, {"lamps", {{"spacing_m", 0.5}}}}}}),
+              HasSubstr("geometry.lamps.spacing_m = 0.5 puts 197 lamps along geometry.length_m"
+                        " = 100; at most 64 (the renderer's light limit): use spacing_m >= 1.57"));
+  // 64 lamps are fine.
+  EXPECT_EQ(ErrorOf({{"geometry", {{"length_m", 100.0}, {"lamps", {{"spacing_m", 1.57}}}}}}),
+            "(no error)");
+}
+
 TEST(Scene, ImpossibleGeometryIsExplained) {
   // A door wider than its wall: the end wall of a 2 m corridor.
   EXPECT_THAT(ErrorOf({{"geometry", {{"doors", {{{"wall", "end"}, {"position_m", 0}, {"width_m", 2.5}}}}}}}),

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/json_io.h"
 #include "core/option_table.h"
 
 namespace lineseg {
@@ -290,7 +291,7 @@ void ApplyOptionsJson(const Json& j, const std::string& where, PaperSegmenterOpt
   if (!j.is_object()) throw Error(where + " must be a JSON object of option sections");
   for (const auto& [section, values] : j.items()) {
     if (!values.is_object()) {
-      throw Error(where + "." + section + " must be an object of options, got " + values.dump());
+      throw Error(where + "." + section + " must be an object of options, got " + JsonExcerpt(values));
     }
     for (const auto& [key, value] : values.items()) {
       SetField(options, section, key, value, where);
@@ -308,8 +309,8 @@ void ApplyOptionAssignment(const std::string& assignment, PaperSegmenterOptions*
   const std::string section = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   const std::string text = assignment.substr(eq + 1);
-  Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = text;
+  Json value;
+  if (!TryParseJson(text, "--set " + section + "." + key, &value)) value = text;
   SetField(options, section, key, value, "--set");
   CheckOrThrow(*options, "--set " + assignment);
 }

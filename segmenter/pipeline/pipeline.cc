@@ -28,8 +28,13 @@ namespace {
 
 using Clock = SteadyClock;
 
-void ScaleRing(double s, Ring* ring) {
-  for (Vec2& p : *ring) p = (p + Vec2(0.5, 0.5)) * s - Vec2(0.5, 0.5);
+// Pixel-centre coordinates scaled per axis (the image rectangle's corner stays at -0.5).
+Vec2 ScalePoint(const Vec2& p, const Vec2& s) {
+  return (p + Vec2(0.5, 0.5)).cwiseProduct(s) - Vec2(0.5, 0.5);
+}
+
+void ScaleRing(const Vec2& s, Ring* ring) {
+  for (Vec2& p : *ring) p = ScalePoint(p, s);
 }
 
 }  // namespace
@@ -78,21 +83,24 @@ cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scal
   return image;
 }
 
-void ScaleToInput(double scale, int input_width, int input_height, Segmentation* s) {
+void ScaleToInput(const cv::Size& processed, int input_width, int input_height, Segmentation* s) {
   s->width = input_width;
   s->height = input_height;
-  if (scale == 1.0) return;
-  const double inv = 1.0 / scale;
+  if (processed.width == input_width && processed.height == input_height) return;
+  // Each axis by its own factor: the rounded processed size makes them differ slightly, and
+  // one factor for both left the bottom border up to half a pixel short.
+  const Vec2 inv(static_cast<double>(input_width) / processed.width,
+                 static_cast<double>(input_height) / processed.height);
   for (LineSegment& l : s->lines) {
-    l.p0 = (l.p0 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
-    l.p1 = (l.p1 + Vec2(0.5, 0.5)) * inv - Vec2(0.5, 0.5);
+    l.p0 = ScalePoint(l.p0, inv);
+    l.p1 = ScalePoint(l.p1, inv);
   }
   for (SegmentedRegion& r : s->regions) {
     for (Polygon& p : r.polygons) {
       ScaleRing(inv, &p.outer);
       for (Ring& h : p.holes) ScaleRing(inv, &h);
     }
-    r.area *= inv * inv;
+    r.area *= inv.x() * inv.y();
   }
 }
 
@@ -119,7 +127,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   s.timing_ms.edges = detection.ms_edges;
   s.timing_ms.lines = detection.ms_thinning + detection.ms_chains + detection.ms_fit;
 
-  ScaleToInput(scale, input.cols, input.rows, &s);
+  ScaleToInput(image.size(), input.cols, input.rows, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);

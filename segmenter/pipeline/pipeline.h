@@ -89,9 +89,11 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
 // The image a method processes: `input` itself, or downscaled (cv::INTER_AREA) to at most
 // max_megapixels, with *scale = processed width / input width (1 when not downscaled).
 cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scale);
-// Maps a segmentation computed at `scale` back to input coordinates (pixel centres:
-// x_in + 0.5 = (x_proc + 0.5) / scale) and sets its width and height to the input's.
-void ScaleToInput(double scale, int input_width, int input_height, Segmentation* s);
+// Maps a segmentation computed on the `processed` image back to input coordinates, each
+// axis by its own factor so that the image rectangles correspond exactly (pixel centres:
+// x_in + 0.5 = (x_proc + 0.5) * input_width / processed.width, likewise y), and sets its
+// width and height to the input's.
+void ScaleToInput(const cv::Size& processed, int input_width, int input_height, Segmentation* s);
 
 // Converts stage 10's regions into the output form.
 std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions);

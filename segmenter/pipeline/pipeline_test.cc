@@ -93,6 +93,32 @@ TEST(Pipeline, SixteenBitAndDownscaledImagesKeepInputCoordinates) {
   EXPECT_GE(BestIoU(s, {PixelRect(140, 80, 239, 287)}), kMinDetectedIoU);
 }
 
+TEST(Pipeline, DownscaledOutputReachesEveryBorderOfTheInput) {
+  // 333 x 250 at most 0.01 MP: 115 x 87 processed (rounded), so the two axes' factors
+  // differ (2.8957 and 2.8736); one factor for both stopped 0.43 px short of the bottom.
+  const cv::Mat input(250, 333, CV_8UC3, cv::Scalar(120, 130, 140));
+  PaperSegmenterOptions options;
+  options.max_megapixels = 0.01;
+  const Segmentation s = SegmentImage(input, options);
+  ASSERT_EQ(s.width, 333);
+  ASSERT_EQ(s.height, 250);
+  double x1 = -1e9, y1 = -1e9, x0 = 1e9, y0 = 1e9, total = 0;
+  for (const SegmentedRegion& r : s.regions) {
+    total += Area(r.polygons);
+    for (const Polygon& p : r.polygons) {
+      for (const Vec2& v : p.outer) {
+        x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
+        x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
+      }
+    }
+  }
+  EXPECT_NEAR(x0, -0.5, 1e-9);
+  EXPECT_NEAR(y0, -0.5, 1e-9);
+  EXPECT_NEAR(x1, 332.5, 1e-9);
+  EXPECT_NEAR(y1, 249.5, 1e-9);
+  EXPECT_NEAR(total, 333.0 * 250.0, 1e-6);
+}
+
 TEST(OptionsIo, RoundTripsAndNamesBadOptions) {
   PaperSegmenterOptions o;
   o.polygons.merge.max_colour_distance = 7.5;

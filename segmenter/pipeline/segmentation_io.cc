@@ -18,21 +18,21 @@ const Json& Require(const Json& j, const char* key, const std::string& where) {
 
 double Number(const Json& j, const char* key, const std::string& where) {
   const Json& v = Require(j, key, where);
-  if (!v.is_number()) throw Error(where + "." + key + " must be a number, got " + v.dump());
+  if (!v.is_number()) throw Error(where + "." + key + " must be a number, got " + JsonExcerpt(v));
   return v.get<double>();
 }
 
 int Integer(const Json& j, const char* key, const std::string& where) {
   const Json& v = Require(j, key, where);
   if (!v.is_number_integer()) {
-    throw Error(where + "." + key + " must be an integer, got " + v.dump());
+    throw Error(where + "." + key + " must be an integer, got " + JsonExcerpt(v));
   }
   return v.get<int>();
 }
 
 std::string String(const Json& j, const char* key, const std::string& where) {
   const Json& v = Require(j, key, where);
-  if (!v.is_string()) throw Error(where + "." + key + " must be a string, got " + v.dump());
+  if (!v.is_string()) throw Error(where + "." + key + " must be a string, got " + JsonExcerpt(v));
   return v.get<std::string>();
 }
 
@@ -103,7 +103,7 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
     const Json& mean = Require(jr, "mean_yuv", w);
     if (!mean.is_array() || mean.size() != 3 || !mean[0].is_number() || !mean[1].is_number() ||
         !mean[2].is_number()) {
-      throw Error(w + ".mean_yuv must be [y, u, v], got " + mean.dump());
+      throw Error(w + ".mean_yuv must be [y, u, v], got " + JsonExcerpt(mean));
     }
     r.mean_yuv = Eigen::Vector3d(mean[0].get<double>(), mean[1].get<double>(),
                                  mean[2].get<double>());
