@@ -19,11 +19,26 @@ endif()
 option(LINESEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LINESEG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LINESEG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(LINESEG_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(LINESEG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover: the first undefined behaviour aborts, so that a test fails on it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # One suppressions file (ci/sanitizers.supp, each entry with its library and reason),
+  # compiled into every executable: ctest, the CLI and the fuzzers all apply it.
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/ci/sanitizers.supp" LINESEG_SANITIZER_SUPPRESSIONS)
+  configure_file(cmake/SanitizerDefaults.cc.in sanitizer_defaults.cc @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ci/sanitizers.supp)
+  add_library(lineseg_sanitizer_defaults OBJECT ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_defaults.cc)
+  link_libraries(lineseg_sanitizer_defaults)
+endif()
+if(LINESEG_FUZZ)
+  # Coverage instrumentation of every library, so that libFuzzer sees into the code it tests
+  # (the fuzz targets alone link libFuzzer; the sanitizer runtime serves the others).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # --- Dependencies: Debian packages only, found the standard way (ci/install-deps). ---
@@ -73,4 +88,7 @@ add_subdirectory(cli)
 add_subdirectory(reports)
 if(LINESEG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(LINESEG_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -8,12 +8,6 @@
 #include "core/error.h"
 #include "segmenter/pipeline/segmentation_io.h"
 
-// Under the asan preset LeakSanitizer reports 36 bytes allocated inside OpenCV 4.6's
-// libopencv_ximgproc by the edlines/fld line sources this test runs (the library's
-// allocation, not ours: the region tests, which use ximgproc's graph segmentation, are
-// clean). Suppressed for that library only.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libopencv_ximgproc.so\n"; }
-
 namespace lineseg {
 namespace {
 

@@ -17,13 +17,6 @@
 #include "scenegen/render/projection.h"
 #include "scenegen/render/shaders.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-// Mesa's libOSMesa keeps ~500 bytes of process-global driver state (screen, loader) that
-// it never frees; LeakSanitizer would fail every process that made a context. Our own
-// leaks are still reported.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
-#endif
-
 namespace lineseg::scenegen {
 namespace {
 
