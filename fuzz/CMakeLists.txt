@@ -45,8 +45,8 @@ function(lineseg_add_fuzzer name)
   file(WRITE ${PROJECT_BINARY_DIR}/fuzz_flags/${name}.txt "${flags};${dirs}")
 endfunction()
 
-lineseg_add_fuzzer(scene SOURCES scene_fuzzer.cc DEPS lineseg_scenegen_groundtruth
-                   SEEDS ${PROJECT_SOURCE_DIR}/scenes DICT scene.dict MAX_LEN 8192)
+lineseg_add_fuzzer(scene SOURCES scene_fuzzer.cc
+                   DEPS lineseg_scenegen_groundtruth lineseg_scenegen_scene SEEDS ${PROJECT_SOURCE_DIR}/scenes DICT scene.dict MAX_LEN 8192)
 lineseg_add_fuzzer(segmentation_json SOURCES segmentation_json_fuzzer.cc
                    DEPS lineseg_segmenter_pipeline DICT json.dict MAX_LEN 8192)
 lineseg_add_fuzzer(gt_json SOURCES gt_json_fuzzer.cc DEPS lineseg_scenegen_groundtruth
