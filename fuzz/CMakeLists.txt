@@ -9,12 +9,16 @@ endif()
 # inputs, then mutate for a few seconds (fixed -seed, so a run is reproducible).
 set(LINESEG_FUZZ_SMOKE_RUNS 2000 CACHE STRING "executions per fuzz target in the ctest smoke")
 
-# lineseg_add_fuzzer(<name> SOURCES ... DEPS ... [SEEDS dir...] [DICT file] [MAX_LEN n])
+# lineseg_add_fuzzer(<name> SOURCES ... DEPS ... [SEEDS dir...] [DICT file] [MAX_LEN n]
+#                    [SMOKE_RUNS n])
 #   fuzz_<name>; corpus folders: fuzz/corpus/<name> (committed seeds), fuzz/regressions/<name>
 #   (inputs that once failed), plus SEEDS (e.g. scenes/). The smoke test writes new inputs
 #   to build/fuzz_corpus/<name> only.
 function(lineseg_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "DICT;MAX_LEN" "SOURCES;DEPS;SEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DICT;MAX_LEN;SMOKE_RUNS" "SOURCES;DEPS;SEEDS" ${ARGN})
+  if(NOT ARG_SMOKE_RUNS)
+    set(ARG_SMOKE_RUNS ${LINESEG_FUZZ_SMOKE_RUNS})
+  endif()
   add_executable(fuzz_${name} ${ARG_SOURCES})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
@@ -25,7 +29,7 @@ function(lineseg_add_fuzzer name)
     list(APPEND dirs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   endif()
   list(APPEND dirs ${ARG_SEEDS})
-  set(flags -seed=1 -runs=${LINESEG_FUZZ_SMOKE_RUNS} -timeout=60 -rss_limit_mb=4096)
+  set(flags -seed=1 -runs=${ARG_SMOKE_RUNS} -timeout=60 -rss_limit_mb=4096)
   if(ARG_DICT)
     list(APPEND flags -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${ARG_DICT})
   endif()
@@ -61,4 +65,5 @@ lineseg_add_fuzzer(options SOURCES options_fuzzer.cc
 lineseg_add_fuzzer(segmenter SOURCES segmenter_fuzzer.cc DEPS lineseg_baselines_registry
                    MAX_LEN 4096)
 lineseg_add_fuzzer(arrangement SOURCES arrangement_fuzzer.cc
-                   DEPS lineseg_segmenter_polygons lineseg_segmenter_arrangement MAX_LEN 800)
+                   DEPS lineseg_segmenter_polygons lineseg_segmenter_arrangement MAX_LEN 800
+                   SMOKE_RUNS 300)  # ~10 executions a second under ASan: 2000 took 210 s
