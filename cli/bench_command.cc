@@ -21,6 +21,7 @@
 #include "cli/commands.h"
 #include "cli/flags.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/timer.h"
@@ -259,6 +260,7 @@ int RunBench(int argc, char** argv) {
   app.add_option("--params", params_file, "JSON options, as for lineseg segment --params");
   app.add_option("--out", out_file, "also write the table as JSON (lineseg.bench/1)");
   CLI11_PARSE(app, argc, argv);
+  if (app.count("--out") > 0) CheckOutputFile(out_file);  // before minutes of timing
 
   if (growth) {
     RunGrowth(size_text, growth_counts, growth_hits, runs, growth_max_full, out_file);

@@ -18,6 +18,7 @@
 #include "baselines/registry/baseline_params.h"
 #include "baselines/registry/registry.h"
 #include "cli/commands.h"
+#include "cli/flags.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
@@ -56,7 +57,7 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
   app->add_option("--set", args->assignments, "override one option: section.option=value")
       ->take_all();
   app->add_flag("--stages", args->stages, "also write the Fig. 6 panels as PNG");
-  app->add_option("--seed", args->seed, "seed of the panels' random colours");
+  AddSeedOption(app, &args->seed, "seed of the panels' random colours");
   // The method registry (baselines/registry/registry.h).
   app->add_option("--method", args->method,
                   "one of " + MethodNameList(", ") + " (default lineseg, the improved method; "
@@ -190,7 +191,10 @@ int RunSegment(int argc, char** argv) {
     return 0;
   }
   if (args.images.empty()) throw Error("no input images (lineseg segment IMAGE... --out DIR)");
-  if (args.out_dir.empty()) throw Error("--out is required");
+  if (args.out_dir.empty()) {
+    throw Error(app.count("--out") > 0 ? "--out '': the output folder name is empty"
+                                       : "--out is required");
+  }
 
   const MethodOptions method_options = ResolveMethodOptions(args);
   // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
@@ -218,8 +222,15 @@ int RunSegment(int argc, char** argv) {
     try {
       SegmentOneImage(args.images[i], args, method_options, paper_stages, &messages[i]);
     } catch (const std::exception& e) {
+      // Whatever its type (ours, OpenCV's assertions, bad_alloc): this image fails, named,
+      // and the batch goes on.
       failed[i] = 1;
-      messages[i].err += Format("lineseg segment: error: %s\n", e.what());
+      messages[i].err +=
+          Format("lineseg segment: error: %s\n", NameInMessage(args.images[i], e.what()).c_str());
+    } catch (...) {
+      failed[i] = 1;
+      messages[i].err +=
+          Format("lineseg segment: error: %s: unknown failure\n", args.images[i].c_str());
     }
   };
   int failures = 0;
