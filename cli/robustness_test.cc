@@ -134,7 +134,7 @@ void WriteFrame(const fs::path& dir) {
   s.width = 40;
   s.height = 30;
   s.method = "felzenszwalb";
-  SegmentedRegion region;
+  Region region;
   region.polygons = o.polygons;
   region.area = 1200;
   s.regions.push_back(region);

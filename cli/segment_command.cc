@@ -152,7 +152,7 @@ void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
   SegmentationDebug debug;
   Segmentation s = paper_stages ? SegmentImage(image, options, args.stages ? &debug : nullptr)
                                 : SegmentImageWithMethod(image, method_options);
-  if (side_scale != 1.0) ScaleToInput(side_scale, input.cols, input.rows, &s);
+  if (side_scale != 1.0) ScaleToInput(image.size(), input.cols, input.rows, &s);
   s.method = method_options.Entry()->name;
   s.image = fs::path(image_path).filename().string();
   const fs::path stem = fs::path(image_path).stem();

@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const Segmentation s = SegmentImageWithMethod(image, MethodOptionsFor(method));
     if (s.width != width || s.height != height) __builtin_trap();
     double area = 0;
-    for (const SegmentedRegion& r : s.regions) area += Area(r.polygons);
+    for (const Region& r : s.regions) area += Area(r.polygons);
     if (area > width * static_cast<double>(height) * (1 + 1e-6) + 1e-6) __builtin_trap();
   });
   return 0;

@@ -33,7 +33,7 @@ std::vector<LineSegment> DetectLines(const cv::Mat& image, const SegmenterOption
   const cv::Mat processed = LimitImageSize(image, options.max_megapixels, &scale);
   Segmentation s;
   s.lines = DetectPaperLinesInImage(processed, options.lines).segments;
-  ScaleToInput(scale, image.cols, image.rows, &s);
+  ScaleToInput(processed.size(), image.cols, image.rows, &s);
   return s.lines;
 }
 

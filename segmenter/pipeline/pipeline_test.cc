@@ -103,7 +103,7 @@ TEST(Pipeline, DownscaledOutputReachesEveryBorderOfTheInput) {
   ASSERT_EQ(s.width, 333);
   ASSERT_EQ(s.height, 250);
   double x1 = -1e9, y1 = -1e9, x0 = 1e9, y0 = 1e9, total = 0;
-  for (const SegmentedRegion& r : s.regions) {
+  for (const Region& r : s.regions) {
     total += Area(r.polygons);
     for (const Polygon& p : r.polygons) {
       for (const Vec2& v : p.outer) {
