@@ -25,3 +25,9 @@ target_compile_definitions(scenegen_bench PRIVATE LINESEG_SOURCE_DIR="${PROJECT_
 add_executable(segment_bench segment_bench.cc)
 target_link_libraries(segment_bench PRIVATE lineseg_segmenter_pipeline benchmark::benchmark)
 target_compile_definitions(segment_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")
+
+# The Manhattan-frame stage (issue 12) alone on the York photos' paper lines.
+add_executable(manhattan_bench manhattan_bench.cc)
+target_link_libraries(manhattan_bench PRIVATE lineseg_segmenter_lines lineseg_segmenter_manhattan
+  benchmark::benchmark)
+target_compile_definitions(manhattan_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")

@@ -16,6 +16,7 @@ target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}"
   # the tree holding reports/make_report.py and scenes/.
   LINESEG_PYTHON="${Python3_EXECUTABLE}" LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_line_eval
+  lineseg_eval_vp_eval
   lineseg_baselines_registry lineseg_eval_speed lineseg_eval_suite lineseg_eval_golden lineseg_eval_report
   lineseg_scenegen_views lineseg_scenegen_render CLI11::CLI11)
 set_target_properties(lineseg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

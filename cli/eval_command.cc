@@ -4,6 +4,7 @@
 //                [--sweep AXIS [--quick]] [--frames DIR] [--oracle]
 //   lineseg eval frame --gt gt.json --segmentation seg.json [--lines]
 //   lineseg eval lines --dataset DIR --lines lsd,edlines,fld,houghp [--out DIR]
+//   lineseg eval vp --dataset DIR [--method M] [--lines SRC] [--uncalibrated] [--out DIR]
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include <unistd.h>
@@ -21,6 +22,8 @@
 #include "eval/datasets/line_dataset.h"
 #include "eval/line_eval/line_eval.h"
 #include "eval/suite/suite_eval.h"
+#include "eval/vp_eval/vp_eval.h"
+#include "segmenter/pipeline/options_io.h"
 #include "segmenter/pipeline/segmentation_io.h"
 
 namespace lineseg::cli {
@@ -51,6 +54,29 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
     WriteFileAtomic(fs::path(out_dir) / "lines_results.csv", LineEvalToCsv(result));
     std::printf("wrote %s and %s\n", (fs::path(out_dir) / "lines_results.json").c_str(),
                 (fs::path(out_dir) / "lines_results.csv").c_str());
+  }
+  return 0;
+}
+
+int RunEvalVp(const std::string& dataset_dir, const std::string& out_dir,
+              const VpEvalOptions& options, bool quiet) {
+  std::string error;
+  if (!options.Check(&error)) throw Error(error);
+  if (!out_dir.empty()) EnsureWritableDirectory(out_dir);
+  const std::vector<VpDatasetImage> dataset = ReadVpDataset(dataset_dir);
+  cv::setNumThreads(1);  // times of one thread, as in `eval lines`
+  const bool show_progress = !quiet && isatty(fileno(stderr)) && !std::getenv("CI");
+  const VpEvalResult result = EvaluateVanishingPoints(dataset, options, [&](int done, int total) {
+    if (show_progress) std::fprintf(stderr, "\r  image %d/%d", done, total);
+    if (show_progress && done == total) std::fprintf(stderr, "\n");
+  });
+  std::printf("%s", FormatVpEvalTable(result, options).c_str());
+  if (!out_dir.empty()) {
+    const fs::path json = fs::path(out_dir) / "vp_results.json";
+    const fs::path csv = fs::path(out_dir) / "vp_results.csv";
+    WriteJsonFile(json, VpEvalToJson(result, options, fs::absolute(dataset_dir).string()));
+    WriteFileAtomic(csv, VpEvalToCsv(result));
+    std::printf("wrote %s and %s\n", json.c_str(), csv.c_str());
   }
   return 0;
 }
@@ -204,7 +230,38 @@ int RunEval(int argc, char** argv) {
       ->capture_default_str();
   lines->add_flag("--quiet", quiet, "no progress on the terminal");
 
+  CLI::App* vp = app.add_subcommand(
+      "vp",
+      "Score the Manhattan frame on a folder of NAME.jpg + NAME.lines + NAME.vp (York Urban): "
+      "angular error of each ground-truth direction to the nearest estimated one (mean, "
+      "median, AA@10), and ms per image of the line stage and of the Manhattan stage.");
+  std::string vp_dataset, vp_out, vp_camera;
+  VpEvalOptions vp_options;
+  std::vector<std::string> vp_sets;
+  bool vp_quiet = false, vp_uncalibrated = false;
+  vp->add_option("--dataset", vp_dataset, "dataset folder (NAME.jpg + NAME.lines + NAME.vp)")
+      ->required();
+  vp->add_option("--method", vp_options.method, "lines method (stage 1 and line source)")
+      ->capture_default_str();
+  vp->add_option("--lines", vp_options.lines, "another line source (" + valid + ")");
+  vp->add_flag("--uncalibrated", vp_uncalibrated,
+               "run without the dataset's calibration (focal estimated or the fallback)");
+  vp->add_option("--set", vp_sets, "Manhattan option manhattan.key=value")->take_all();
+  vp->add_option("--out", vp_out, "write vp_results.json and vp_results.csv here");
+  vp->add_flag("--quiet", vp_quiet, "no progress on the terminal");
+
   CLI11_PARSE(app, argc, argv);
+  if (vp->parsed()) {
+    vp_options.use_calibration = !vp_uncalibrated;
+    PaperSegmenterOptions holder;
+    holder.manhattan = vp_options.manhattan;
+    for (const std::string& a : vp_sets) {
+      if (a.rfind("manhattan.", 0) != 0) throw Error("--set " + a + ": only manhattan.* here");
+      ApplyOptionAssignment(a, &holder);
+    }
+    vp_options.manhattan = holder.manhattan;
+    return RunEvalVp(vp_dataset, vp_out, vp_options, vp_quiet);
+  }
   if (lines->parsed()) return RunEvalLines(dataset_dir, sources, out_dir, options, quiet);
   if (frame->parsed()) return RunEvalFrame(gt_file, segmentation_file, frame_options);
   if (suite.scenes_dir.empty() && suite.random_count == 0) {

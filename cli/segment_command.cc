@@ -1,9 +1,11 @@
 // lineseg segment IMAGE... --out DIR [--params FILE.json] [--set section.option=value]...
 //                 [--stages] [--method paper|issa|felzenszwalb|meanshift]
 //                 [--lines paper|issa|lsd|edlines|fld|houghp] [--lines-only]
+//                 [--camera fx,fy,cx,cy]
 // Runs the paper's pipeline on each image and writes DIR/<stem>.json
 // (lineseg.segmentation/1) and, with --stages, the Fig. 6 panels DIR/<stem>.<panel>.png.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -33,6 +35,7 @@ struct SegmentArgs {
   bool stages = false, list_params = false, lines_only = false;
   uint64_t seed = 6;
   std::string method = "lineseg", lines;
+  std::string camera;  // "fx,fy,cx,cy" or empty
 };
 
 // The flags of `lineseg segment` into `args`.
@@ -55,8 +58,50 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
   app->add_option("--lines", args->lines,
                   "line source of a lines method: " + LineSourceNameList(", ") +
                       " (default: the method's own)");
+  app->add_option("--camera", args->camera,
+                  "intrinsics fx,fy,cx,cy in pixels for the Manhattan frame (the same as "
+                  "--set manhattan.fx=... or a \"manhattan\" params section; default: "
+                  "unknown, the focal length estimated or a 60 deg field of view)");
   app->add_flag("--lines-only", args->lines_only,
                 "stop after the line stage: write the lines and their timing, no regions");
+}
+
+// --camera fx,fy,cx,cy into the Manhattan options. Throws Error naming the flag and the bad
+// part (the principal point against the image is checked per image).
+void ApplyCameraFlag(const std::string& text, ManhattanOptions* options) {
+  std::vector<double> values;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !std::isfinite(v)) {
+      throw Error("--camera \"" + text + "\": \"" + part +
+                  "\" is not a number (expected fx,fy,cx,cy in pixels)");
+    }
+    values.push_back(v);
+    start = comma + 1;
+  }
+  if (values.size() != 4) {
+    throw Error("--camera \"" + text + "\": expected four numbers fx,fy,cx,cy, got " +
+                std::to_string(values.size()));
+  }
+  const char* names[] = {"fx", "fy"};
+  for (int i = 0; i < 2; ++i) {
+    if (!(values[i] > 0)) {
+      throw Error("--camera \"" + text + "\": focal length " + names[i] + " = " + std::to_string(values[i]) + " must be positive");
+    }
+  }
+  options->fx = values[0];
+  options->fy = values[1];
+  options->cx = values[2];
+  options->cy = values[3];
 }
 
 // The method's options with --lines, --params and --set applied, checked. Throws Error.
@@ -68,6 +113,7 @@ MethodOptions ResolveMethodOptions(const SegmentArgs& args) {
     ApplyMethodOptionsJson(ReadJsonFile(args.params_file), args.params_file, &options);
   }
   for (const std::string& a : args.assignments) ApplyMethodOptionAssignment(a, &options);
+  if (!args.camera.empty()) ApplyCameraFlag(args.camera, &options.paper.manhattan);
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   return options;
@@ -117,6 +163,10 @@ void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
   WriteSegmentation(fs::path(args.out_dir) / (stem.string() + ".json"), s);
   std::printf("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(), s.lines.size(),
               s.regions.size(), s.timing_ms.total);
+  if (!s.manhattan_warning.empty()) {
+    std::fprintf(stderr, "lineseg segment: warning: %s: Manhattan frame: %s\n",
+                 image_path.c_str(), s.manhattan_warning.c_str());
+  }
   if (!s.validation_error.empty()) {
     std::fprintf(stderr, "lineseg segment: warning: %s: arrangement check: %s\n",
                  image_path.c_str(), s.validation_error.c_str());

@@ -116,5 +116,47 @@ TEST(SegmentCommand, RefusesBadOptionsAndUnwritableOutputByName) {
   EXPECT_NE(err.find("sub"), std::string::npos) << err;
 }
 
+TEST(SegmentCommand, CameraFlagSetsTheManhattanIntrinsicsAndRefusesBadOnesByName) {
+  const fs::path dir = TempDir("camera");
+  WriteImage(dir / "good.png", DoorImage());
+  const std::string image = (dir / "good.png").string();
+  std::string err;
+  ASSERT_EQ(RunLineseg(image + " --out " + (dir / "ok").string() + " --camera 150,150,79.5,59.5",
+                       dir, &err),
+            0)
+      << err;
+  const Segmentation s = ReadSegmentation(dir / "ok" / "good.json");
+  EXPECT_EQ(s.params["manhattan"]["fx"], 150.0);
+  EXPECT_EQ(s.params["manhattan"]["cy"], 59.5);
+  // Every line has a direction entry (or the stage found too few lines and said so).
+  EXPECT_EQ(s.line_directions.size(), s.lines.size());
+  if (s.manhattan) {
+    EXPECT_EQ(s.manhattan->focal_source, "given");
+    EXPECT_EQ(s.manhattan->K(0, 0), 150.0);
+  } else {
+    EXPECT_NE(err.find("Manhattan frame"), std::string::npos) << err;
+  }
+
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "neg").string() + " --camera -150,150,80,60",
+                       dir, &err),
+            0);
+  EXPECT_NE(err.find("fx"), std::string::npos) << err;
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "three").string() + " --camera 150,150,80",
+                       dir, &err),
+            0);
+  EXPECT_NE(err.find("four numbers"), std::string::npos) << err;
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "far").string() + " --camera 150,150,80,900",
+                       dir, &err),
+            0);
+  EXPECT_NE(err.find("manhattan.cy"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "far" / "good.json"));
+  WriteFileAtomic(dir / "params.json", R"({"manhattan": {"fx": 0, "fy": 200}})");
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "half").string() + " --params " +
+                           (dir / "params.json").string(),
+                       dir, &err),
+            0);
+  EXPECT_NE(err.find("fx and fy"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace lineseg

@@ -18,7 +18,7 @@ SCHEMA = "lineseg.results/2"
 # which read as NaN.
 OLDER_SCHEMAS = ("lineseg.results/1",)
 GT_SCHEMA = "lineseg.gt/1"
-SEGMENTATION_SCHEMA = "lineseg.segmentation/1"
+SEGMENTATION_SCHEMA = "lineseg.segmentation/2"
 
 CLASSES = ("floor", "wall", "door", "ceiling")  # scored classes, in the order plots show them
 ALL_CLASS = "all"                                 # row over every scored object of a frame
@@ -193,11 +193,11 @@ def read_json(path):
     return data
 
 
-def _read_image_json(path, what, schema, list_field):
+def _read_image_json(path, what, schema, list_field, older=()):
     """A per-image JSON (gt or segmentation): schema checked, width/height positive
     integers, list_field a list."""
     data = _load_json(path, what)
-    _check_schema_field(path, data, schema)
+    _check_schema_field(path, data, schema, older)
     for key in ("width", "height"):
         if not isinstance(data.get(key), int) or data[key] <= 0:
             raise SchemaError(f"{path}: field \"{key}\" must be a positive integer")
@@ -212,8 +212,10 @@ def read_gt(path):
 
 
 def read_segmentation(path):
-    """A segmentation JSON (lineseg.segmentation/1) as a dict: regions with polygons, lines."""
-    return _read_image_json(path, "segmentation", SEGMENTATION_SCHEMA, "regions")
+    """A segmentation JSON (lineseg.segmentation/2, or /1 without the Manhattan frame) as a
+    dict: regions with polygons, lines."""
+    return _read_image_json(path, "segmentation", SEGMENTATION_SCHEMA, "regions",
+                            ("lineseg.segmentation/1",))
 
 
 def read_results_dir(directory):

@@ -22,6 +22,16 @@ lineseg_add_test(segmenter/lines SOURCES lines/lines_test.cc lines/paper_lines_t
 lineseg_add_test(segmenter/lines SUFFIX york SOURCES lines/paper_lines_york_test.cc
   DEPS lineseg_segmenter_lines lineseg_eval_datasets lineseg_eval_metrics LABELS accuracy TIMEOUT 300)
 
+# After the lines: the Manhattan frame (three orthogonal vanishing directions).
+lineseg_add_library(segmenter_manhattan SOURCES manhattan/manhattan.cc DEPS lineseg_core)
+lineseg_add_test(segmenter/manhattan SOURCES manhattan/manhattan_test.cc
+  DEPS lineseg_segmenter_manhattan)
+# A class for every region from the Manhattan frame (rules on the outlines).
+lineseg_add_library(segmenter_semantics SOURCES semantics/semantics.cc
+  DEPS lineseg_segmenter_manhattan)
+lineseg_add_test(segmenter/semantics SOURCES semantics/semantics_test.cc
+  DEPS lineseg_segmenter_semantics)
+
 # Stages 6-10: arrangement (with its validator), convex faces, homogeneity, merge, objects.
 lineseg_add_library(segmenter_arrangement
   SOURCES arrangement/arrangement.cc arrangement/validate.cc DEPS lineseg_core)
@@ -51,7 +61,7 @@ lineseg_add_test(segmenter/objects SOURCES objects/objects_test.cc DEPS lineseg_
 lineseg_add_library(segmenter_pipeline
   SOURCES pipeline/polygon_stages.cc pipeline/pipeline.cc pipeline/options_io.cc
           pipeline/presets.cc pipeline/segmentation_io.cc pipeline/panels.cc
-  DEPS lineseg_segmenter_lines lineseg_segmenter_objects)
+  DEPS lineseg_segmenter_lines lineseg_segmenter_objects lineseg_segmenter_manhattan)
 lineseg_add_test(segmenter/pipeline
   SOURCES pipeline/pipeline_test.cc pipeline/polygon_stages_test.cc pipeline/presets_test.cc
   DEPS lineseg_segmenter_pipeline)

@@ -274,6 +274,7 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   s.timing_ms.preprocess = ms_preprocess;
   s.method = entry.name;
   ScaleToInput(scale, input.cols, input.rows, &s);
+  if (entry.HasLines()) AddManhattanFrame(options.paper.manhattan, &s);
   s.params = MethodOptionsToJson(options);
   s.timing_ms.total = MsSince(t_total);
   return s;

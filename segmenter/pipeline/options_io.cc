@@ -220,6 +220,42 @@ std::vector<BoundOption> ObjectsFields(ObjectsOptions* ob) {
   };
 }
 
+// The "manhattan" section: the Manhattan frame after the lines (segmenter/manhattan).
+std::vector<BoundOption> ManhattanFields(ManhattanOptions* mh) {
+  return {
+      Bool("manhattan", "enabled", &mh->enabled,
+           "estimate the Manhattan frame and each line's direction (never changes regions)"),
+      Number("manhattan", "fx", &mh->fx, 0, kInf, "px",
+             "focal length along x (0 with fy = 0: unknown; --camera fx,fy,cx,cy)"),
+      Number("manhattan", "fy", &mh->fy, 0, kInf, "px", "focal length along y (0: unknown)"),
+      Number("manhattan", "cx", &mh->cx, -1e6, 1e6, "px",
+             "principal point x (within one image width of the image; with fx = fy = 0 and "
+             "cx = cy = 0: the image centre)"),
+      Number("manhattan", "cy", &mh->cy, -1e6, 1e6, "px", "principal point y"),
+      Number("manhattan", "fallback_fov_deg", &mh->fallback_fov_deg, 1, 179, "deg",
+             "horizontal field of view assumed when the focal length is unknown", kOpenBelow),
+      Bool("manhattan", "estimate_focal", &mh->estimate_focal,
+           "unknown focal: estimate it from orthogonal finite vanishing points"),
+      Number("manhattan", "inlier_angle_deg", &mh->inlier_angle_deg, 0, 20, "deg",
+             "a segment within this angle of the line to a vanishing point counts for it",
+             kOpenBelow),
+      Number("manhattan", "min_length_px", &mh->min_length_px, 0, kInf, "px",
+             "shorter segments take no part"),
+      Number("manhattan", "seed_segments", &mh->seed_segments, 3, 200, "segments",
+             "pairs of this many longest segments seed the first direction"),
+      Number("manhattan", "search_segments", &mh->search_segments, 10, 100000, "segments",
+             "hypotheses are scored on this many longest segments (refinement: all)"),
+      Number("manhattan", "max_first_directions", &mh->max_first_directions, 1, 100, "",
+             "at most this many first directions are completed to frames"),
+      Number("manhattan", "circle_bin_deg", &mh->circle_bin_deg, 0, 10, "deg",
+             "bin of the second direction's vote on the circle", kOpenBelow),
+      Number("manhattan", "refine_iterations", &mh->refine_iterations, 0, 20, "",
+             "rounds of assignment + Gauss-Newton on the rotation"),
+      Number("manhattan", "min_segments", &mh->min_segments, 3, 1000, "segments",
+             "fewer segments give no frame (\"manhattan\": null, a warning)"),
+  };
+}
+
 // The "pipeline" section: options of the whole pipeline.
 std::vector<BoundOption> PipelineFields(PaperSegmenterOptions* o) {
   return {
@@ -246,6 +282,7 @@ std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* o) {
   append(HomogeneityFields(&o->polygons.homogeneity));
   append(MergeFields(&o->polygons.merge));
   append(ObjectsFields(&o->polygons.objects));
+  append(ManhattanFields(&o->manhattan));
   append(PipelineFields(o));
   return fields;
 }

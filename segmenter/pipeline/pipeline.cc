@@ -12,7 +12,7 @@
 namespace lineseg {
 
 bool PaperSegmenterOptions::Check(std::string* error) const {
-  if (!lines.Check(error) || !polygons.Check(error)) return false;
+  if (!lines.Check(error) || !polygons.Check(error) || !manhattan.Check(error)) return false;
   if (!(max_megapixels >= 0.01 && max_megapixels <= 100)) {
     if (error) {
       std::ostringstream e;
@@ -42,6 +42,16 @@ std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regio
                    r.neighbours});
   }
   return out;
+}
+
+void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
+  if (!options.enabled) return;
+  ManhattanResult m = EstimateManhattanFrame(s->lines, s->width, s->height, options);
+  s->manhattan = std::move(m.frame);
+  s->line_directions = std::move(m.segment_direction);
+  s->manhattan_warning = std::move(m.warning);
+  s->timing_ms.extra.emplace_back("manhattan", m.ms);
+  s->timing_ms.total += m.ms;
 }
 
 Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
@@ -120,6 +130,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   s.timing_ms.lines = detection.ms_thinning + detection.ms_chains + detection.ms_fit;
 
   ScaleToInput(scale, input.cols, input.rows, &s);
+  AddManhattanFrame(options.manhattan, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);

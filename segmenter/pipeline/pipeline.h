@@ -10,11 +10,13 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/geometry.h"
 #include "segmenter/lines/paper_lines.h"
+#include "segmenter/manhattan/manhattan.h"
 #include "segmenter/pipeline/polygon_stages.h"
 #include "segmenter/preprocess/preprocess.h"
 
@@ -23,6 +25,7 @@ namespace lineseg {
 struct PaperSegmenterOptions {
   PaperLineOptions lines;         // stages 1-5: preprocess, edges, thinning, chains, fit
   PolygonStagesOptions polygons;  // stages 6-10: arrangement, homogeneity, merge, objects
+  ManhattanOptions manhattan;     // after the lines: the Manhattan frame (never changes regions)
   // Images with more pixels are downscaled (cv::INTER_AREA) to this many megapixels before
   // segmenting; all output coordinates are scaled back to the input image. The method is
   // designed for 384x288 (0.1 MP); 16 MP keeps a run under a few seconds and its memory
@@ -64,6 +67,13 @@ struct Segmentation {
   // message, e.g. a face bent past the convexity tolerance (segmenter/README.md, stage 7).
   // The regions are still written; the message says where they may be off.
   std::string validation_error;
+  // The Manhattan frame of `lines` (segmenter/manhattan/manhattan.h), in input coordinates;
+  // nullopt when the stage is off, the method has no lines, or there were too few lines
+  // (manhattan_warning says why). line_directions: per line 0, 1, 2 or -1 (none), empty when
+  // the stage did not run.
+  std::optional<ManhattanFrame> manhattan;
+  std::vector<int> line_directions;
+  std::string manhattan_warning;
 };
 
 // Intermediates for the Fig. 6 panels and for tests (at the processed scale).
@@ -92,6 +102,11 @@ cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scal
 // Maps a segmentation computed at `scale` back to input coordinates (pixel centres:
 // x_in + 0.5 = (x_proc + 0.5) / scale) and sets its width and height to the input's.
 void ScaleToInput(double scale, int input_width, int input_height, Segmentation* s);
+
+// Runs the Manhattan-frame stage on s->lines (s->width x s->height, input coordinates) when
+// options.enabled: sets manhattan, line_directions and manhattan_warning, and adds its time
+// as timing_ms.extra "manhattan" (and to total). Throws Error on bad options.
+void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s);
 
 // Converts stage 10's regions into the output form.
 std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions);

@@ -207,5 +207,77 @@ TEST(SegmentationIo, WritesAndReadsBackEveryField) {
   }
 }
 
+TEST(SegmentationIo, TheManhattanFrameTravelsAndVersionOneFilesStillRead) {
+  Segmentation s = SegmentImage(WallScene(), PaperSegmenterOptions{});
+  s.image = "wall.png";
+  // A frame by hand (the wall scene may have too few lines for one of its own).
+  ManhattanFrame f;
+  f.K << 300, 0, 100, 0, 310, 80, 0, 0, 1;
+  f.directions = {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(-1, 0, 0)};
+  f.image_points = {std::nullopt, Vec2(100, 80), std::nullopt};
+  f.horizon = Eigen::Vector3d(0, 1, -80);
+  f.segments_per_direction = {2, 1, 0};
+  f.focal_source = "given";
+  f.score = 12.5;
+  s.manhattan = f;
+  s.line_directions.assign(s.lines.size(), -1);
+  if (!s.lines.empty()) s.line_directions[0] = 1;
+  s.manhattan_warning = "a warning";
+  const nlohmann::json j = SegmentationToJson(s);
+  EXPECT_EQ(j["schema"], "lineseg.segmentation/2");
+  EXPECT_TRUE(j["manhattan"]["image_points"][0].is_null());
+  const Segmentation r = SegmentationFromJson(j, "x.json");
+  ASSERT_TRUE(r.manhattan.has_value());
+  EXPECT_EQ(r.manhattan->K, f.K);
+  EXPECT_EQ(r.manhattan->directions[2], f.directions[2]);
+  EXPECT_FALSE(r.manhattan->image_points[0].has_value());
+  EXPECT_EQ(*r.manhattan->image_points[1], Vec2(100, 80));
+  EXPECT_EQ(*r.manhattan->horizon, *f.horizon);
+  EXPECT_EQ(r.manhattan->segments_per_direction, f.segments_per_direction);
+  EXPECT_EQ(r.manhattan->focal_source, "given");
+  EXPECT_EQ(r.line_directions, s.line_directions);
+  EXPECT_EQ(r.manhattan_warning, "a warning");
+  // No frame: null.
+  s.manhattan.reset();
+  EXPECT_TRUE(SegmentationToJson(s)["manhattan"].is_null());
+  EXPECT_FALSE(SegmentationFromJson(SegmentationToJson(s), "x.json").manhattan.has_value());
+  // A version-1 file (no Manhattan fields) is still read, without a frame.
+  nlohmann::json v1 = SegmentationToJson(s);
+  v1["schema"] = "lineseg.segmentation/1";
+  v1.erase("manhattan");
+  v1.erase("line_directions");
+  v1.erase("manhattan_warning");
+  const Segmentation old = SegmentationFromJson(v1, "old.json");
+  EXPECT_FALSE(old.manhattan.has_value());
+  EXPECT_TRUE(old.line_directions.empty());
+  EXPECT_EQ(old.regions.size(), s.regions.size());
+  // line_directions of the wrong length or value is refused by name.
+  nlohmann::json bad = SegmentationToJson(s);
+  bad["line_directions"] = {7};
+  EXPECT_THROW(SegmentationFromJson(bad, "x.json"), Error);
+  // An unknown schema names both that are read.
+  bad = SegmentationToJson(s);
+  bad["schema"] = "lineseg.segmentation/9";
+  try {
+    SegmentationFromJson(bad, "x.json");
+    FAIL() << "schema 9 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("lineseg.segmentation/1"), std::string::npos);
+  }
+}
+
+TEST(Pipeline, SegmentImageAddsTheManhattanFrameWithoutChangingRegions) {
+  PaperSegmenterOptions on, off;
+  off.manhattan.enabled = false;
+  const Segmentation a = SegmentImage(WallScene(), on);
+  const Segmentation b = SegmentImage(WallScene(), off);
+  ASSERT_EQ(a.regions.size(), b.regions.size());
+  for (size_t i = 0; i < a.regions.size(); ++i) EXPECT_EQ(a.regions[i].area, b.regions[i].area);
+  EXPECT_EQ(a.line_directions.size(), a.lines.size());
+  EXPECT_TRUE(b.line_directions.empty());
+  EXPECT_FALSE(b.manhattan.has_value());
+  EXPECT_TRUE(a.manhattan.has_value() || !a.manhattan_warning.empty());
+}
+
 }  // namespace
 }  // namespace lineseg

@@ -36,6 +36,76 @@ std::string String(const Json& j, const char* key, const std::string& where) {
   return v.get<std::string>();
 }
 
+Json ManhattanToJson(const ManhattanFrame& f) {
+  Json j;
+  j["K"] = Json::array();
+  for (int r = 0; r < 3; ++r) j["K"].push_back({f.K(r, 0), f.K(r, 1), f.K(r, 2)});
+  j["directions"] = Json::array();
+  j["image_points"] = Json::array();
+  for (int d = 0; d < 3; ++d) {
+    const Eigen::Vector3d& v = f.directions[d];
+    j["directions"].push_back({RoundTo(v.x(), 9), RoundTo(v.y(), 9), RoundTo(v.z(), 9)});
+    if (f.image_points[d]) {
+      j["image_points"].push_back(
+          {RoundTo(f.image_points[d]->x(), 4), RoundTo(f.image_points[d]->y(), 4)});
+    } else {
+      j["image_points"].push_back(nullptr);
+    }
+  }
+  if (f.horizon) {
+    j["horizon"] = {RoundTo(f.horizon->x(), 9), RoundTo(f.horizon->y(), 9),
+                    RoundTo(f.horizon->z(), 6)};
+  } else {
+    j["horizon"] = nullptr;
+  }
+  j["segments_per_direction"] = f.segments_per_direction;
+  j["focal_source"] = f.focal_source;
+  j["score"] = RoundTo(f.score, 3);
+  return j;
+}
+
+// [a, b, c] of `n` numbers.
+Eigen::VectorXd NumberArray(const Json& j, size_t n, const std::string& where) {
+  if (!j.is_array() || j.size() != n) {
+    throw Error(where + " must be an array of " + std::to_string(n) + " numbers, got " +
+                j.dump());
+  }
+  Eigen::VectorXd v(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!j[i].is_number()) throw Error(where + " must hold numbers, got " + j.dump());
+    v[i] = j[i].get<double>();
+  }
+  return v;
+}
+
+ManhattanFrame ManhattanFromJson(const Json& j, const std::string& w) {
+  ManhattanFrame f;
+  const Json& k = Require(j, "K", w);
+  if (!k.is_array() || k.size() != 3) throw Error(w + ".K must be a 3x3 array");
+  for (int r = 0; r < 3; ++r) {
+    f.K.row(r) = NumberArray(k[r], 3, w + ".K[" + std::to_string(r) + "]").transpose();
+  }
+  const Json& dirs = Require(j, "directions", w);
+  const Json& points = Require(j, "image_points", w);
+  if (!dirs.is_array() || dirs.size() != 3) throw Error(w + ".directions must hold 3 vectors");
+  if (!points.is_array() || points.size() != 3) {
+    throw Error(w + ".image_points must hold 3 entries ([x, y] or null)");
+  }
+  for (int d = 0; d < 3; ++d) {
+    const std::string i = "[" + std::to_string(d) + "]";
+    f.directions[d] = NumberArray(dirs[d], 3, w + ".directions" + i);
+    if (!points[d].is_null()) f.image_points[d] = NumberArray(points[d], 2, w + ".image_points" + i);
+  }
+  const Json& horizon = Require(j, "horizon", w);
+  if (!horizon.is_null()) f.horizon = NumberArray(horizon, 3, w + ".horizon");
+  const Json& counts = Require(j, "segments_per_direction", w);
+  const Eigen::VectorXd c = NumberArray(counts, 3, w + ".segments_per_direction");
+  for (int d = 0; d < 3; ++d) f.segments_per_direction[d] = static_cast<int>(c[d]);
+  f.focal_source = String(j, "focal_source", w);
+  f.score = Number(j, "score", w);
+  return f;
+}
+
 }  // namespace
 
 Json SegmentationToJson(const Segmentation& s) {
@@ -48,6 +118,9 @@ Json SegmentationToJson(const Segmentation& s) {
   j["params"] = s.params.is_null() ? Json::object() : s.params;
   j["lines"] = Json::array();
   for (const LineSegment& l : s.lines) j["lines"].push_back(ToJson(l));
+  j["line_directions"] = s.line_directions;
+  j["manhattan"] = s.manhattan ? ManhattanToJson(*s.manhattan) : Json(nullptr);
+  if (!s.manhattan_warning.empty()) j["manhattan_warning"] = s.manhattan_warning;
   j["regions"] = Json::array();
   for (const SegmentedRegion& r : s.regions) {
     Json jr;
@@ -77,8 +150,9 @@ Json SegmentationToJson(const Segmentation& s) {
 Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
   Segmentation s;
   const std::string schema = String(j, "schema", where);
-  if (schema != kSegmentationSchema) {
-    throw Error(where + ": schema \"" + schema + "\", expected \"" + kSegmentationSchema + "\"");
+  if (schema != kSegmentationSchema && schema != kSegmentationSchemaV1) {
+    throw Error(where + ": schema \"" + schema + "\", expected \"" + kSegmentationSchema +
+                "\" (or the older \"" + kSegmentationSchemaV1 + "\", read without a Manhattan frame)");
   }
   s.image = String(j, "image", where);
   s.width = Integer(j, "width", where);
@@ -91,6 +165,25 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
   if (!lines.is_array()) throw Error(where + ".lines must be an array");
   for (size_t i = 0; i < lines.size(); ++i) {
     s.lines.push_back(LineSegmentFromJson(lines[i], where + ".lines[" + std::to_string(i) + "]"));
+  }
+  if (j.contains("line_directions")) {
+    const Json& dirs = j.at("line_directions");
+    if (!dirs.is_array() || (!dirs.empty() && dirs.size() != s.lines.size())) {
+      throw Error(where + ".line_directions must be an array with one entry per line (" +
+                  std::to_string(s.lines.size()) + ") or empty");
+    }
+    for (const Json& d : dirs) {
+      if (!d.is_number_integer() || d.get<int>() < -1 || d.get<int>() > 2) {
+        throw Error(where + ".line_directions must hold 0, 1, 2 or -1, got " + d.dump());
+      }
+      s.line_directions.push_back(d.get<int>());
+    }
+  }
+  if (j.contains("manhattan") && !j.at("manhattan").is_null()) {
+    s.manhattan = ManhattanFromJson(j.at("manhattan"), where + ".manhattan");
+  }
+  if (j.contains("manhattan_warning")) {
+    s.manhattan_warning = String(j, "manhattan_warning", where);
   }
   const Json& regions = Require(j, "regions", where);
   if (!regions.is_array()) throw Error(where + ".regions must be an array");
@@ -141,6 +234,9 @@ void WriteSegmentation(const std::filesystem::path& path, const Segmentation& se
 
 Segmentation ReadSegmentation(const std::filesystem::path& path) {
   const Json j = ReadJsonFile(path);
+  if (j.is_object() && j.contains("schema") && j["schema"] == kSegmentationSchemaV1) {
+    return SegmentationFromJson(j, path.string());
+  }
   RequireSchema(j, kSegmentationSchema, path);
   return SegmentationFromJson(j, path.string());
 }

@@ -1,0 +1,115 @@
+#include "segmenter/semantics/semantics.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace lineseg {
+namespace {
+
+constexpr int kW = 384, kH = 288;
+const Vec2 kVp(191.5, 143.5);  // the depth vanishing point, at the principal point
+
+// A camera looking straight down a corridor: f = 300, c = image centre.
+ManhattanFrame CorridorFrame() {
+  ManhattanFrame f;
+  f.K << 300, 0, kVp.x(), 0, 300, kVp.y(), 0, 0, 1;
+  f.directions = {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0)};
+  f.image_points = {std::nullopt, kVp, std::nullopt};
+  f.horizon = Eigen::Vector3d(0, 1, -kVp.y());
+  f.focal_source = "given";
+  return f;
+}
+
+MultiPolygon Quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d) { return {Polygon{{a, b, c, d}, {}}}; }
+
+// The point at parameter t from the vanishing point towards p.
+Vec2 Toward(const Vec2& p, double t) { return kVp + t * (p - kVp); }
+
+// y of the line from the vanishing point through (x0, y0), at x.
+double LineY(double x0, double y0, double x) {
+  return kVp.y() + (y0 - kVp.y()) / (x0 - kVp.x()) * (x - kVp.x());
+}
+
+struct Corridor {
+  MultiPolygon floor, ceiling, left_wall, door, whole;
+};
+
+Corridor MakeCorridor() {
+  const Vec2 bl(-0.5, kH - 0.5), br(kW - 0.5, kH - 0.5), tl(-0.5, -0.5), tr(kW - 0.5, -0.5);
+  Corridor c;
+  c.floor = Quad(bl, br, Toward(br, 0.5), Toward(bl, 0.5));
+  c.ceiling = Quad(tl, Toward(tl, 0.5), Toward(tr, 0.5), tr);
+  c.left_wall = Quad(tl, Toward(tl, 0.5), Toward(bl, 0.5), bl);
+  // A door on the left wall: vertical sides at x = 20 and 80, top and bottom towards the
+  // vanishing point.
+  c.door = Quad(Vec2(20, LineY(-0.5, 20, 20)), Vec2(80, LineY(-0.5, 20, 80)),
+                Vec2(80, LineY(-0.5, 270, 80)), Vec2(20, LineY(-0.5, 270, 20)));
+  c.whole = {Polygon{ImageRectangle(kW, kH), {}}};
+  return c;
+}
+
+TEST(Semantics, ClassesOfACorridorFromItsFrame) {
+  const Corridor c = MakeCorridor();
+  const std::vector<RegionLabel> labels =
+      ClassifyRegions({c.floor, c.ceiling, c.left_wall, c.door, c.whole}, kW, kH,
+                      CorridorFrame(), SemanticsOptions{});
+  ASSERT_EQ(labels.size(), 5u);
+  EXPECT_EQ(labels[0].region_class, RegionClass::kFloor);
+  EXPECT_EQ(labels[1].region_class, RegionClass::kCeiling);
+  EXPECT_EQ(labels[2].region_class, RegionClass::kWall);
+  EXPECT_EQ(labels[3].region_class, RegionClass::kDoor);
+  EXPECT_EQ(labels[4].region_class, RegionClass::kOther);  // no inner edge: no evidence
+  for (const RegionLabel& l : labels) {
+    EXPECT_GE(l.confidence, 0.0);
+    EXPECT_LE(l.confidence, 1.0);
+  }
+  // Floor and ceiling are entirely on their side with no vertical edge: full confidence.
+  EXPECT_NEAR(labels[0].confidence, 1.0, 1e-9);
+  EXPECT_NEAR(labels[1].confidence, 1.0, 1e-9);
+}
+
+TEST(Semantics, TheHorizonDecidesFloorFromCeilingNotTheImageCentre) {
+  // The camera pitched down: the horizon at y = 40. A flat region between y = 60 and 100
+  // (above the image centre) lies below the horizon: floor.
+  ManhattanFrame f = CorridorFrame();
+  f.horizon = Eigen::Vector3d(0, -1, 40);  // the same line with the other sign
+  // Slanted sides (towards vanishing points left and right), no vertical edge.
+  const MultiPolygon slanted =
+      Quad(Vec2(10, 100), Vec2(60, 60), Vec2(300, 60), Vec2(350, 100));
+  EXPECT_EQ(ClassifyRegions({slanted}, kW, kH, f, SemanticsOptions{})[0].region_class,
+            RegionClass::kFloor);
+  // With the horizon through the image centre (y = 143.5) the same region is ceiling.
+  EXPECT_EQ(ClassifyRegions({slanted}, kW, kH, CorridorFrame(), SemanticsOptions{})[0]
+                .region_class,
+            RegionClass::kCeiling);
+}
+
+TEST(Semantics, WithoutAFrameByPositionAtHalfConfidence) {
+  const Corridor c = MakeCorridor();
+  const auto labels =
+      ClassifyRegions({c.floor, c.ceiling, c.left_wall}, kW, kH, std::nullopt, SemanticsOptions{});
+  EXPECT_EQ(labels[0].region_class, RegionClass::kFloor);
+  EXPECT_EQ(labels[1].region_class, RegionClass::kCeiling);
+  EXPECT_EQ(labels[2].region_class, RegionClass::kWall);
+  for (const RegionLabel& l : labels) EXPECT_LE(l.confidence, 0.5);
+}
+
+TEST(Semantics, NamesAndOptions) {
+  EXPECT_STREQ(RegionClassName(RegionClass::kDoor), "door");
+  EXPECT_EQ(RegionClassFromName("ceiling", "x"), RegionClass::kCeiling);
+  EXPECT_THROW(RegionClassFromName("window", "x"), Error);
+  SemanticsOptions o;
+  std::string error;
+  EXPECT_TRUE(o.Check(&error)) << error;
+  o.door_max_aspect = 1.0;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("door_max_aspect"), std::string::npos) << error;
+  o = SemanticsOptions{};
+  o.edge_angle_deg = 0;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("edge_angle_deg"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace lineseg
