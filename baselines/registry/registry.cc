@@ -275,6 +275,11 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   s.method = entry.name;
   ScaleToInput(scale, input.cols, input.rows, &s);
   if (entry.HasLines()) AddManhattanFrame(options.paper.manhattan, &s);
+  // Classes for every method's regions; the pixel methods have no lines, so no frame, and
+  // are classed by position alone.
+  if (options.paper.manhattan.enabled && !options.lines_only) {
+    ClassifySegmentedRegions(SemanticsOptions{}, &s);
+  }
   s.params = MethodOptionsToJson(options);
   s.timing_ms.total = MsSince(t_total);
   return s;

@@ -162,10 +162,17 @@ TEST(Methods, RegionMethodsPartitionTheImageAndReportTheirStages) {
     EXPECT_TRUE(s.lines.empty());
     // Pixel-border outlines: exact partition of the 384x288 image.
     EXPECT_DOUBLE_EQ(TotalArea(s), 384.0 * 288.0) << method;
-    ASSERT_EQ(s.timing_ms.extra.size(), 2u);
+    // Their stages, then the region classes (by position: no lines, no Manhattan frame).
+    ASSERT_EQ(s.timing_ms.extra.size(), 3u);
     EXPECT_EQ(s.timing_ms.extra[0].first, "segment");
     EXPECT_EQ(s.timing_ms.extra[1].first, "regions");
-    for (const SegmentedRegion& r : s.regions) EXPECT_EQ(r.faces, 0);
+    EXPECT_EQ(s.timing_ms.extra[2].first, "semantics");
+    EXPECT_FALSE(s.manhattan.has_value());
+    for (const SegmentedRegion& r : s.regions) {
+      EXPECT_EQ(r.faces, 0);
+      ASSERT_TRUE(r.label.has_value());
+      EXPECT_LE(r.label->confidence, 0.5);  // position alone
+    }
   }
 }
 
@@ -201,9 +208,10 @@ TEST(Methods, ParamsRoundTripAndExtraTimingsSurviveTheJsonFile) {
       std::filesystem::path(LINESEG_BINARY_DIR) / "methods_test_meanshift.json";
   WriteSegmentation(path, s);
   const Segmentation back = ReadSegmentation(path);
-  ASSERT_EQ(back.timing_ms.extra.size(), 2u);
-  // Keys come back in sorted order: "regions", "segment".
+  ASSERT_EQ(back.timing_ms.extra.size(), 3u);
+  // Keys come back in sorted order: "regions", "segment", "semantics".
   EXPECT_EQ(back.timing_ms.extra[0].first, "regions");
+  EXPECT_EQ(back.timing_ms.extra[2].first, "semantics");
   EXPECT_EQ(back.method, "meanshift");
   EXPECT_EQ(back.regions.size(), s.regions.size());
 }

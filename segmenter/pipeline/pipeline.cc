@@ -39,7 +39,7 @@ std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regio
   out.reserve(regions.size());
   for (const Region& r : regions) {
     out.push_back({r.id, r.polygons, r.mean_yuv, r.area, static_cast<int>(r.faces.size()),
-                   r.neighbours});
+                   r.neighbours, std::nullopt});
   }
   return out;
 }
@@ -52,6 +52,19 @@ void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
   s->manhattan_warning = std::move(m.warning);
   s->timing_ms.extra.emplace_back("manhattan", m.ms);
   s->timing_ms.total += m.ms;
+}
+
+void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s) {
+  const auto start = SteadyClock::now();
+  std::vector<MultiPolygon> outlines;
+  outlines.reserve(s->regions.size());
+  for (const SegmentedRegion& r : s->regions) outlines.push_back(r.polygons);
+  const std::vector<RegionLabel> labels =
+      ClassifyRegions(outlines, s->width, s->height, s->manhattan, options);
+  for (size_t i = 0; i < labels.size(); ++i) s->regions[i].label = labels[i];
+  const double ms = MsSince(start);
+  s->timing_ms.extra.emplace_back("semantics", ms);
+  s->timing_ms.total += ms;
 }
 
 Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
@@ -131,6 +144,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
 
   ScaleToInput(scale, input.cols, input.rows, &s);
   AddManhattanFrame(options.manhattan, &s);
+  if (options.manhattan.enabled) ClassifySegmentedRegions(SemanticsOptions{}, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);

@@ -17,6 +17,7 @@
 #include "core/geometry.h"
 #include "segmenter/lines/paper_lines.h"
 #include "segmenter/manhattan/manhattan.h"
+#include "segmenter/semantics/semantics.h"
 #include "segmenter/pipeline/polygon_stages.h"
 #include "segmenter/preprocess/preprocess.h"
 
@@ -51,6 +52,8 @@ struct SegmentedRegion {
   double area = 0.0;
   int faces = 0;
   std::vector<int> neighbours;
+  // Its class (segmenter/semantics/semantics.h); nullopt when not classified.
+  std::optional<RegionLabel> label;
 };
 
 // The result of one image, exactly the content of lineseg.segmentation/1
@@ -107,6 +110,9 @@ void ScaleToInput(double scale, int input_width, int input_height, Segmentation*
 // options.enabled: sets manhattan, line_directions and manhattan_warning, and adds its time
 // as timing_ms.extra "manhattan" (and to total). Throws Error on bad options.
 void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s);
+// Gives every region of *s a class from s->manhattan (segmenter/semantics; position alone
+// when there is no frame) and adds its time as timing_ms.extra "semantics" (and to total).
+void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s);
 
 // Converts stage 10's regions into the output form.
 std::vector<SegmentedRegion> ToSegmentedRegions(const std::vector<Region>& regions);

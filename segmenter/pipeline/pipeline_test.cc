@@ -277,6 +277,26 @@ TEST(Pipeline, SegmentImageAddsTheManhattanFrameWithoutChangingRegions) {
   EXPECT_TRUE(b.line_directions.empty());
   EXPECT_FALSE(b.manhattan.has_value());
   EXPECT_TRUE(a.manhattan.has_value() || !a.manhattan_warning.empty());
+  // Every region has a class, written and read back; without the stage, none.
+  for (const SegmentedRegion& r : a.regions) {
+    ASSERT_TRUE(r.label.has_value());
+    EXPECT_GE(r.label->confidence, 0.0);
+    EXPECT_LE(r.label->confidence, 1.0);
+  }
+  for (const SegmentedRegion& r : b.regions) EXPECT_FALSE(r.label.has_value());
+  nlohmann::json j = SegmentationToJson(a);
+  ASSERT_FALSE(a.regions.empty());
+  EXPECT_EQ(j["regions"][0]["class"], RegionClassName(a.regions[0].label->region_class));
+  const Segmentation back = SegmentationFromJson(j, "x.json");
+  EXPECT_EQ(back.regions[0].label->region_class, a.regions[0].label->region_class);
+  j["regions"][0]["class"] = "window";
+  try {
+    SegmentationFromJson(j, "x.json");
+    FAIL() << "class window accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("x.json.regions[0].class"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

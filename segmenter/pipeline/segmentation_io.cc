@@ -131,6 +131,10 @@ Json SegmentationToJson(const Segmentation& s) {
     jr["area"] = r.area;
     jr["faces"] = r.faces;
     jr["neighbours"] = r.neighbours;
+    if (r.label) {
+      jr["class"] = RegionClassName(r.label->region_class);
+      jr["class_confidence"] = RoundTo(r.label->confidence, 4);
+    }
     j["regions"].push_back(std::move(jr));
   }
   const Timing& t = s.timing_ms;
@@ -207,6 +211,16 @@ Segmentation SegmentationFromJson(const Json& j, const std::string& where) {
     for (const Json& n : nb) {
       if (!n.is_number_integer()) throw Error(w + ".neighbours must hold integers");
       r.neighbours.push_back(n.get<int>());
+    }
+    if (jr.contains("class")) {
+      RegionLabel label;
+      label.region_class = RegionClassFromName(String(jr, "class", w), w + ".class");
+      label.confidence = Number(jr, "class_confidence", w);
+      if (!(label.confidence >= 0 && label.confidence <= 1)) {
+        throw Error(w + ".class_confidence must be in [0, 1], got " +
+                    std::to_string(label.confidence));
+      }
+      r.label = label;
     }
     s.regions.push_back(std::move(r));
   }

@@ -19,7 +19,10 @@
 //                         "score": s },
 //   "manhattan_warning": "...",      (only when set: why there is no frame / no focal)
 //   "regions": [ { "id": 0, "polygons": <MultiPolygon (core/json_io.h)>,
-//                  "mean_yuv": [y, u, v], "area": A, "faces": n, "neighbours": [ids] } ],
+//                  "mean_yuv": [y, u, v], "area": A, "faces": n, "neighbours": [ids],
+//                  "class": "floor" | "ceiling" | "wall" | "door" | "other",
+//                  "class_confidence": c in [0, 1] } ],   (class: segmenter/semantics;
+//                                                          both absent when not classified)
 //   "timing_ms": { "preprocess": t, "edges": t, "lines": t, "intersections": t,
 //                  "polygons": t, "homogeneity": t, "merge": t, "total": t,
 //                  ...other stages, e.g. "manhattan" } }
