@@ -33,3 +33,8 @@ target_compile_definitions(segment_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YOR
 # Stage 6 growth (issue 13): full arrangement vs kinetic partition, 10..2000 random segments.
 add_executable(partition_bench partition_bench.cc)
 target_link_libraries(partition_bench PRIVATE lineseg_eval_speed benchmark::benchmark)
+# The Manhattan-frame stage (issue 12) alone on the York photos' paper lines.
+add_executable(manhattan_bench manhattan_bench.cc)
+target_link_libraries(manhattan_bench PRIVATE lineseg_segmenter_lines lineseg_segmenter_manhattan
+  benchmark::benchmark)
+target_compile_definitions(manhattan_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")

@@ -16,6 +16,7 @@ target_compile_definitions(lineseg PRIVATE LINESEG_VERSION="${PROJECT_VERSION}"
   # lineseg report: the interpreter the presets pin (/usr/bin/python3, with matplotlib).
   LINESEG_PYTHON="${Python3_EXECUTABLE}")
 target_link_libraries(lineseg PRIVATE lineseg_core lineseg_segmenter_pipeline lineseg_eval_line_eval
+  lineseg_eval_vp_eval
   lineseg_baselines_registry lineseg_eval_speed lineseg_eval_suite lineseg_eval_golden lineseg_eval_report
   lineseg_scenegen_views lineseg_scenegen_render CLI11::CLI11 Threads::Threads)
 set_target_properties(lineseg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,7 +1,7 @@
 // lineseg segment IMAGE... --out DIR [--params FILE.json] [--set section.option=value]...
 //                 [--stages] [--method paper|issa|felzenszwalb|meanshift]
 //                 [--lines paper|issa|lsd|edlines|fld|houghp] [--lines-only]
-//                 [--jobs N] [--max-side N]
+//                 [--jobs N] [--max-side N] [--camera fx,fy,cx,cy]
 // Runs the paper's pipeline on each image and writes DIR/<stem>.json
 // (lineseg.segmentation/1) and, with --stages, the Fig. 6 panels DIR/<stem>.<panel>.png.
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -43,6 +44,7 @@ struct SegmentArgs {
   std::string method = "lineseg", lines;
   int jobs = 1;      // images processed at once
   int max_side = 0;  // longer side limit [px] before segmenting (0: none)
+  std::string camera;  // "fx,fy,cx,cy" or empty
 };
 
 // The flags of `lineseg segment` into `args`.
@@ -65,6 +67,10 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
   app->add_option("--lines", args->lines,
                   "line source of a lines method: " + LineSourceNameList(", ") +
                       " (default: the method's own)");
+  app->add_option("--camera", args->camera,
+                  "intrinsics fx,fy,cx,cy in pixels for the Manhattan frame (the same as "
+                  "--set manhattan.fx=... or a \"manhattan\" params section; default: "
+                  "unknown, the focal length estimated or a 60 deg field of view)");
   app->add_flag("--lines-only", args->lines_only,
                 "stop after the line stage: write the lines and their timing, no regions");
   app->add_option("--jobs", args->jobs,
@@ -78,6 +84,44 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
       ->check(CLI::Range(0, 100000));
 }
 
+// --camera fx,fy,cx,cy into the Manhattan options. Throws Error naming the flag and the bad
+// part (the principal point against the image is checked per image).
+void ApplyCameraFlag(const std::string& text, ManhattanOptions* options) {
+  std::vector<double> values;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !std::isfinite(v)) {
+      throw Error("--camera \"" + text + "\": \"" + part +
+                  "\" is not a number (expected fx,fy,cx,cy in pixels)");
+    }
+    values.push_back(v);
+    start = comma + 1;
+  }
+  if (values.size() != 4) {
+    throw Error("--camera \"" + text + "\": expected four numbers fx,fy,cx,cy, got " +
+                std::to_string(values.size()));
+  }
+  const char* names[] = {"fx", "fy"};
+  for (int i = 0; i < 2; ++i) {
+    if (!(values[i] > 0)) {
+      throw Error("--camera \"" + text + "\": focal length " + names[i] + " = " + std::to_string(values[i]) + " must be positive");
+    }
+  }
+  options->fx = values[0];
+  options->fy = values[1];
+  options->cx = values[2];
+  options->cy = values[3];
+}
+
 // The method's options with --lines, --params and --set applied, checked. Throws Error.
 MethodOptions ResolveMethodOptions(const SegmentArgs& args) {
   MethodOptions options = MethodOptionsFor(args.method);
@@ -87,6 +131,7 @@ MethodOptions ResolveMethodOptions(const SegmentArgs& args) {
     ApplyMethodOptionsJson(ReadJsonFile(args.params_file), args.params_file, &options);
   }
   for (const std::string& a : args.assignments) ApplyMethodOptionAssignment(a, &options);
+  if (!args.camera.empty()) ApplyCameraFlag(args.camera, &options.paper.manhattan);
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   return options;
@@ -164,6 +209,10 @@ void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
   WriteSegmentation(fs::path(args.out_dir) / (stem.string() + ".json"), s);
   messages->out += Format("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(),
                           s.lines.size(), s.regions.size(), s.timing_ms.total);
+  if (!s.manhattan_warning.empty()) {
+    messages->err += Format("lineseg segment: warning: %s: Manhattan frame: %s\n",
+                            image_path.c_str(), s.manhattan_warning.c_str());
+  }
   if (!s.validation_error.empty()) {
     messages->err += Format("lineseg segment: warning: %s: arrangement check: %s\n",
                             image_path.c_str(), s.validation_error.c_str());

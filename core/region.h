@@ -6,11 +6,20 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/geometry.h"
 
 namespace lineseg {
+
+// What a region is (segmenter/semantics/semantics.h classifies them).
+enum class RegionClass { kFloor, kCeiling, kWall, kDoor, kOther };
+
+struct RegionLabel {
+  RegionClass region_class = RegionClass::kOther;
+  double confidence = 0;  // [0, 1]
+};
 
 struct Region {
   int id = 0;              // index in its list
@@ -24,6 +33,8 @@ struct Region {
   int64_t pixel_count = 0;
   int faces = 0;                // convex faces of the arrangement it unites; 0 for pixel methods
   std::vector<int> neighbours;  // ids of regions sharing an edge with it, ascending
+  // Its class and confidence (segmenter/semantics/semantics.h); nullopt when not classified.
+  std::optional<RegionLabel> label;
 };
 
 }  // namespace lineseg

@@ -259,6 +259,12 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   s.timing_ms.preprocess = ms_preprocess;
   s.method = entry.name;
   ScaleToInput(image.size(), input.cols, input.rows, &s);
+  if (entry.HasLines()) AddManhattanFrame(options.paper.manhattan, &s);
+  // Classes for every method's regions; the pixel methods have no lines, so no frame, and
+  // are classed by position alone.
+  if (options.paper.manhattan.enabled && !options.lines_only) {
+    ClassifyRegions(SemanticsOptions{}, &s);
+  }
   s.params = MethodOptionsToJson(options);
   s.timing_ms.total = MsSince(t_total);
   return s;

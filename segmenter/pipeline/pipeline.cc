@@ -16,6 +16,7 @@ bool PaperSegmenterOptions::Check(std::string* error) const {
   LINESEG_OPTION_NESTED(lines);
   LINESEG_OPTION_NESTED(polygons);
   LINESEG_OPTION_IN("pipeline", max_megapixels, 0.01, 100.0);
+  LINESEG_OPTION_NESTED(manhattan);
   return true;
 }
 
@@ -33,6 +34,29 @@ void ScaleRing(const Vec2& s, Ring* ring) {
 }
 
 }  // namespace
+
+void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
+  if (!options.enabled) return;
+  ManhattanResult m = EstimateManhattanFrame(s->lines, s->width, s->height, options);
+  s->manhattan = std::move(m.frame);
+  s->line_directions = std::move(m.segment_direction);
+  s->manhattan_warning = std::move(m.warning);
+  s->timing_ms.extra.emplace_back("manhattan", m.ms);
+  s->timing_ms.total += m.ms;
+}
+
+void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s) {
+  const auto start = SteadyClock::now();
+  std::vector<MultiPolygon> outlines;
+  outlines.reserve(s->regions.size());
+  for (const Region& r : s->regions) outlines.push_back(r.polygons);
+  const std::vector<RegionLabel> labels =
+      ClassifyRegions(outlines, s->width, s->height, s->manhattan, options);
+  for (size_t i = 0; i < labels.size(); ++i) s->regions[i].label = labels[i];
+  const double ms = MsSince(start);
+  s->timing_ms.extra.emplace_back("semantics", ms);
+  s->timing_ms.total += ms;
+}
 
 Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
                               const PreprocessedImage& preprocessed,
@@ -120,6 +144,8 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   s.timing_ms.lines = detection.ms_thinning + detection.ms_chains + detection.ms_fit;
 
   ScaleToInput(image.size(), input.cols, input.rows, &s);
+  AddManhattanFrame(options.manhattan, &s);
+  if (options.manhattan.enabled) ClassifySegmentedRegions(SemanticsOptions{}, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);

@@ -10,11 +10,14 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/geometry.h"
 #include "segmenter/lines/paper_lines.h"
+#include "segmenter/manhattan/manhattan.h"
+#include "segmenter/semantics/semantics.h"
 #include "segmenter/pipeline/polygon_stages.h"
 #include "segmenter/preprocess/preprocess.h"
 
@@ -23,6 +26,7 @@ namespace lineseg {
 struct PaperSegmenterOptions {
   PaperLineOptions lines;         // stages 1-5: preprocess, edges, thinning, chains, fit
   PolygonStagesOptions polygons;  // stages 6-10: arrangement, homogeneity, merge, objects
+  ManhattanOptions manhattan;     // after the lines: the Manhattan frame (never changes regions)
   // Images with more pixels are downscaled (cv::INTER_AREA) to this many megapixels before
   // segmenting; all output coordinates are scaled back to the input image. The method is
   // designed for 384x288 (0.1 MP); 16 MP keeps a run under a few seconds and its memory
@@ -57,6 +61,13 @@ struct Segmentation {
   // Empty unless stage 6 built another partition than asked: the full arrangement past
   // arrangement.full_max_segments segments falls back to the kinetic one, and says so here.
   std::string partition_warning;
+  // The Manhattan frame of `lines` (segmenter/manhattan/manhattan.h), in input coordinates;
+  // nullopt when the stage is off, the method has no lines, or there were too few lines
+  // (manhattan_warning says why). line_directions: per line 0, 1, 2 or -1 (none), empty when
+  // the stage did not run.
+  std::optional<ManhattanFrame> manhattan;
+  std::vector<int> line_directions;
+  std::string manhattan_warning;
 };
 
 // Intermediates for the Fig. 6 panels and for tests (at the processed scale).
