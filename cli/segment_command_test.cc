@@ -185,6 +185,8 @@ TEST(SegmentCommand, MaxSideSegmentsSmallerWithOutputInInputCoordinates) {
                        dir, &err),
             0);
   EXPECT_NE(err.find("max-side"), std::string::npos) << err;
+}
+
 TEST(SegmentCommand, CameraFlagSetsTheManhattanIntrinsicsAndRefusesBadOnesByName) {
   const fs::path dir = TempDir("camera");
   WriteImage(dir / "good.png", DoorImage());

@@ -263,7 +263,7 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   // Classes for every method's regions; the pixel methods have no lines, so no frame, and
   // are classed by position alone.
   if (options.paper.manhattan.enabled && !options.lines_only) {
-    ClassifyRegions(SemanticsOptions{}, &s);
+    ClassifySegmentedRegions(SemanticsOptions{}, &s);
   }
   s.params = MethodOptionsToJson(options);
   s.timing_ms.total = MsSince(t_total);

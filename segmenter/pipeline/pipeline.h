@@ -99,4 +99,12 @@ cv::Mat LimitImageSize(const cv::Mat& input, double max_megapixels, double* scal
 // width and height to the input's.
 void ScaleToInput(const cv::Size& processed, int input_width, int input_height, Segmentation* s);
 
+// Runs the Manhattan-frame stage on s->lines (s->width x s->height, input coordinates) when
+// options.enabled: sets manhattan, line_directions and manhattan_warning, and adds its time
+// as timing_ms.extra "manhattan" (and to total). Throws Error on bad options.
+void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s);
+// Gives every region of *s a class from s->manhattan (segmenter/semantics; position alone
+// when there is no frame) and adds its time as timing_ms.extra "semantics" (and to total).
+void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s);
+
 }  // namespace lineseg
