@@ -34,6 +34,9 @@ option(LINESEG_BUILD_PYTHON "Build the Python module (import lineseg) when pybin
 option(LINESEG_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# No checkout or build path in the binaries (__FILE__ in assertions, debug info): an
+# installed tree is relocatable wherever the source was cloned (examples/InstalledTreeTest).
+add_compile_options("-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=" "-ffile-prefix-map=${PROJECT_BINARY_DIR}/=")
 if(LINESEG_SANITIZE)
   # -fno-sanitize-recover: the first undefined behaviour aborts, so that a test fails on it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
