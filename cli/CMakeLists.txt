@@ -136,7 +136,7 @@ if(LINESEG_BUILD_TESTS)
   set(report_dir ${PROJECT_BINARY_DIR}/test_tmp/report)
   add_test(NAME cli/report_quick_run
            COMMAND ${CMAKE_COMMAND} -E env CI=1 MPLCONFIGDIR=${PROJECT_BINARY_DIR}/test_tmp/mplconfig
-                   $<TARGET_FILE:lineseg> report --quick --out ${report_dir})
+                   $<TARGET_FILE:lineseg> report --quick --keep-frames --out ${report_dir})
   set_tests_properties(cli/report_quick_run PROPERTIES LABELS render TIMEOUT 900
     FIXTURES_SETUP report_quick PASS_REGULAR_EXPRESSION "test_tmp/report/index.html")
   add_test(NAME cli/report_quick_outputs

@@ -2,6 +2,8 @@
 //   lineseg eval --suite scenes/ [--random N --seed S] --methods paper,issa --out DIR
 //                [--repeats R] [--set key=value]... [--param method:key=value]...
 //                [--sweep AXIS [--quick]] [--frames DIR] [--oracle]
+//                [--jobs N] [--shard i/N] [--resume] [--keep-frames] [--keep-segmentations]
+//   lineseg eval merge DIR... --out DIR
 //   lineseg eval frame --gt gt.json --segmentation seg.json [--lines]
 //   lineseg eval lines --dataset DIR --lines lsd,edlines,fld,houghp [--out DIR]
 //   lineseg eval vp --dataset DIR [--method M] [--lines SRC] [--uncalibrated] [--out DIR]
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli/commands.h"
@@ -22,6 +25,7 @@
 #include "core/polygon_ops.h"
 #include "eval/datasets/line_dataset.h"
 #include "eval/line_eval/line_eval.h"
+#include "eval/suite/stream_eval.h"
 #include "eval/suite/suite_eval.h"
 #include "eval/vp_eval/vp_eval.h"
 #include "segmenter/pipeline/options_io.h"
@@ -96,6 +100,10 @@ struct SuiteArgs {
   uint64_t seed = 1;
   std::vector<std::string> overrides, params;
   bool quick = false, quiet = false, no_segmentations = false;
+  // Issue 15: the streamed run (eval/suite/stream_eval.h).
+  int jobs = 1;
+  std::string shard = "0/1";
+  bool resume = false, keep_frames = false, keep_segmentations = false;
   eval::EvalOptions options;
 };
 
@@ -103,7 +111,7 @@ int RunEvalSuite(SuiteArgs args) {
   eval::EvalOptions options = args.options;
   options.methods = SplitCommas(args.methods);
   for (const std::string& p : args.params) eval::AddMethodParam(p, &options.params);
-  options.write_segmentations = !args.no_segmentations;
+  options.write_segmentations = args.keep_segmentations && !args.no_segmentations;
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   if (args.out_dir.empty()) throw Error("--out is required");
@@ -125,34 +133,54 @@ int RunEvalSuite(SuiteArgs args) {
     }
     frames = std::move(swept);
   }
-  const fs::path frames_dir =
-      args.frames_dir.empty() ? fs::path(args.out_dir) / "frames" : fs::path(args.frames_dir);
+  // Frames are stored (and reused) only when asked: --frames DIR or --keep-frames.
+  const fs::path frames_dir = !args.frames_dir.empty() ? fs::path(args.frames_dir)
+                              : args.keep_frames       ? fs::path(args.out_dir) / "frames"
+                                                       : fs::path();
   // Both folders checked before either is created: a file named as --frames is refused
   // without leaving an empty output folder behind.
   for (const fs::path& dir : {fs::path(args.out_dir), frames_dir}) {
     std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    if (!dir.empty() && fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw Error("output folder " + dir.string() + " exists and is not a folder");
   }
+  eval::StreamedRunOptions run;
+  std::tie(run.shard, run.shards) = eval::ParseShard(args.shard);
+  run.out_dir = args.out_dir;
+  run.frames_dir = frames_dir;
+  run.jobs = args.jobs;
+  run.resume = args.resume;
+  if (!run.Check(&error)) throw Error(error);
   EnsureWritableDirectory(args.out_dir);
-  EnsureWritableDirectory(frames_dir);
+  if (!frames_dir.empty()) EnsureWritableDirectory(frames_dir);
+  run.suite = args.scenes_dir.empty() ? "random" : args.scenes_dir;
+  if (args.random_count > 0)
+    run.suite += " + random " + std::to_string(args.random_count) + " seed " +
+                 std::to_string(args.seed);
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
   const bool show_progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  eval::SuiteResult result =
-      eval::EvaluateFrames(frames, frames_dir, args.out_dir, options, [&](int done, int total) {
-        if (show_progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
-        if (show_progress && done == total) std::fprintf(stderr, "\n");
-      });
-  result.suite = args.scenes_dir.empty() ? "random" : args.scenes_dir;
-  if (args.random_count > 0)
-    result.suite += " + random " + std::to_string(args.random_count) + " seed " +
-                    std::to_string(args.seed);
-  result.software["lineseg"] = LINESEG_VERSION;
-  WriteJsonFile(fs::path(args.out_dir) / "results.json", eval::ResultsToJson(result));
-  WriteFileAtomic(fs::path(args.out_dir) / "results.csv", eval::ResultsToCsv(result));
-  std::printf("%s", eval::FormatSummaryTable(result).c_str());
-  std::printf("wrote %s and %s\n", (fs::path(args.out_dir) / "results.json").c_str(),
-              (fs::path(args.out_dir) / "results.csv").c_str());
+  run.progress = [&](int done, int total) {
+    if (show_progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
+    if (show_progress && done == total) std::fprintf(stderr, "\n");
+  };
+  const eval::StreamedRun streamed = eval::RunStreamedEvaluation(frames, options, run);
+  if (streamed.recorded_before > 0)
+    std::fprintf(stderr, "lineseg eval: resumed: %zu (frame, method) records kept, %zu evaluated now\n",
+                 streamed.recorded_before, streamed.evaluated);
+  const fs::path out(args.out_dir);
+  const eval::SummaryReducer summary = eval::WriteResultsFromRecords(
+      streamed.run, streamed.indices, {{out / "records.jsonl", out}}, out);
+  std::printf("%s", summary.FormatTable().c_str());
+  std::printf("wrote %s and %s\n", (out / "results.json").c_str(), (out / "results.csv").c_str());
+  return 0;
+}
+
+// lineseg eval merge DIR... --out OUT (eval/suite/stream_eval.h, MergeRuns).
+int RunEvalMerge(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  std::vector<fs::path> paths(dirs.begin(), dirs.end());
+  const eval::SummaryReducer summary = eval::MergeRuns(paths, out_dir);
+  std::printf("%s", summary.FormatTable().c_str());
+  std::printf("merged %zu folders into %s\n", dirs.size(), out_dir.c_str());
   return 0;
 }
 
@@ -230,7 +258,21 @@ int RunEval(int argc, char** argv) {
                "add where the IoU is lost: the ceilings of the method's faces and the loss "
                "decomposition of its regions (eval/README.md, \"Oracle\")");
   app.add_flag("--no-segmentations", suite.no_segmentations,
-               "do not write the segmentation files");
+               "do not write the segmentation files (the default; overrides --keep-segmentations)");
+  app.add_flag("--keep-segmentations", suite.keep_segmentations,
+               "write each method's segmentation to OUT/segmentations/<frame>/<method>.json");
+  app.add_flag("--keep-frames", suite.keep_frames,
+               "store the rendered frames in OUT/frames (default: in memory only; --frames "
+               "DIR stores and reuses them there)");
+  app.add_option("--jobs", suite.jobs, "frames evaluated in parallel (one GL context each)")
+      ->capture_default_str();
+  app.add_option("--shard", suite.shard,
+                 "evaluate only share i of N: the frames whose index % N == i (merge the "
+                 "shards' folders with `lineseg eval merge`)")
+      ->capture_default_str();
+  app.add_flag("--resume", suite.resume,
+               "keep OUT/records.jsonl of an earlier run of the same evaluation and evaluate "
+               "only the (frame, method) pairs it lacks");
   app.add_flag("--quiet", suite.quiet, "no progress on the terminal");
 
   CLI::App* frame = app.add_subcommand(
@@ -286,7 +328,17 @@ int RunEval(int argc, char** argv) {
   vp->add_option("--out", vp_out, "write vp_results.json and vp_results.csv here");
   vp->add_flag("--quiet", vp_quiet, "no progress on the terminal");
 
+  CLI::App* merge = app.add_subcommand(
+      "merge",
+      "Combine the folders of shards of one evaluation (--shard i/N, each with run.json and "
+      "records.jsonl) into one result, identical to the unsharded run's.");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  merge->add_option("dirs", merge_dirs, "the shards' --out folders")->required();
+  merge->add_option("--out", merge_out, "write the merged run here")->required();
+
   CLI11_PARSE(app, argc, argv);
+  if (merge->parsed()) return RunEvalMerge(merge_dirs, merge_out);
   if (vp->parsed()) {
     vp_options.use_calibration = !vp_uncalibrated;
     PaperSegmenterOptions holder;

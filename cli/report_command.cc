@@ -2,7 +2,8 @@
 // which documents the frames and the layout of DIR).
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
 //                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
-//                  [--sweep-scenes K] [--gallery N] [--quiet]
+//                  [--sweep-scenes K] [--gallery N] [--quiet] [--jobs N] [--resume]
+//                  [--keep-frames]
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -38,6 +39,13 @@ int RunReport(int argc, char** argv) {
   app.add_option("--gallery", args.gallery, "worst frames per method in the gallery (0..12)")
       ->capture_default_str();
   app.add_flag("--quiet", args.quiet, "print only the path of index.html");
+  app.add_option("--jobs", args.jobs, "frames evaluated in parallel (one GL context each)")
+      ->capture_default_str();
+  app.add_flag("--resume", args.resume,
+               "keep DIR/eval/records.jsonl of an earlier run of the same report and "
+               "evaluate only what it lacks");
+  app.add_flag("--keep-frames", args.keep_frames,
+               "store every frame in DIR/frames (default: only the frames the page shows)");
   CLI11_PARSE(app, argc, argv);
   args.out_dir = out_dir;
   args.scenes_dir = scenes_dir;

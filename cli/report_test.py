@@ -122,6 +122,26 @@ class ReportQuickTest(unittest.TestCase):
                 self.assertEqual(png_size(path), size, name)
                 self.assertIn(f'data-file="plots/{name}"', page)
 
+    def test_records_stream_behind_the_results(self):
+        # Issue 15: one record per (frame, method) in eval/records.jsonl, the summary of
+        # results.json summed from them, and the frames the gallery shows named with their
+        # files (re-rendered after the evaluation).
+        with open(os.path.join(REPORT, "eval", "results.json")) as f:
+            results = json.load(f)
+        with open(os.path.join(REPORT, "eval", "records.jsonl")) as f:
+            records = [json.loads(line) for line in f]
+        frames = results["frames"]
+        self.assertEqual(len(records), len(frames) * len(METHODS))
+        self.assertEqual(len({(r["index"], r["method"]) for r in records}), len(records))
+        self.assertTrue(all(r["schema"] == "lineseg.record/1" for r in records))
+        for m in METHODS:
+            self.assertEqual(results["summary"][m]["frames"], len(frames), m)
+            with_segmentation = [f for f in frames if "segmentation" in f["methods"][m]]
+            self.assertEqual(len(with_segmentation), GALLERY_ROWS, m)
+            for f in with_segmentation:
+                for key in ("image", "gt"):
+                    self.assertTrue(os.path.isfile(os.path.join(REPORT, "eval", f[key])), f[key])
+
     def test_panels_written(self):
         for name in ("edges", "chains", "lines", "intersections", "faces", "objects"):
             path = os.path.join(REPORT, "panels", name + ".png")

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <set>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -15,7 +18,9 @@
 #include "core/strings.h"
 #include "core/version.h"
 #include "eval/suite/frames.h"
+#include "eval/suite/stream_eval.h"
 #include "eval/suite/suite_eval.h"
+#include "segmenter/pipeline/segmentation_io.h"
 #include "scenegen/render/renderer.h"
 #include "segmenter/pipeline/panels.h"
 #include "segmenter/pipeline/pipeline.h"
@@ -118,12 +123,58 @@ ReportFrames PlanReportFrames(const ReportOptions& args) {
   return out;
 }
 
-// Evaluates the frames and writes eval/results.{json,csv}.
-SuiteResult EvaluateReportFrames(const ReportOptions& args, const ReportFrames& plan,
-                                 const fs::path& out, bool progress) {
+// What the page needs of the evaluation: the summary table and the first plain frame.
+struct ReportEval {
+  SummaryReducer summary;
+  std::string first_scene;
+  fs::path first_image;  // re-rendered into frames/ for the Fig. 6 panels
+};
+
+// The frames python's gallery shows (reports/summary.py worst_frames, the same rule): per
+// method the `count` worst frames by the class-"all" mean IoU of their records (no objects
+// counts as -1), at most one per scene, ties by scene, sweep, sweep value.
+std::map<size_t, std::set<std::string>> GalleryFrames(const fs::path& records,
+                                                      const std::vector<std::string>& methods,
+                                                      int count) {
+  struct Row {
+    double iou;
+    std::string scene, sweep;
+    double value;
+    size_t index;
+  };
+  std::map<std::string, std::vector<Row>> rows;
+  ForEachRecord(records, [&](const nlohmann::json& r, uint64_t, uint64_t) {
+    const nlohmann::json& iou = r["result"]["classes"]["all"]["mean_iou"];
+    rows[r["method"].get<std::string>()].push_back(
+        {iou.is_number() ? iou.get<double>() : -1.0, r["scene"].get<std::string>(),
+         r["sweep"].get<std::string>(), r["sweep_value"].get<double>(), r["index"].get<size_t>()});
+  });
+  std::map<size_t, std::set<std::string>> chosen;
+  for (const std::string& m : methods) {
+    std::vector<Row>& v = rows[m];
+    std::sort(v.begin(), v.end(), [](const Row& a, const Row& b) {
+      return std::tie(a.iou, a.scene, a.sweep, a.value) < std::tie(b.iou, b.scene, b.sweep, b.value);
+    });
+    std::set<std::string> scenes;
+    int n = 0;
+    for (const Row& r : v) {
+      if (n == count) break;
+      if (!scenes.insert(r.scene).second) continue;
+      chosen[r.index].insert(m);
+      ++n;
+    }
+  }
+  return chosen;
+}
+
+// Evaluates the frames (streamed: eval/run.json, eval/records.jsonl), re-renders the frames
+// the page shows (the gallery's and the first one, for the panels) into frames/ with their
+// segmentations, and writes eval/results.{json,csv} naming those files.
+ReportEval EvaluateReportFrames(const ReportOptions& args, const ReportFrames& plan,
+                                const fs::path& out, bool progress) {
   EvalOptions options;
   options.methods = args.methods;
-  options.write_segmentations = args.gallery > 0;
+  options.write_segmentations = false;
   // Where the IoU is lost, on the plain suite (the sweeps would multiply its cost).
   options.oracle = true;
   options.oracle_sweeps = false;
@@ -136,36 +187,54 @@ SuiteResult EvaluateReportFrames(const ReportOptions& args, const ReportFrames& 
     std::fprintf(stderr, "lineseg report: %zu frames (%zu plain, %zu scenes swept) x %zu methods\n",
                  plan.frames.size(), plan.plain, plan.swept_scenes, options.methods.size());
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
-  SuiteResult result = EvaluateFrames(
-      plan.frames, out / "frames", eval_dir, options, [&](int done, int total) {
-        if (progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
-        if (progress && done == total) std::fprintf(stderr, "\n");
-      });
-  cv::setNumThreads(-1);
-  result.suite = plan.suite_name;
-  result.software["lineseg"] = kVersion;
-  // Every frame reused: no GL context was made; make one to name the renderer anyway.
-  if (result.software.value("gl_renderer", "").empty()) {
-    scenegen::Renderer renderer;
-    result.software["gl_renderer"] = renderer.GlRenderer();
-    result.software["gl_version"] = renderer.GlVersion();
+  StreamedRunOptions run;
+  run.out_dir = eval_dir;
+  run.frames_dir = args.keep_frames ? out / "frames" : fs::path();
+  run.suite = plan.suite_name;
+  run.jobs = args.jobs;
+  run.resume = args.resume;
+  run.progress = [&](int done, int total) {
+    if (progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
+    if (progress && done == total) std::fprintf(stderr, "\n");
+  };
+  const StreamedRun streamed = RunStreamedEvaluation(plan.frames, options, run);
+
+  // The frames shown: rendering is deterministic, so they are rendered again here.
+  std::map<size_t, std::set<std::string>> shown =
+      args.gallery > 0 ? GalleryFrames(eval_dir / "records.jsonl", args.methods, args.gallery)
+                       : std::map<size_t, std::set<std::string>>{};
+  shown[0];  // the first frame, for the Fig. 6 panels
+  FramePreparer preparer(out / "frames");
+  std::map<size_t, FrameFiles> files;
+  ReportEval result{SummaryReducer(args.methods), plan.frames[0].scene, {}};
+  for (const auto& [index, methods] : shown) {
+    const PreparedFrame frame = preparer.Prepare(plan.frames[index]);
+    FrameFiles& f = files[index];
+    f.image = fs::relative(fs::absolute(frame.dir / "image.png"), fs::absolute(eval_dir)).string();
+    f.gt = fs::relative(fs::absolute(frame.dir / "gt.json"), fs::absolute(eval_dir)).string();
+    if (index == 0) result.first_image = frame.dir / "image.png";
+    for (const std::string& m : methods) {
+      Segmentation s = RunMethod(m, frame.image, options.params);
+      s.image = fs::absolute(frame.dir / "image.png").string();
+      const fs::path file = SegmentationFile(eval_dir, frame.spec, m);
+      fs::create_directories(file.parent_path());
+      WriteSegmentation(file, s);
+      f.segmentations[m] = fs::relative(fs::absolute(file), fs::absolute(eval_dir)).string();
+    }
   }
-  WriteJsonFile(eval_dir / "results.json", ResultsToJson(result));
-  WriteFileAtomic(eval_dir / "results.csv", ResultsToCsv(result));
+  cv::setNumThreads(-1);
+  result.summary = WriteResultsFromRecords(streamed.run, streamed.indices,
+                                           {{eval_dir / "records.jsonl", eval_dir}}, eval_dir, files);
   return result;
 }
 
 // The Fig. 6 panels of the first frame, then reports/make_report.py for the plots and
 // index.html. Returns the script's exit code (0 on success), having said what failed.
-int WritePlotsAndPage(const ReportOptions& args, const SuiteResult& result, const fs::path& out,
+int WritePlotsAndPage(const ReportOptions& args, const ReportEval& result, const fs::path& out,
                       bool progress) {
   const fs::path eval_dir = out / "eval";
-  const FrameResult& first = result.frames.front();
-  const fs::path first_image = fs::path(first.image).is_absolute()
-                                   ? fs::path(first.image)
-                                   : eval_dir / first.image;
-  if (progress) std::fprintf(stderr, "  Fig. 6 panels of %s\n", first.spec.scene.c_str());
-  const std::vector<fs::path> panels = WritePanels(first_image, out / "panels");
+  if (progress) std::fprintf(stderr, "  Fig. 6 panels of %s\n", result.first_scene.c_str());
+  const std::vector<fs::path> panels = WritePanels(result.first_image, out / "panels");
 
   std::vector<std::string> argv = {args.python, args.report_script.string(),
                                    "--results", eval_dir.string(),
@@ -173,7 +242,7 @@ int WritePlotsAndPage(const ReportOptions& args, const SuiteResult& result, cons
                                    "--frames-root", eval_dir.string(),
                                    "--gallery", std::to_string(args.gallery),
                                    "--methods", JoinStrings(args.methods, ","),
-                                   "--panels-title", "Fig. 6 stages: " + first.spec.scene,
+                                   "--panels-title", "Fig. 6 stages: " + result.first_scene,
                                    "--quiet",
                                    "--panels"};
   for (const fs::path& p : panels) argv.push_back(p.string());
@@ -199,8 +268,8 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
   const ReportFrames plan = PlanReportFrames(args);
   const fs::path out(args.out_dir);
   const bool progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  const SuiteResult result = EvaluateReportFrames(args, plan, out, progress);
-  if (!args.quiet) std::printf("%s", FormatSummaryTable(result).c_str());
+  const ReportEval result = EvaluateReportFrames(args, plan, out, progress);
+  if (!args.quiet) std::printf("%s", result.summary.FormatTable().c_str());
   const int code = WritePlotsAndPage(args, result, out, progress);
   if (code != 0) return code;
   if (index_html) *index_html = fs::absolute(out / "index.html").lexically_normal();

@@ -3,6 +3,7 @@
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
 //                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
 //                  [--sweep-scenes K] [--gallery N] [--quiet]
+//                  [--jobs N] [--resume] [--keep-frames]
 //
 // Frames: the suite's plain frames, plus every sweep of DefaultSweeps(quick) expanded over
 // its axis's base frames: the first K suite frames the axis changes (eval::SweepBaseFrames;
@@ -15,8 +16,9 @@
 // sun strength) = 48 frames; for
 // tests.
 // Layout of DIR:
-//   frames/         rendered frames (reused when their scene.json matches, see frames.h)
-//   eval/           results.json, results.csv (lineseg.results/2), segmentations/
+//   frames/         the frames the page shows (gallery, panels), or all with --keep-frames
+//   eval/           run.json, records.jsonl, results.json, results.csv (lineseg.results/2),
+//                   segmentations/ of the gallery frames
 //   panels/         the Fig. 6 panels of the first plain frame (paper's method)
 //   plots/, index.html   written by reports/make_report.py
 
@@ -38,6 +40,11 @@ struct ReportOptions {
   int gallery = 4;        // worst frames per method in the gallery, 0..12
   bool quick = false;     // the small run described above
   bool quiet = false;     // no progress and notes on stderr, no summary table
+  // Issue 15: frames evaluated in parallel, --resume of eval/records.jsonl, and frames/
+  // holding every frame (default: only the frames the page shows, rendered again after
+  // the evaluation: the gallery's and the first one).
+  int jobs = 1;
+  bool resume = false, keep_frames = false;
   // The plotting step: an interpreter with matplotlib, numpy and jinja2, and
   // reports/make_report.py.
   std::string python;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <numbers>
 
 #include "core/error.h"
@@ -253,9 +254,10 @@ PreparedFrame ReadFrameFolder(const FrameSpec& frame, const fs::path& dir) {
 }
 
 PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
-  const fs::path dir = frames_dir_ / FrameDirName(frame);
+  const bool store = !frames_dir_.empty();
+  const fs::path dir = store ? frames_dir_ / FrameDirName(frame) : fs::path();
   const fs::path scene_file = dir / "scene.json";
-  if (fs::exists(scene_file)) {
+  if (store && fs::exists(scene_file)) {
     Json stored;
     bool same = false;
     try {
@@ -266,7 +268,13 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
     }
     if (same) return ReadFrameFolder(frame, dir);
   }
-  if (!renderer_) renderer_ = std::make_unique<scenegen::Renderer>();
+  if (!renderer_) {
+    // One OSMesa context per preparer, made in the thread that renders with it (each
+    // Render makes it current there); contexts are created one at a time.
+    static std::mutex create_mutex;
+    std::lock_guard<std::mutex> lock(create_mutex);
+    renderer_ = std::make_unique<scenegen::Renderer>();
+  }
   const scenegen::Scene scene =
       scenegen::SceneFromJson(frame.scene_json, frame.scene, frame.scene);
   const scenegen::World world = scenegen::BuildWorld(scene);
@@ -275,6 +283,14 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
       renderer_->Render(world, camera, scenegen::MakeEffects(scene));
   scenegen::GroundTruth gt = scenegen::ComputeGroundTruth(world, camera);
   gt.lighting = scenegen::EffectiveLighting(scene);
+  PreparedFrame p;
+  p.spec = frame;
+  p.dir = dir;
+  p.image = view.image;
+  if (!store) {
+    p.gt = std::move(gt);
+    return p;
+  }
   fs::create_directories(dir);
   // scene.json last: a folder is only reused once all its files are complete.
   fs::remove(scene_file);
@@ -282,10 +298,6 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
   WriteImage(dir / "ids.png", view.ids);
   scenegen::WriteGroundTruth(dir / "gt.json", gt);
   WriteJsonFile(scene_file, frame.scene_json);
-  PreparedFrame p;
-  p.spec = frame;
-  p.dir = dir;
-  p.image = view.image;
   p.gt = std::move(gt);
   return p;
 }

@@ -138,12 +138,13 @@ struct PreparedFrame {
   bool reused = false;
 };
 
-// Renders each frame once or reuses its folder (rule above). `renderer` is created on the
+// Renders each frame once or reuses its folder (rule above); with an empty frames_dir every
+// frame is rendered in memory and nothing is written (PreparedFrame::dir empty). `renderer` is created on the
 // first frame that needs rendering (an OSMesa context costs ~50 ms), so a fully rendered
 // folder runs without GL.
 class FramePreparer {
  public:
-  explicit FramePreparer(std::filesystem::path frames_dir);
+  explicit FramePreparer(std::filesystem::path frames_dir);  // empty: in memory only
   ~FramePreparer();
   PreparedFrame Prepare(const FrameSpec& frame);
   // GL_RENDERER when a frame was rendered in this run, else "" (all reused).

@@ -84,7 +84,18 @@ struct SuiteResult {
 MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
                                     bool has_lines, const EvalOptions& options);
 
-// Prepares (renders or reuses) every frame into `frames_dir`, runs every method on it and
+// Prepares one frame (FramePreparer: rendered or reused, in memory when the preparer has no
+// folder), runs `methods` on it and scores them. timing_ms holds the medians over the
+// repeats of every stage's wall time and "cpu_total", the thread CPU time of the method
+// (CLOCK_THREAD_CPUTIME_ID). Image/gt paths (relative to out_dir) only for a stored frame.
+FrameResult EvaluateFrame(FramePreparer& preparer, const FrameSpec& spec,
+                          const std::vector<std::string>& methods, const EvalOptions& options,
+                          const std::filesystem::path& out_dir);
+// out_dir/segmentations/<FrameDirName>/<method, ':' as '_'>.json
+std::filesystem::path SegmentationFile(const std::filesystem::path& out_dir,
+                                       const FrameSpec& frame, const std::string& method);
+
+// Prepares (renders or reuses) every frame into `frames_dir` (empty: in memory), runs every method on it and
 // scores it. Segmentation files go to out_dir/segmentations when asked. `progress` (may be
 // empty) is called after each frame. Throws Error on bad options or input.
 SuiteResult EvaluateFrames(const std::vector<FrameSpec>& frames,
@@ -92,6 +103,8 @@ SuiteResult EvaluateFrames(const std::vector<FrameSpec>& frames,
                            const std::filesystem::path& out_dir, const EvalOptions& options,
                            const std::function<void(int, int)>& progress = {});
 
+// The results files of an in-memory result (the same code as the streamed run: each frame
+// and method becomes a record, eval/suite/records.h, and the files are made from those).
 nlohmann::json ResultsToJson(const SuiteResult& result);
 std::string ResultsToCsv(const SuiteResult& result);
 // Per method: mean IoU per class (over frames where the class has objects), line recall /
