@@ -68,7 +68,7 @@ class ReportQuickTest(unittest.TestCase):
         path = os.path.join(REPORT, "eval", "results.csv")
         with open(path, newline="") as f:
             lines = f.read().splitlines()
-        self.assertEqual(lines[0], "# schema=lineseg.results/2")
+        self.assertEqual(lines[0], "# schema=lineseg.results/3")
         self.assertEqual(lines[1], HEADER)
         rows = list(csv.DictReader(lines[1:]))
         self.assertEqual({r["method"] for r in rows}, set(METHODS))

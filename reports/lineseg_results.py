@@ -1,5 +1,5 @@
-"""Reader for the evaluation results that `lineseg eval` writes (schema lineseg.results/2;
-files of lineseg.results/1 are still read, their oracle columns as NaN).
+"""Reader for the evaluation results that `lineseg eval` writes (schema lineseg.results/3;
+files of lineseg.results/1 and /2 are still read, their missing columns as NaN).
 
 The contract is eval/RESULTS_SCHEMA.md. This module is the only place in reports/ that
 opens results files: it checks the schema line and the header of results.csv and the
@@ -13,10 +13,10 @@ import json
 import math
 import os
 
-SCHEMA = "lineseg.results/2"
+SCHEMA = "lineseg.results/3"
 # Older schemas this reader still accepts. /1 lacks the oracle columns (ORACLE_COLUMNS),
-# which read as NaN.
-OLDER_SCHEMAS = ("lineseg.results/1",)
+# /1 and /2 the semantic columns (SEMANTIC_COLUMNS); missing columns read as NaN.
+OLDER_SCHEMAS = ("lineseg.results/1", "lineseg.results/2")
 GT_SCHEMA = "lineseg.gt/1"
 SEGMENTATION_SCHEMA = "lineseg.segmentation/2"
 
@@ -49,13 +49,21 @@ COLUMNS = (
 ORACLE_CEILINGS = ("oracle_gt_lines", "oracle_detected_lines", "oracle_kept_faces")
 LOSS_PARTS = ("loss_holes", "loss_fragments", "loss_absorbed", "loss_spill")
 ORACLE_COLUMNS = tuple((c, "float?") for c in ORACLE_CEILINGS + LOSS_PARTS)
+# Region classes (eval/RESULTS_SCHEMA.md, "Semantic"), new in lineseg.results/3: the
+# class's pixel intersection and union [px^2] (empty on "all" rows and for a method that
+# labelled no region) and, on door rows, the door detection counts.
+SEMANTIC_COLUMNS = (("sem_intersection", "float?"), ("sem_union", "float?"),
+                    ("door_tp", "float?"), ("door_fp", "float?"), ("door_fn", "float?"))
 COLUMNS_V1 = COLUMNS
-COLUMNS = COLUMNS_V1 + ORACLE_COLUMNS
+COLUMNS_V2 = COLUMNS_V1 + ORACLE_COLUMNS
+COLUMNS = COLUMNS_V2 + SEMANTIC_COLUMNS
 COLUMN_NAMES = tuple(name for name, _ in COLUMNS)
+COLUMNS_OF_SCHEMA = {SCHEMA: COLUMNS, "lineseg.results/2": COLUMNS_V2,
+                     "lineseg.results/1": COLUMNS_V1}
 
 
 class SchemaError(Exception):
-    """A results file that does not follow lineseg.results/1 (or a gt/segmentation file
+    """A results file that does not follow lineseg.results/3 (or a gt/segmentation file
     that does not follow its schema). The message names the file and what was expected."""
 
 
@@ -109,8 +117,7 @@ def read_csv(path):
             raise SchemaError(f"{path}: file is empty, expected '# schema={SCHEMA}' and a "
                               f"header")
         schema = _schema_line(path, first)
-        column_names = COLUMN_NAMES if schema == SCHEMA else \
-            tuple(name for name, _ in COLUMNS_V1)
+        column_names = tuple(name for name, _ in COLUMNS_OF_SCHEMA[schema])
         reader = csv.reader(handle)
         header = next(reader, None)
         if header is None:
@@ -139,7 +146,7 @@ def read_csv(path):
                                   f"{len(header)} (one per header column)")
             row = {col: _convert(path, line_no, col, kinds[col], cell.strip())
                    for col, cell in zip(header, cells)}
-            for col, _ in ORACLE_COLUMNS:
+            for col, _ in ORACLE_COLUMNS + SEMANTIC_COLUMNS:
                 row.setdefault(col, math.nan)
             if row["class"] not in CLASSES + (ALL_CLASS,):
                 raise SchemaError(f"{path}:{line_no}: class '{row['class']}' is not one of "

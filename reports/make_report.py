@@ -50,7 +50,7 @@ from lineseg_results import SchemaError  # noqa: E402
 def parse_args(argv):
     parser = argparse.ArgumentParser(
         prog="make_report.py",
-        description="Plots and index.html from lineseg eval results (lineseg.results/1).")
+        description="Plots and index.html from lineseg eval results (lineseg.results/3).")
     parser.add_argument("--results", required=True, metavar="DIR",
                         help="folder holding results.csv and results.json of lineseg eval")
     parser.add_argument("--out", required=True, metavar="DIR",
@@ -197,6 +197,20 @@ def make_plots(inputs, args, plot_dir):
                      "pixels in no region (holes), in regions no object was matched to "
                      "(fragments), in a region matched to another object (absorbed), and "
                      "pixels of the matched region outside the object (spill)."))
+    matrices = summary.confusion_matrices(inputs.results, inputs.methods)
+    if matrices:
+        plots.confusion(matrices, inputs.methods, out("class_confusion.png"))
+        made.append(("classes", "class_confusion.png", "Confusion of region classes",
+                     "Per method, the share of each ground-truth class's pixels (rows) that "
+                     "lies in regions of each predicted class (columns) on the default-suite "
+                     "frames; “none”: in no region, or in a region without a class."))
+    if inputs.sweeps and any(summary.semantic_scores(inputs.rows, m) for m in inputs.methods):
+        plots.semantic_sweeps(inputs.rows, inputs.sweeps, inputs.methods, colors,
+                              out("class_iou_sweeps.png"))
+        made.append(("classes", "class_iou_sweeps.png",
+                     "Region classes against each lighting axis",
+                     "Mean over floor, wall, door and ceiling of the class IoU (pixel "
+                     "intersections and unions summed over the scenes at each value)."))
     plots.fps(inputs.rows, inputs.methods, colors, out("fps.png"))
     made.append(("speed", "fps.png", "Frames per second per method",
                  "1000 / median total segmentation time of each frame, over every frame "
@@ -294,6 +308,9 @@ def render_html(inputs, args, made, colors, plot_dir):
                      for b in summary.breaking_points(inputs.rows, inputs.methods)],
         "timing": timing_table(inputs),
         "oracle_rows": oracle_rows(inputs),
+        "semantic_rows": [{"method": m, "iou": sc["iou"], "doors": sc["doors"]}
+                          for m, sc in summary.semantic_table(inputs.rows, inputs.methods)],
+        "semantic_classes": summary.SEMANTIC_CLASSES,
         "classes": lineseg_results.CLASSES,
         "software": sorted(software.items()),
         "gl_renderer": software.get("gl_renderer", "not recorded"),

@@ -34,7 +34,7 @@ SCRIPT = os.path.join(HERE, "make_report.py")
 TESTDATA = os.path.join(HERE, "testdata")
 PANELS = os.path.join(TESTDATA, "panels")
 
-# What the fixtures must produce: every sweep axis of lineseg.results/2 is in them, three
+# What the fixtures must produce: every sweep axis of lineseg.results/3 is in them, three
 # methods, gallery of 4 frames. Sizes are the design sizes of style.py, written out here
 # so that a change of layout that changes a size is a deliberate change of this table.
 GALLERY_ROWS = 4
@@ -42,7 +42,8 @@ EXPECTED_PNGS = dict(
     [(f"iou_{axis}.png", (1200, 860)) for axis in lineseg_results.SWEEPS] +
     [("iou_overview.png", (1600, 820)), ("line_recall.png", (1600, 820)), ("fps.png", (1000, 620)),
      ("timing_stages.png", (1200, 760)), ("fig6_panels.png", (1200, 700)),
-     ("oracle_stages.png", (1200, 860)), ("loss_parts.png", (1200, 760))] +
+     ("oracle_stages.png", (1200, 860)), ("loss_parts.png", (1200, 760)),
+     ("class_iou_sweeps.png", (1600, 820)), ("class_confusion.png", (3 * 420, 400 + 60))] +
     [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS))
      for m in ("paper", "issa", "felzenszwalb")])
 
@@ -226,12 +227,12 @@ class BadInputTest(unittest.TestCase):
         self.assertFalse(os.path.exists(self.out), "a refused run must write nothing")
 
     def test_csv_of_another_schema(self):
-        self.rewrite_csv(lambda lines: ["# schema=lineseg.results/3"] + lines[1:])
-        self.assert_refused(self.csv, "'lineseg.results/3'", "'lineseg.results/2'")
+        self.rewrite_csv(lambda lines: ["# schema=lineseg.results/9"] + lines[1:])
+        self.assert_refused(self.csv, "'lineseg.results/9'", "'lineseg.results/3'")
 
     def test_csv_without_schema_line(self):
         self.rewrite_csv(lambda lines: lines[1:])
-        self.assert_refused(self.csv, "first line must be '# schema=lineseg.results/2'")
+        self.assert_refused(self.csv, "first line must be '# schema=lineseg.results/3'")
 
     def test_schema_1_files_are_still_read_without_the_oracle(self):
         # A schema-1 results.csv is the fixture without its 7 oracle columns.
@@ -248,6 +249,22 @@ class BadInputTest(unittest.TestCase):
         plots = os.listdir(os.path.join(self.out, "plots"))
         self.assertNotIn("oracle_stages.png", plots)
         self.assertNotIn("loss_parts.png", plots)
+
+    def test_schema_2_files_are_still_read_without_the_classes(self):
+        # A schema-2 results.csv is the fixture without its 5 semantic columns.
+        def as_schema_2(lines):
+            rows = list(csv.reader(lines[1:]))
+            k = rows[0].index("sem_intersection")
+            return ["# schema=lineseg.results/2"] + [",".join(r[:k]) for r in rows if r]
+        self.rewrite_csv(as_schema_2)
+        self.set_json_schema("lineseg.results/2")
+        rows = lineseg_results.read_csv(self.csv)
+        self.assertTrue(all(math.isnan(r["sem_union"]) for r in rows))
+        self.assertFalse(any(math.isnan(r["loss_spill"]) for r in rows
+                             if r["sweep"] == "none"))
+        run = run_report(self.results, self.out, "--gallery", "0")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertNotIn("class_iou_sweeps.png", os.listdir(os.path.join(self.out, "plots")))
 
     def test_schema_1_header_with_oracle_columns(self):
         self.rewrite_csv(lambda lines: ["# schema=lineseg.results/1"] + lines[1:])
@@ -272,7 +289,7 @@ class BadInputTest(unittest.TestCase):
 
     def test_json_of_another_schema(self):
         path = self.set_json_schema("lineseg.results/0")
-        self.assert_refused(path, '"lineseg.results/0"', '"lineseg.results/2"')
+        self.assert_refused(path, '"lineseg.results/0"', '"lineseg.results/3"')
 
     def test_missing_results_folder(self):
         shutil.rmtree(self.results)
@@ -390,6 +407,34 @@ class SummaryKnownAnswerTest(unittest.TestCase):
                           for s, e, t in (("a", 1.0, 3.0), ("b", 3.0, 5.0),
                                           ("c", 2.0, 4.0))])
         self.assertEqual(summary.stage_medians(rows, "issa"), {"edges": 2.0, "total": 4.0})
+
+    def test_semantic_iou_sums_intersections_and_unions_over_frames(self):
+        def row(scene, cls, inter, union, doors=None, **extra):
+            r = {"scene": scene, "method": "paper", "class": cls,
+                 "sem_intersection": inter, "sem_union": union}
+            if doors:
+                r.update(door_tp=doors[0], door_fp=doors[1], door_fn=doors[2])
+            r.update(extra)
+            return r
+        rows = self.read([
+            row("a", "wall", 50.0, 100.0), row("b", "wall", 900.0, 1000.0),
+            row("a", "door", 10.0, 40.0, (1, 0, 1)), row("b", "door", 30.0, 40.0, (2, 1, 0)),
+            # A swept frame does not count on the default suite.
+            row("a", "wall", 0.0, 500.0, sweep="noise", sweep_value=0.05),
+            # A method without classes: no scores.
+            {"scene": "a", "method": "issa", "class": "wall"},
+        ])
+        scores = summary.semantic_scores(rows, "paper")
+        # Summed, not the mean of per-frame ratios (0.5 and 0.9 would give 0.7).
+        self.assertAlmostEqual(scores["iou"]["wall"], 950.0 / 1100.0)
+        self.assertAlmostEqual(scores["iou"]["door"], 40.0 / 80.0)
+        self.assertTrue(math.isnan(scores["iou"]["floor"]))
+        self.assertEqual((scores["doors"]["tp"], scores["doors"]["fp"], scores["doors"]["fn"]),
+                         (3, 1, 1))
+        self.assertAlmostEqual(scores["doors"]["f1"], 6.0 / 8.0)
+        self.assertIsNone(summary.semantic_scores(rows, "issa"))
+        self.assertAlmostEqual(summary.semantic_scores(rows, "paper", "noise")["iou"]["wall"],
+                               0.0)
 
     def test_oracle_table_means_each_stage_over_the_same_frames(self):
         def door(scene, gt, det, kept, iou, loss, **extra):

@@ -124,21 +124,19 @@ def sweep_iou(rows, axis, methods, colors, path):
     style.save_png(fig, path)
 
 
-def _axis_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
-               missing_note):
-    """One metric of the class=all rows against every lighting axis, 2x4 panels."""
+def _axis_grid(rows, axes_list, methods, colors, path, shown, draw, ylabel, title,
+               missing_note, spread=True):
+    """One value against every lighting axis, 2x4 panels: draw(ax, axis, shown) plots the
+    methods `shown` on one axis's panel; `spread` says whether they show a band."""
     fig = style.figure(style.SIZE_AXIS_GRID)
     grid = fig.subplots(2, 4, sharey=True)
-    shown = [m for m in methods if summary.metric_values(rows, m, ALL_CLASS, metric)]
     for i, ax in enumerate(grid.flat):
         if i >= len(axes_list):
             ax.set_visible(False)
             continue
         axis = axes_list[i]
         values = sorted({r["sweep_value"] for r in rows if r["sweep"] == axis})
-        for j, method in enumerate(shown):
-            _band(ax, summary.by_sweep_value(rows, method, ALL_CLASS, metric, axis),
-                  colors[method], style.method_label(method), _offset(axis, j, len(shown)))
+        draw(ax, axis, shown)
         ax.set_title(AXIS_TITLES[axis])
         ax.set_xlabel(AXES[axis]["label"].replace(" (", "\n("), fontsize=10)
         ax.set_ylim(0.0, 1.02)
@@ -147,8 +145,11 @@ def _axis_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
         ax.set_ylabel(ylabel)
     without = [m for m in methods if m not in shown]
     fig.suptitle(title)
-    fig.legend(handles=_method_handles(shown, colors), loc="upper center",
-               bbox_to_anchor=(0.5, 0.95), ncol=min(4, len(shown) + 1), frameon=False)
+    handles = _method_handles(shown, colors)
+    if not spread:
+        handles = handles[:-1]
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.95),
+               ncol=min(4, len(handles)), frameon=False)
     if without:
         fig.text(0.99, 0.005, missing_note + ", ".join(style.method_label(m) for m in without),
                  ha="right", va="bottom", fontsize=9, color="#666666")
@@ -157,9 +158,21 @@ def _axis_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
     style.save_png(fig, path)
 
 
+def _metric_grid(rows, axes_list, methods, colors, path, metric, ylabel, title,
+                 missing_note):
+    """One metric of the class=all rows against every lighting axis: median and IQR."""
+    def draw(ax, axis, shown):
+        for j, method in enumerate(shown):
+            _band(ax, summary.by_sweep_value(rows, method, ALL_CLASS, metric, axis),
+                  colors[method], style.method_label(method), _offset(axis, j, len(shown)))
+    shown = [m for m in methods if summary.metric_values(rows, m, ALL_CLASS, metric)]
+    _axis_grid(rows, axes_list, methods, colors, path, shown, draw, ylabel, title,
+               missing_note)
+
+
 def iou_overview(rows, axes_list, methods, colors, path):
     """Mean IoU over all objects against every lighting axis: robustness at a glance."""
-    _axis_grid(rows, axes_list, methods, colors, path, "mean_iou",
+    _metric_grid(rows, axes_list, methods, colors, path, "mean_iou",
                "mean IoU, all objects",
                "Robustness at a glance: mean IoU over all objects against each lighting "
                "axis", "no regions: ")
@@ -167,7 +180,7 @@ def iou_overview(rows, axes_list, methods, colors, path):
 
 def line_recall(rows, axes_list, methods, colors, path):
     """Line recall (length-based, 2 px / 5 deg) against every lighting axis, 2x4 panels."""
-    _axis_grid(rows, axes_list, methods, colors, path, "line_recall", "line recall",
+    _metric_grid(rows, axes_list, methods, colors, path, "line_recall", "line recall",
                "Line recall against each lighting axis  (ground-truth length within 2 px "
                "and 5° of a detected segment)", "no lines: ")
 
@@ -363,4 +376,52 @@ def loss_parts(table, methods, colors, path):
                frameon=False)
     fig.subplots_adjust(left=0.16, right=0.98, top=0.83, bottom=0.08, hspace=0.3,
                         wspace=0.08)
+    style.save_png(fig, path)
+
+
+def semantic_sweeps(rows, axes_list, methods, colors, path):
+    """Semantic IoU (mean over the four classes of sum I / sum U) against every lighting
+    axis, 2x4 panels, one line per method (sums over the scenes have no spread)."""
+    def draw(ax, axis, shown):
+        for method in shown:
+            series = summary.semantic_by_sweep_value(rows, method, axis)
+            if series:
+                xs, ys = zip(*series)
+                ax.plot(xs, ys, color=colors[method], marker="o",
+                        label=style.method_label(method))
+    shown = [m for m in methods if summary.semantic_scores(rows, m) is not None]
+    _axis_grid(rows, axes_list, methods, colors, path, shown, draw, "class IoU, mean of 4",
+               "Region classes against each lighting axis: pixel IoU per class (summed "
+               "over scenes), mean of floor, wall, door, ceiling", "no classes: ",
+               spread=False)
+
+
+def confusion(matrices, methods, path):
+    """One row-normalised confusion matrix per method (ground truth rows, predicted class
+    columns; each row sums to 1 over the object's pixels)."""
+    shown = [m for m in methods if m in matrices]
+    cols = min(3, len(shown))
+    nrows = (len(shown) + cols - 1) // cols
+    fig = style.figure((420 * cols, 400 * nrows + 60))
+    axes = list(np.atleast_1d(fig.subplots(nrows, cols)).flat)
+    for ax in axes:
+        ax.set_visible(False)
+    for ax, method in zip(axes, shown):
+        row_names, col_names, matrix = matrices[method]
+        totals = matrix.sum(axis=1, keepdims=True)
+        share = np.divide(matrix, totals, out=np.zeros_like(matrix), where=totals > 0)
+        ax.set_visible(True)
+        ax.imshow(share, vmin=0.0, vmax=1.0, cmap="Blues")
+        ax.grid(False)
+        for i in range(share.shape[0]):
+            for j in range(share.shape[1]):
+                ax.text(j, i, f"{share[i, j]:.2f}", ha="center", va="center", fontsize=8,
+                        color="white" if share[i, j] > 0.6 else "black")
+        ax.set_xticks(range(len(col_names)), col_names, rotation=45, ha="right", fontsize=9)
+        ax.set_yticks(range(len(row_names)), row_names, fontsize=9)
+        ax.set_title(style.method_label(method))
+        ax.set_xlabel("predicted class", fontsize=9)
+        ax.set_ylabel("ground truth", fontsize=9)
+    fig.suptitle("Confusion of region classes (share of each ground-truth class's pixels)")
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
     style.save_png(fig, path)

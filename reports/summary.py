@@ -207,3 +207,90 @@ def oracle_table(rows, methods):
                 entry["stages"] = [_mean([r[s] for r in selected]) for s in ORACLE_STAGES]
             out.setdefault(method, {})[cls] = entry
     return out
+
+
+# Region classes (eval/metrics/semantic_metrics.h): the semantic IoU of a set of frames is
+# sum sem_intersection / sum sem_union over its class rows, never a mean of per-frame
+# ratios; the door counts are summed the same way.
+SEMANTIC_CLASSES = ("floor", "wall", "door", "ceiling")
+
+
+def _ratio(num, den):
+    return num / den if den > 0 else math.nan
+
+
+def semantic_scores(rows, method, sweep=NO_SWEEP, sweep_value=None):
+    """{"iou": {class: sum I / sum U}, "doors": {"tp", "fp", "fn", "precision", "recall",
+    "f1"}} over the frames of one sweep (and value), or None when the method has no class
+    scores there (it labelled no region, or the results predate schema 3)."""
+    selected = [r for r in rows if r["method"] == method and r["sweep"] == sweep
+                and (sweep_value is None or r["sweep_value"] == sweep_value)]
+    scored = [r for r in selected if _valid(r["sem_union"])]
+    if not scored:
+        return None
+    iou = {}
+    for cls in SEMANTIC_CLASSES:
+        inter = sum(r["sem_intersection"] for r in scored if r["class"] == cls)
+        union = sum(r["sem_union"] for r in scored if r["class"] == cls)
+        iou[cls] = _ratio(inter, union)
+    doors = {k: int(sum(r["door_" + k] for r in scored if r["class"] == "door"))
+             for k in ("tp", "fp", "fn")}
+    tp, fp, fn = doors["tp"], doors["fp"], doors["fn"]
+    doors.update(precision=_ratio(tp, tp + fp), recall=_ratio(tp, tp + fn),
+                 f1=_ratio(2 * tp, 2 * tp + fp + fn))
+    return {"iou": iou, "doors": doors}
+
+
+def semantic_table(rows, methods):
+    """Per method the class scores on the default-suite frames, [(method, scores)] for the
+    methods that have them."""
+    out = []
+    for method in methods:
+        scores = semantic_scores(rows, method)
+        if scores is not None:
+            out.append((method, scores))
+    return out
+
+
+def semantic_by_sweep_value(rows, method, axis):
+    """[(sweep value, mean over SEMANTIC_CLASSES of the class IoU)] along one lighting axis,
+    the IoU of each class summed over the scenes at that value; classes absent there are
+    left out of the mean."""
+    values = sorted({r["sweep_value"] for r in rows if r["sweep"] == axis})
+    out = []
+    for v in values:
+        scores = semantic_scores(rows, method, axis, v)
+        if scores is None:
+            continue
+        present = [x for x in scores["iou"].values() if _valid(x)]
+        if present:
+            out.append((v, sum(present) / len(present)))
+    return out
+
+
+# Rows and columns of the confusion matrix, in the order the plots show them.
+CONFUSION_ROWS = SEMANTIC_CLASSES + ("other",)
+CONFUSION_COLUMNS = CONFUSION_ROWS + ("none",)
+
+
+def confusion_matrices(results, methods):
+    """Per method the confusion matrix summed over the default-suite frames of results.json
+    ({method: (CONFUSION_ROWS, CONFUSION_COLUMNS, matrix of px^2)}), for the methods with
+    class scores."""
+    out = {}
+    for frame in results.get("frames", []):
+        if frame.get("sweep", NO_SWEEP) != NO_SWEEP:
+            continue
+        for method in methods:
+            semantic = frame.get("methods", {}).get(method, {}).get("semantic")
+            if not semantic:
+                continue
+            confusion = semantic["confusion"]
+            if method not in out:
+                out[method] = (CONFUSION_ROWS, CONFUSION_COLUMNS,
+                               np.zeros((len(CONFUSION_ROWS), len(CONFUSION_COLUMNS))))
+            rows_, cols_, matrix = out[method]
+            for i, g in enumerate(rows_):
+                for j, p in enumerate(cols_):
+                    matrix[i, j] += float(confusion.get(g, {}).get(p, 0.0))
+    return out

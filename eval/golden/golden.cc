@@ -88,6 +88,13 @@ std::map<std::string, double> GatedMetrics(const MethodFrameResult& r) {
     m["lines.recall"] = r.lines.Recall();
     m["lines.precision"] = r.lines.Precision();
   }
+  // Region classes: the frame's class IoU for each structural class it shows.
+  if (r.semantics) {
+    for (int c = 0; c < 4; ++c) {
+      if (r.semantics->gt_area[c] <= 0.0) continue;
+      m[std::string("semantic.") + kSemanticClasses[c] + ".iou"] = r.semantics->Iou(c);
+    }
+  }
   for (auto& [k, v] : m) v = RoundTo(v, 4);
   return m;
 }

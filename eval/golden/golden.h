@@ -78,7 +78,9 @@ struct Golden {
 
 // The gated metrics of one method's frame results: "<class>.mean_iou" for each class with
 // scored objects (floor, ceiling, wall, door, all), "all.covering", "all.recall_50", and
-// "lines.recall", "lines.precision" for methods with lines.
+// "lines.recall", "lines.precision" for methods with lines, and "semantic.<class>.iou" for
+// each of floor, ceiling, wall, door the frame shows when the method classes its regions
+// (eval/metrics/semantic_metrics.h).
 std::map<std::string, double> GatedMetrics(const MethodFrameResult& result);
 
 Golden MakeGolden(const SuiteResult& result, const std::string& method, const GoldenSuite& suite,

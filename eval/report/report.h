@@ -16,7 +16,7 @@
 // tests.
 // Layout of DIR:
 //   frames/         rendered frames (reused when their scene.json matches, see frames.h)
-//   eval/           results.json, results.csv (lineseg.results/2), segmentations/
+//   eval/           results.json, results.csv (lineseg.results/3), segmentations/
 //   panels/         the Fig. 6 panels of the first plain frame (paper's method)
 //   plots/, index.html   written by reports/make_report.py
 

@@ -5,6 +5,7 @@
 
 #include <opencv2/core/version.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -119,6 +120,37 @@ void AddOracleJson(const MethodFrameResult& m, Json* jm) {
                                           : Json(nullptr);
 }
 
+// A frame's class scores as results.json holds them: areas [px^2] (RESULTS_SCHEMA.md).
+Json SemanticJson(const SemanticScores& s) {
+  Json confusion = Json::object(), gt = Json::object(), predicted = Json::object();
+  for (size_t g = 0; g < kSemanticClasses.size(); ++g) {
+    Json row = Json::object();
+    for (int p = 0; p < kSemanticColumns; ++p) {
+      row[p + 1 < kSemanticColumns ? kSemanticClasses[p] : "none"] = RoundTo(s.confusion[g][p], 3);
+    }
+    confusion[kSemanticClasses[g]] = row;
+    gt[kSemanticClasses[g]] = RoundTo(s.gt_area[g], 3);
+    predicted[kSemanticClasses[g]] = RoundTo(s.predicted_area[g], 3);
+  }
+  return {{"confusion", confusion}, {"gt_area", gt}, {"predicted_area", predicted},
+          {"doors", {{"tp", s.door_tp}, {"fp", s.door_fp}, {"fn", s.door_fn}}}};
+}
+
+// The semantic columns of a results row: the class's intersection and union [px^2]
+// (blank for "all" and without labels) and, on the door row, the door counts.
+std::string SemanticCsv(const std::optional<SemanticScores>& s, const std::string& c) {
+  const int k = SemanticClassIndex(c);
+  if (!s || k < 0) return ",,,,";
+  std::string out = Csv(s->Intersection(k), 3) + "," + Csv(s->Union(k), 3) + ",";
+  if (c == "door") {
+    out += std::to_string(s->door_tp) + "," + std::to_string(s->door_fp) + "," +
+           std::to_string(s->door_fn);
+  } else {
+    out += ",,";
+  }
+  return out;
+}
+
 const char* const kOracleCsvColumns =
     "oracle_gt_lines,oracle_detected_lines,oracle_kept_faces,loss_holes,loss_fragments,"
     "loss_absorbed,loss_spill";
@@ -149,6 +181,31 @@ Json FrameLighting(const PreparedFrame& frame) {
   return l;
 }
 
+// Per method: semantic IoU per class over the frame set and door detection P / R / F1.
+std::string FormatSemanticTable(const SuiteResult& result) {
+  std::ostringstream out;
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "\n%-18s %7s %7s %7s %7s %7s %7s %7s\n", "class IoU",
+                "floor", "ceiling", "wall", "door", "door.P", "door.R", "door.F1");
+  out << buf;
+  for (const std::string& m : result.methods) {
+    const std::optional<SemanticScores> s = SumSemantics(result, m);
+    if (!s) {
+      std::snprintf(buf, sizeof(buf), "%-18s (no region classes)\n", m.c_str());
+    } else {
+      auto v = [](double x) { return std::isfinite(x) ? Csv(x, 3) : std::string("-"); };
+      std::snprintf(buf, sizeof(buf), "%-18s %7s %7s %7s %7s %7s %7s %7s\n", m.c_str(),
+                    v(s->Iou(0)).c_str(), v(s->Iou(1)).c_str(), v(s->Iou(2)).c_str(),
+                    v(s->Iou(3)).c_str(), v(s->DoorPrecision()).c_str(),
+                    v(s->DoorRecall()).c_str(), v(s->DoorF1()).c_str());
+    }
+    out << buf;
+  }
+  out << "(class IoU: pixel IoU of each class, intersections and unions summed over frames; "
+         "doors: one-to-one at IoU >= 0.5)\n";
+  return out.str();
+}
+
 }  // namespace
 
 bool EvalOptions::Check(std::string* error) const {
@@ -164,6 +221,7 @@ bool EvalOptions::Check(std::string* error) const {
   }
   if (repeats < 1) return fail("--repeats must be >= 1, got " + std::to_string(repeats));
   LINESEG_OPTION_NESTED(regions);
+  LINESEG_OPTION_NESTED(semantic);
   LINESEG_OPTION_NESTED(lines);
   return true;
 }
@@ -171,7 +229,8 @@ bool EvalOptions::Check(std::string* error) const {
 MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
                                     bool has_lines, const EvalOptions& options) {
   MethodFrameResult out;
-  out.regions = ScoreRegions(MetricObjects(gt), s.regions, options.regions);
+  const std::vector<GroundTruthObject> objects = MetricObjects(gt);
+  out.regions = ScoreRegions(objects, s.regions, options.regions);
   const RegionScores& rs = out.regions;
 
   for (const std::string& c : kResultClasses) {
@@ -193,6 +252,13 @@ MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segme
     std::vector<LineSegment> truth;
     for (const scenegen::GtLine& l : gt.lines) truth.push_back(l.segment);
     out.lines = ScoreLines(truth, s.lines, options.lines);
+  }
+  const bool labelled = std::any_of(s.regions.begin(), s.regions.end(),
+                                    [](const Region& r) { return r.label.has_value(); });
+  if (labelled) {
+    SemanticMetricOptions semantic = options.semantic;
+    semantic.min_object_area_px2 = options.regions.min_object_area_px2;
+    out.semantics = ScoreSemantics(objects, s.regions, semantic);
   }
   out.n_regions = static_cast<int>(s.regions.size());
   out.n_lines = static_cast<int>(s.lines.size());
@@ -286,6 +352,7 @@ Json ResultsToJson(const SuiteResult& result) {
                                 : Json(nullptr);
       if (!m.segmentation_file.empty()) jm["segmentation"] = m.segmentation_file;
       if (m.oracle) AddOracleJson(m, &jm);
+      jm["semantic"] = m.semantics ? SemanticJson(*m.semantics) : Json(nullptr);
       methods[name] = jm;
     }
     frames.push_back({{"scene", f.spec.scene},
@@ -338,7 +405,8 @@ std::string ResultsToCsv(const SuiteResult& result) {
         const OracleRow o = m.oracle ? OracleRowOf(*m.oracle, c) : OracleRow{};
         t << "," << Csv(o.gt_lines) << "," << Csv(o.detected_lines) << "," << Csv(o.kept_faces)
           << "," << Csv(o.loss.holes) << "," << Csv(o.loss.fragments) << ","
-          << Csv(o.loss.absorbed) << "," << Csv(o.loss.spill);
+          << Csv(o.loss.absorbed) << "," << Csv(o.loss.spill) << ","
+          << SemanticCsv(m.semantics, c);
         rows.push_back({SweepAxisName(f.spec.sweep), f.spec.sweep_value, f.spec.scene, name, c, t.str()});
       }
     }
@@ -355,7 +423,7 @@ std::string ResultsToCsv(const SuiteResult& result) {
       "exposure,color_temperature_k,lamp_count,lamp_intensity,sun_enabled,sun_intensity,"
       "floor_gloss,shot_noise,read_noise,";
   out += kOracleCsvColumns;
-  out += "\n";
+  out += ",sem_intersection,sem_union,door_tp,door_fp,door_fn\n";
   for (const Row& r : rows) out += r.text + "\n";
   return out;
 }
@@ -398,7 +466,19 @@ std::string FormatSummaryTable(const SuiteResult& result) {
                 "total per frame)\n",
                 result.frames.size());
   out << buf;
+  out << FormatSemanticTable(result);
   return out.str();
+}
+
+std::optional<SemanticScores> SumSemantics(const SuiteResult& result, const std::string& method) {
+  std::optional<SemanticScores> sum;
+  for (const FrameResult& f : result.frames) {
+    const auto it = f.methods.find(method);
+    if (it == f.methods.end() || !it->second.semantics) continue;
+    if (!sum) sum.emplace();
+    sum->Add(*it->second.semantics);
+  }
+  return sum;
 }
 
 }  // namespace lineseg::eval

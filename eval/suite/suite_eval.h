@@ -19,6 +19,7 @@
 
 #include "eval/metrics/line_metrics.h"
 #include "eval/metrics/region_metrics.h"
+#include "eval/metrics/semantic_metrics.h"
 #include "eval/oracle/frame_oracle.h"
 #include "eval/suite/frames.h"
 #include "eval/suite/method_params.h"
@@ -36,6 +37,7 @@ struct EvalOptions {
   std::vector<std::string> methods = {"paper", "issa"};
   MethodParams params;
   RegionMetricOptions regions;
+  SemanticMetricOptions semantic;  // min_object_area_px2 follows `regions`
   LineMatchOptions lines;
   // Runs per frame and method for the timing medians (>= 1).
   int repeats = 1;
@@ -61,6 +63,8 @@ struct MethodFrameResult {
   std::map<std::string, double> timing_ms;  // total, preprocess, ... (medians)
   std::string segmentation_file;           // relative to the output folder, or ""
   std::optional<FrameOracle> oracle;       // when EvalOptions::oracle applied to the frame
+  // Class scores (eval/metrics/semantic_metrics.h) when the method labelled any region.
+  std::optional<SemanticScores> semantics;
 };
 
 struct FrameResult {
@@ -97,5 +101,9 @@ std::string ResultsToCsv(const SuiteResult& result);
 // Per method: mean IoU per class (over frames where the class has objects), line recall /
 // precision (length-weighted over frames), median ms.
 std::string FormatSummaryTable(const SuiteResult& result);
+
+// One method's class scores summed over every frame of `result`, or nullopt when it
+// labelled no region on any of them.
+std::optional<SemanticScores> SumSemantics(const SuiteResult& result, const std::string& method);
 
 }  // namespace lineseg::eval

@@ -1,5 +1,5 @@
 // The suite harness from known answers: a segmentation equal to the ground truth scores 1,
-// the results files follow lineseg.results/2, frames are rendered once and then reused
+// the results files follow lineseg.results/3, frames are rendered once and then reused
 // exactly by the documented rule.
 #include "eval/suite/suite_eval.h"
 
@@ -150,44 +150,6 @@ TEST(Frames, RenderedOnceThenReusedByTheRule) {
   }
 }
 
-TEST(EvaluateFrames, EveryMethodOnTheSameFrameAndSchemaFiles) {
-  const fs::path dir = TempDir("eval");
-  EvalOptions options;
-  options.methods = {"paper", "issa", "felzenszwalb", "lines:lsd"};
-  const SuiteResult r = EvaluateFrames(OneRandomFrame(), dir / "frames", dir, options);
-  ASSERT_EQ(r.frames.size(), 1u);
-  ASSERT_EQ(r.frames[0].methods.size(), 4u);
-  for (const auto& [m, mr] : r.frames[0].methods) {
-    EXPECT_GT(mr.n_regions, 0) << m;
-    EXPECT_TRUE(fs::exists(dir / mr.segmentation_file)) << m;
-  }
-  EXPECT_FALSE(r.frames[0].methods.at("felzenszwalb").has_lines);
-  const std::string csv = ResultsToCsv(r);
-  EXPECT_EQ(csv.rfind("# schema=lineseg.results/2\nsweep,sweep_value,scene,method,class,", 0), 0u);
-  // 4 methods x 5 classes rows, each with the header's number of columns.
-  std::istringstream lines(csv);
-  std::string line;
-  std::getline(lines, line);
-  std::getline(lines, line);
-  const auto columns = std::count(line.begin(), line.end(), ',');
-  int rows = 0;
-  while (std::getline(lines, line)) {
-    ++rows;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
-    // Without --oracle: the 7 oracle columns, the last of each row, are empty.
-    EXPECT_THAT(line, ::testing::EndsWith(",,,,,,,"));
-  }
-  EXPECT_EQ(rows, 20);
-  const nlohmann::json j = ResultsToJson(r);
-  EXPECT_EQ(j["schema"], "lineseg.results/2");
-  // Without --oracle: no oracle fields.
-  EXPECT_FALSE(j["oracle"].get<bool>());
-  EXPECT_FALSE(j["frames"][0]["methods"]["paper"]["classes"]["all"].contains("oracle"));
-  EXPECT_TRUE(fs::exists(dir / j["frames"][0]["image"].get<std::string>()));
-  EXPECT_TRUE(fs::exists(dir / j["frames"][0]["gt"].get<std::string>()));
-  EXPECT_THAT(FormatSummaryTable(r), HasSubstr("lines:lsd"));
-}
-
 // The cell of a results CSV in the row of (method, class) and column `name` ("" when
 // empty).
 std::string CsvCell(const std::string& csv, const std::string& method, const std::string& cls,
@@ -213,6 +175,61 @@ std::string CsvCell(const std::string& csv, const std::string& method, const std
   ADD_FAILURE() << "no row " << method << " " << cls;
   return "";
 }
+
+TEST(EvaluateFrames, EveryMethodOnTheSameFrameAndSchemaFiles) {
+  const fs::path dir = TempDir("eval");
+  EvalOptions options;
+  options.methods = {"paper", "issa", "felzenszwalb", "lines:lsd"};
+  const SuiteResult r = EvaluateFrames(OneRandomFrame(), dir / "frames", dir, options);
+  ASSERT_EQ(r.frames.size(), 1u);
+  ASSERT_EQ(r.frames[0].methods.size(), 4u);
+  for (const auto& [m, mr] : r.frames[0].methods) {
+    EXPECT_GT(mr.n_regions, 0) << m;
+    EXPECT_TRUE(fs::exists(dir / mr.segmentation_file)) << m;
+  }
+  EXPECT_FALSE(r.frames[0].methods.at("felzenszwalb").has_lines);
+  const std::string csv = ResultsToCsv(r);
+  EXPECT_EQ(csv.rfind("# schema=lineseg.results/3\nsweep,sweep_value,scene,method,class,", 0), 0u);
+  // 4 methods x 5 classes rows, each with the header's number of columns.
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  std::getline(lines, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
+  }
+  EXPECT_EQ(rows, 20);
+  // Without --oracle the oracle columns are empty; every method classes its regions, so
+  // the class rows carry their pixel intersection and union, the door row the door counts.
+  for (const std::string& m : options.methods) {
+    EXPECT_EQ(CsvCell(csv, m, "wall", "oracle_detected_lines"), "") << m;
+    EXPECT_EQ(CsvCell(csv, m, "door", "loss_holes"), "") << m;
+    EXPECT_NE(CsvCell(csv, m, "wall", "sem_union"), "") << m;
+    EXPECT_GT(std::stod(CsvCell(csv, m, "floor", "sem_union")), 0.0) << m;
+    EXPECT_NE(CsvCell(csv, m, "door", "door_fn"), "") << m;
+    EXPECT_EQ(CsvCell(csv, m, "wall", "door_fn"), "") << m;
+    EXPECT_EQ(CsvCell(csv, m, "all", "sem_union"), "") << m;
+  }
+  const nlohmann::json j = ResultsToJson(r);
+  EXPECT_EQ(j["schema"], "lineseg.results/3");
+  // Without --oracle: no oracle fields.
+  EXPECT_FALSE(j["oracle"].get<bool>());
+  EXPECT_FALSE(j["frames"][0]["methods"]["paper"]["classes"]["all"].contains("oracle"));
+  const nlohmann::json& semantic = j["frames"][0]["methods"]["paper"]["semantic"];
+  ASSERT_TRUE(semantic.is_object());
+  // Every ground-truth pixel of a class is in one confusion cell of its row.
+  double row = 0.0;
+  for (const auto& [p, a] : semantic["confusion"]["wall"].items()) row += a.get<double>();
+  EXPECT_NEAR(row, semantic["gt_area"]["wall"].get<double>(), 0.01);
+  EXPECT_THAT(FormatSummaryTable(r), HasSubstr("door.F1"));
+  EXPECT_TRUE(fs::exists(dir / j["frames"][0]["image"].get<std::string>()));
+  EXPECT_TRUE(fs::exists(dir / j["frames"][0]["gt"].get<std::string>()));
+  EXPECT_THAT(FormatSummaryTable(r), HasSubstr("lines:lsd"));
+}
+
 
 TEST(EvaluateFrames, OracleGivesCeilingsToFaceMethodsAndTheLossToEvery) {
   const fs::path dir = TempDir("oracle");

@@ -33,7 +33,7 @@ import zlib
 
 import numpy as np
 
-SCHEMA = "lineseg.results/2"
+SCHEMA = "lineseg.results/3"
 W, H = 384, 288
 SEED = 20261214  # fixed seed of every jitter below
 
@@ -127,6 +127,7 @@ def fmt(x):
 
 
 ORACLE_SEED = SEED + 1
+SEMANTIC_SEED = SEED + 2
 # method -> share of the headroom above the previous stage that each ceiling adds:
 # (kept faces over the result, detected lines over kept faces, ground-truth lines over
 # detected lines).
@@ -149,6 +150,42 @@ def oracle_cells(rng, method, sweep, mean_iou):
     return ceilings + loss
 
 
+# Region classes: each class's semantic IoU sits this much above the method's mean matched
+# IoU of the class (a wall cut in two still has every pixel classed wall).
+SEMANTIC_LIFT = {"paper": 0.12, "issa": 0.08, "felzenszwalb": 0.05}
+SEMANTIC_CLASSES = ("floor", "ceiling", "wall", "door", "other")
+
+
+def semantic_cells(rng, method, per_class, doors_iou):
+    """({class: (I, U)} for CLASSES, door (tp, fp, fn), the results.json "semantic"
+    object) of one frame and method, consistent with each other: the confusion row of a
+    class holds I on its diagonal and spreads the rest over the other classes and none."""
+    cells, gt_area, predicted = {}, {}, {}
+    confusion = {g: {p: 0.0 for p in SEMANTIC_CLASSES + ("none",)} for g in SEMANTIC_CLASSES}
+    for cls in SEMANTIC_CLASSES:
+        area = float(rng.randint(4000, 40000)) if cls in per_class else 1500.0
+        ious = per_class.get(cls, [0.5])
+        iou = clamp01(sum(ious) / len(ious) + SEMANTIC_LIFT[method] + rng.gauss(0.0, 0.02))
+        pred = area * (1.0 + rng.uniform(-0.1, 0.1))
+        inter = min(area, pred, iou * (area + pred) / (1.0 + iou))
+        cells[cls] = (inter, area + pred - inter)
+        gt_area[cls], predicted[cls] = area, pred
+        confusion[cls][cls] = inter
+        others = [p for p in SEMANTIC_CLASSES + ("none",) if p != cls]
+        weights = [rng.uniform(0.2, 1.0) for _ in others]
+        for p, w in zip(others, weights):
+            confusion[cls][p] = (area - inter) * w / sum(weights)
+    tp = sum(1 for i in doors_iou if i >= 0.5)
+    fp = rng.randint(0, 1)
+    door = (tp, fp, len(doors_iou) - tp)
+    semantic = {"confusion": {g: {p: round(v, 3) for p, v in row.items()}
+                              for g, row in confusion.items()},
+                "gt_area": {c: round(v, 3) for c, v in gt_area.items()},
+                "predicted_area": {c: round(v, 3) for c, v in predicted.items()},
+                "doors": {"tp": door[0], "fp": door[1], "fn": door[2]}}
+    return cells, door, semantic
+
+
 def frames():
     yield ("none", 0.0)
     for sweep, values in SWEEP_VALUES.items():
@@ -164,7 +201,9 @@ def make_results(out):
               "line_precision", "line_f", "n_regions", "n_lines", "ms_total"] + \
              ["ms_" + s for s in STAGE_MS["paper"]] + list(DEFAULT_LIGHTING) + \
              ["oracle_gt_lines", "oracle_detected_lines", "oracle_kept_faces", "loss_holes",
-              "loss_fragments", "loss_absorbed", "loss_spill"]
+              "loss_fragments", "loss_absorbed", "loss_spill"] + \
+             ["sem_intersection", "sem_union", "door_tp", "door_fp", "door_fn"]
+    semantic_rng = random.Random(SEMANTIC_SEED)
     rows, json_frames = [], []
     for sweep, value in frames():
         for scene in SCENES:
@@ -206,6 +245,9 @@ def make_results(out):
                         rng.gauss(0.0, 0.05))) for s, v in STAGE_MS[method].items()}
                     total = sum(v for v in stage_ms.values() if not math.isnan(v)) * 1.03
                 n_regions = int(7 + rng.randint(0, 6))
+                sem_cells, door_counts, semantic = semantic_cells(
+                    semantic_rng, method, {c: v for c, v in per_class.items() if v},
+                    per_class["door"])
                 classes_json = {}
                 all_ious = [i for c in CLASSES for i in per_class[c]]
                 for cls in CLASSES + ("all",):
@@ -228,7 +270,10 @@ def make_results(out):
                                  n_lines, fmt(total)] +
                                 [fmt(stage_ms[s]) for s in STAGE_MS["paper"]] +
                                 [fmt(light[k]) for k in DEFAULT_LIGHTING] +
-                                [fmt(v) for v in oracle])
+                                [fmt(v) for v in oracle] +
+                                ([fmt(sem_cells[cls][0]), fmt(sem_cells[cls][1])]
+                                 if cls != "all" else ["", ""]) +
+                                (list(door_counts) if cls == "door" else ["", "", ""]))
                 timing = {s: round(v, 4) for s, v in stage_ms.items() if not math.isnan(v)}
                 timing["total"] = round(total, 4)
                 lines = ({} if math.isnan(recall) else
@@ -236,7 +281,8 @@ def make_results(out):
                           "f": round(line_f, 4)})
                 frame["methods"][method] = {
                     "objects": objects, "classes": classes_json, "lines": lines,
-                    "timing_ms": timing, "segmentation": f"frames/{scene}/{method}.json"}
+                    "timing_ms": timing, "segmentation": f"frames/{scene}/{method}.json",
+                    "semantic": semantic}
             json_frames.append(frame)
     rows.sort(key=lambda r: (r[0], float(r[1]), r[2], r[3], r[4]))
     with open(os.path.join(out, "results.csv"), "w", newline="") as handle:
