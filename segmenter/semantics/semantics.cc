@@ -30,6 +30,7 @@ RegionClass RegionClassFromName(const std::string& name, const std::string& wher
 bool SemanticsOptions::Check(std::string* error) const {
   LINESEG_OPTION_IN_OPEN_BELOW("semantics", edge_angle_deg, 0.0, 30.0);
   LINESEG_OPTION_IN("semantics", plane_tolerance, 0.0, 0.5);
+  LINESEG_OPTION_IN("semantics", outline_tolerance_px, 0.0, 10.0);
   LINESEG_OPTION_IN("semantics", wall_min_vertical, 0.0, 1.0);
   LINESEG_OPTION_IN("semantics", door_min_vertical, 0.0, 1.0);
   LINESEG_OPTION_GT("semantics", door_min_aspect, 0.0);
@@ -109,6 +110,54 @@ bool IsVertical(const Vec2& a, const Vec2& b, const Reference& r, double sin_tol
 
 double Clamp01(double v) { return std::max(0.0, std::min(1.0, v)); }
 
+// Douglas-Peucker on the open chain ring[first..last] (indices mod n): keeps the vertices
+// farther than `tolerance` from the chord of their sub-chain.
+void SimplifyChain(const Ring& ring, size_t first, size_t last, double tolerance,
+                   std::vector<bool>* keep) {
+  const size_t n = ring.size();
+  const Vec2& a = ring[first % n];
+  const Vec2& b = ring[last % n];
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  double worst = -1;
+  size_t at = first;
+  for (size_t k = first + 1; k < last; ++k) {
+    const Vec2 p = ring[k % n] - a;
+    const double dist = len > 0 ? std::abs(d.x() * p.y() - d.y() * p.x()) / len : p.norm();
+    if (dist > worst) {
+      worst = dist;
+      at = k;
+    }
+  }
+  if (worst <= tolerance) return;
+  (*keep)[at % n] = true;
+  SimplifyChain(ring, first, at, tolerance, keep);
+  SimplifyChain(ring, at, last, tolerance, keep);
+}
+
+// The ring with its pixel staircases straightened: Douglas-Peucker at `tolerance` px on
+// the two chains between vertex 0 and the vertex farthest from it. An outline of a line
+// method (straight edges) keeps its corners; a pixel method's outline (steps along pixel
+// borders) becomes the straight boundary it traces, so that its edge directions mean the
+// same as a line method's.
+Ring Straightened(const Ring& ring, double tolerance) {
+  const size_t n = ring.size();
+  if (n < 4 || tolerance <= 0) return ring;
+  size_t far = 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((ring[k] - ring[0]).squaredNorm() > (ring[far] - ring[0]).squaredNorm()) far = k;
+  }
+  std::vector<bool> keep(n, false);
+  keep[0] = keep[far] = true;
+  SimplifyChain(ring, 0, far, tolerance, &keep);
+  SimplifyChain(ring, far, n, tolerance, &keep);
+  Ring out;
+  for (size_t k = 0; k < n; ++k) {
+    if (keep[k]) out.push_back(ring[k]);
+  }
+  return out.size() >= 3 ? out : ring;
+}
+
 RegionLabel Classify(const MultiPolygon& region, int width, int height, const Reference& ref,
                      const SemanticsOptions& o) {
   const double sin_tol = std::sin(o.edge_angle_deg * M_PI / 180.0);
@@ -117,10 +166,11 @@ RegionLabel Classify(const MultiPolygon& region, int width, int height, const Re
   for (const Polygon& p : region) {
     area += std::abs(SignedArea(p.outer));
     below += AreaBelow(p.outer, ref);
-    const size_t n = p.outer.size();
+    const Ring outline = Straightened(p.outer, o.outline_tolerance_px);
+    const size_t n = outline.size();
     for (size_t i = 0; i < n; ++i) {
-      const Vec2& a = p.outer[i];
-      const Vec2& b = p.outer[(i + 1) % n];
+      const Vec2& a = outline[i];
+      const Vec2& b = outline[(i + 1) % n];
       min_x = std::min(min_x, a.x());
       max_x = std::max(max_x, a.x());
       min_y = std::min(min_y, a.y());

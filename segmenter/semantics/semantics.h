@@ -12,6 +12,9 @@
 //    (`position alone`, confidences halved).
 //  * below(R): the fraction of R's area on the downward side of the horizon (each outer ring
 //    clipped by the half-plane, Sutherland-Hodgman, shoelace areas).
+//  * Outline: each outer ring straightened first (Douglas-Peucker at outline_tolerance_px),
+//    so that a pixel method's staircase along a slanted boundary counts as that boundary's
+//    direction, not as unit steps that are half vertical.
 //  * Boundary orientation: every outline edge not lying on the image border (both ends
 //    within 1 px of one border) is vertical when it points at the vertical vanishing point
 //    K d0 within edge_angle_deg (the angle between the edge and the line from its midpoint
@@ -54,6 +57,10 @@ struct SemanticsOptions {
   // Floor and ceiling: at most this fraction of the area on the wrong side of the horizon,
   // [0, 0.5]. Lines meeting the horizon at the vanishing point put a few pixels across it.
   double plane_tolerance = 0.1;
+  // Outlines are straightened at this distance [px], [0, 10] (0: as they are) before their
+  // edge directions are measured. 1.5 px: a staircase along pixel borders deviates by at
+  // most 1 px from the line it traces, and a line method's corners lie much farther out.
+  double outline_tolerance_px = 1.5;
   // A region with at least this fraction of vertical inner boundary is a wall (or door),
   // [0, 1]: floor and ceiling outlines run along depth and cross directions only.
   double wall_min_vertical = 0.25;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 
 namespace lineseg {
@@ -47,6 +50,47 @@ Corridor MakeCorridor() {
                 Vec2(80, LineY(-0.5, 270, 80)), Vec2(20, LineY(-0.5, 270, 20)));
   c.whole = {Polygon{ImageRectangle(kW, kH), {}}};
   return c;
+}
+
+// The outline a pixel method gives a straight boundary from a to b: unit steps along pixel
+// borders (x, y at half-integers), one column at a time.
+void AppendStaircase(const Vec2& a, const Vec2& b, Ring* ring) {
+  const int steps = static_cast<int>(std::round(std::abs(b.x() - a.x())));
+  const double dir = b.x() > a.x() ? 1.0 : -1.0;
+  auto border = [](double y) { return std::round(y + 0.5) - 0.5; };
+  double y = border(a.y());
+  ring->push_back(Vec2(a.x(), y));
+  for (int k = 1; k <= steps; ++k) {
+    const double x = a.x() + dir * k;
+    ring->push_back(Vec2(x, y));
+    const double next = border(a.y() + (b.y() - a.y()) * k / steps);
+    if (next != y) ring->push_back(Vec2(x, next));
+    y = next;
+  }
+}
+
+TEST(Semantics, APixelOutlineIsClassedLikeTheStraightOne) {
+  // The corridor's floor as Felzenszwalb outlines it: its two slanted sides in unit steps.
+  const Vec2 bl(-0.5, kH - 0.5), br(kW - 0.5, kH - 0.5);
+  const Vec2 far_r(std::round(Toward(br, 0.5).x()) - 0.5, Toward(br, 0.5).y());
+  const Vec2 far_l(std::round(Toward(bl, 0.5).x()) - 0.5, Toward(bl, 0.5).y());
+  // bl -> br along the bottom border, up the right side to far_r, across the top edge to
+  // far_l, down the left side back to bl (walked from bl and reversed).
+  Ring ring{bl};
+  AppendStaircase(br, far_r, &ring);
+  Ring left;
+  AppendStaircase(bl, far_l, &left);
+  ring.insert(ring.end(), left.rbegin(), left.rend() - 1);
+  ASSERT_GT(ring.size(), 200u);
+  const MultiPolygon floor{Polygon{ring, {}}};
+  EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), SemanticsOptions{})[0]
+                .region_class,
+            RegionClass::kFloor);
+  // Measured on the steps themselves, half the inner boundary is vertical: a wall.
+  SemanticsOptions raw;
+  raw.outline_tolerance_px = 0.0;
+  EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), raw)[0].region_class,
+            RegionClass::kWall);
 }
 
 TEST(Semantics, ClassesOfACorridorFromItsFrame) {
