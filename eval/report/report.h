@@ -17,7 +17,7 @@
 // tests.
 // Layout of DIR:
 //   frames/         the frames the page shows (gallery, panels), or all with --keep-frames
-//   eval/           run.json, records.jsonl, results.json, results.csv (lineseg.results/2),
+//   eval/           run.json, records.jsonl, results.json, results.csv (lineseg.results/3),
 //                   segmentations/ of the gallery frames
 //   panels/         the Fig. 6 panels of the first plain frame (paper's method)
 //   plots/, index.html   written by reports/make_report.py

@@ -130,6 +130,57 @@ double LightingValue(const Json& lighting, const std::vector<std::string>& path)
   return j->is_number() ? j->get<double>() : kNaN;
 }
 
+// A frame's (or a frame set's) class scores as JSON (RESULTS_SCHEMA.md, "Semantic"):
+// areas rounded to 1/1000 px^2 in results.json (`round`), at full precision in the sums.
+Json SemanticJson(const SemanticScores& s, bool round) {
+  auto v = [&](double x) { return round ? RoundTo(x, 3) : x; };
+  Json confusion = Json::object(), gt = Json::object(), predicted = Json::object();
+  for (size_t g = 0; g < kSemanticClasses.size(); ++g) {
+    Json row = Json::object();
+    for (int p = 0; p < kSemanticColumns; ++p)
+      row[p + 1 < kSemanticColumns ? kSemanticClasses[p] : "none"] = v(s.confusion[g][p]);
+    confusion[kSemanticClasses[g]] = row;
+    gt[kSemanticClasses[g]] = v(s.gt_area[g]);
+    predicted[kSemanticClasses[g]] = v(s.predicted_area[g]);
+  }
+  return {{"confusion", confusion}, {"gt_area", gt}, {"predicted_area", predicted},
+          {"doors", {{"tp", s.door_tp}, {"fp", s.door_fp}, {"fn", s.door_fn}}}};
+}
+
+// The inverse of SemanticJson (for summed records).
+SemanticScores SemanticFromJson(const Json& j) {
+  SemanticScores s;
+  for (size_t g = 0; g < kSemanticClasses.size(); ++g) {
+    const Json& row = j.at("confusion").at(kSemanticClasses[g]);
+    for (int p = 0; p < kSemanticColumns; ++p)
+      s.confusion[g][p] = row.at(p + 1 < kSemanticColumns ? kSemanticClasses[p] : "none").get<double>();
+    s.gt_area[g] = j.at("gt_area").at(kSemanticClasses[g]).get<double>();
+    s.predicted_area[g] = j.at("predicted_area").at(kSemanticClasses[g]).get<double>();
+  }
+  s.door_tp = static_cast<int>(j.at("doors").at("tp").get<double>());
+  s.door_fp = static_cast<int>(j.at("doors").at("fp").get<double>());
+  s.door_fn = static_cast<int>(j.at("doors").at("fn").get<double>());
+  return s;
+}
+
+Json NumberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+// The semantic columns of a results row from a record's "semantic" (null without classes):
+// the class's intersection and union [px^2] (blank for "all"), on the door row the counts.
+std::string SemanticCsv(const Json& semantic, const std::string& c) {
+  const int k = SemanticClassIndex(c);
+  if (!semantic.is_object() || k < 0) return ",,,,";
+  const SemanticScores s = SemanticFromJson(semantic);
+  std::string out = Csv(s.Intersection(k), 3) + "," + Csv(s.Union(k), 3) + ",";
+  if (c == "door") {
+    out += std::to_string(s.door_tp) + "," + std::to_string(s.door_fp) + "," +
+           std::to_string(s.door_fn);
+  } else {
+    out += ",,";
+  }
+  return out;
+}
+
 // Adds `from` into `*into`: numbers add, objects and arrays element-wise (recursively);
 // a key or element `into` lacks is copied.
 void AddSums(const Json& from, Json* into) {
@@ -182,7 +233,7 @@ Json AdditiveSums(const MethodFrameResult& m) {
     class_iou[c] = {{"sum", has ? cm.mean_iou : 0.0}, {"frames", has ? 1 : 0}};
   }
   const LineScores& l = m.lines;  // zeros for a method without lines
-  return {{"frames", 1},
+  Json sums = {{"frames", 1},
           {"class_iou", class_iou},
           {"lines",
            {{"gt_length", l.gt_length},
@@ -193,6 +244,8 @@ Json AdditiveSums(const MethodFrameResult& m) {
             {"detected_segments", l.detected_segments}}},
           {"ms_total", m.timing_ms.count("total") ? m.timing_ms.at("total") : 0.0},
           {"cpu_ms_total", m.timing_ms.count("cpu_total") ? m.timing_ms.at("cpu_total") : 0.0}};
+  if (m.semantics) sums["semantic"] = SemanticJson(*m.semantics, false);
+  return sums;
 }
 
 Json MethodResultJson(const MethodFrameResult& m) {
@@ -219,6 +272,7 @@ Json MethodResultJson(const MethodFrameResult& m) {
                             : Json(nullptr);
   if (!m.segmentation_file.empty()) jm["segmentation"] = m.segmentation_file;
   if (m.oracle) AddOracleJson(m, &jm);
+  jm["semantic"] = m.semantics ? SemanticJson(*m.semantics, true) : Json(nullptr);
   return jm;
 }
 
@@ -450,7 +504,18 @@ Json SummaryReducer::ToJson() const {
       iou[c] = frames > 0 ? Json(D(v, "sum") / frames) : Json(nullptr);
     }
     const bool lines = MethodHasLines(m) && s.contains("lines");
+    Json classes = nullptr, doors = nullptr;
+    if (s.contains("semantic")) {
+      const SemanticScores sem = SemanticFromJson(s.at("semantic"));
+      classes = Json::object();
+      for (int c = 0; c < 4; ++c) classes[kSemanticClasses[c]] = NumberOrNull(sem.Iou(c));
+      doors = {{"precision", NumberOrNull(sem.DoorPrecision())},
+               {"recall", NumberOrNull(sem.DoorRecall())},
+               {"f1", NumberOrNull(sem.DoorF1())}};
+    }
     out[m] = {{"frames", s.at("frames")},
+              {"class_iou", classes},
+              {"doors", doors},
               {"sums", s},
               {"mean_iou", iou},
               {"line_recall", lines ? Json(LinesRatio(s.at("lines"), "gt_covered_length", "gt_length")) : Json(nullptr)},
@@ -492,6 +557,30 @@ std::string SummaryReducer::FormatTable() const {
                 "total per frame)\n",
                 frames);
   out << buf;
+  std::snprintf(buf, sizeof(buf), "\n%-18s %7s %7s %7s %7s %7s %7s %7s\n", "class IoU",
+                "floor", "ceiling", "wall", "door", "door.P", "door.R", "door.F1");
+  out << buf;
+  for (const std::string& m : methods_) {
+    if (!summary.contains(m)) continue;
+    const Json& s = summary[m];
+    if (s["class_iou"].is_null()) {
+      std::snprintf(buf, sizeof(buf), "%-18s (no region classes)\n", m.c_str());
+    } else {
+      auto v = [](const Json& j, const char* k) {
+        const double x = D(j, k);
+        return std::isfinite(x) ? Csv(x, 3) : std::string("-");
+      };
+      const Json& c = s["class_iou"];
+      const Json& d = s["doors"];
+      std::snprintf(buf, sizeof(buf), "%-18s %7s %7s %7s %7s %7s %7s %7s\n", m.c_str(),
+                    v(c, "floor").c_str(), v(c, "ceiling").c_str(), v(c, "wall").c_str(),
+                    v(c, "door").c_str(), v(d, "precision").c_str(), v(d, "recall").c_str(),
+                    v(d, "f1").c_str());
+    }
+    out << buf;
+  }
+  out << "(class IoU: pixel IoU of each class, intersections and unions summed over frames; "
+         "doors: one-to-one at IoU >= 0.5)\n";
   return out.str();
 }
 
@@ -506,7 +595,7 @@ std::string CsvHeader() {
       "exposure,color_temperature_k,lamp_count,lamp_intensity,sun_enabled,sun_intensity,"
       "floor_gloss,shot_noise,read_noise,";
   out += kOracleCsvColumns;
-  out += "\n";
+  out += ",sem_intersection,sem_union,door_tp,door_fp,door_fn\n";
   return out;
 }
 
@@ -548,7 +637,7 @@ std::string CsvRowsOfRecord(const Json& rec) {
     row << "," << Csv(D(o, "gt_lines")) << "," << Csv(D(o, "detected_lines")) << ","
         << Csv(D(o, "kept_faces")) << "," << Csv(D(loss, "holes")) << ","
         << Csv(D(loss, "fragments")) << "," << Csv(D(loss, "absorbed")) << ","
-        << Csv(D(loss, "spill"));
+        << Csv(D(loss, "spill")) << "," << SemanticCsv(m.value("semantic", Json(nullptr)), c);
     out += row.str() + "\n";
   }
   return out;

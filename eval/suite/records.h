@@ -9,7 +9,7 @@
 //                  scoring, shard); --resume and `lineseg eval merge` refuse records of a
 //                  different run
 //   records.jsonl  lineseg.record/1, one line per (frame, method), in completion order
-//   results.json, results.csv   lineseg.results/2, written from the records at the end
+//   results.json, results.csv   lineseg.results/3, written from the records at the end
 //
 // Crash safety: a record is one write(2) of one whole line to a file opened O_APPEND, so a
 // killed process (even kill -9) leaves whole lines plus at most one torn last line (a line
@@ -147,7 +147,7 @@ struct RecordSource {
   std::filesystem::path file, base_dir;
 };
 
-// Writes out_dir/results.json and results.csv (lineseg.results/2) from the records of
+// Writes out_dir/results.json and results.csv (lineseg.results/3) from the records of
 // `sources`, frames in run order, methods in run.methods order, and returns the summary.
 // Exactly the frames `indices` must have a record of every method (else Error naming how
 // many are missing and the first one); a record of another frame, a duplicate or a record

@@ -5,6 +5,7 @@
 
 #include <opencv2/core/version.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -69,6 +70,7 @@ bool EvalOptions::Check(std::string* error) const {
   }
   if (repeats < 1) return fail("--repeats must be >= 1, got " + std::to_string(repeats));
   LINESEG_OPTION_NESTED(regions);
+  LINESEG_OPTION_NESTED(semantic);
   LINESEG_OPTION_NESTED(lines);
   return true;
 }
@@ -76,7 +78,8 @@ bool EvalOptions::Check(std::string* error) const {
 MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
                                     bool has_lines, const EvalOptions& options) {
   MethodFrameResult out;
-  out.regions = ScoreRegions(MetricObjects(gt), s.regions, options.regions);
+  const std::vector<GroundTruthObject> objects = MetricObjects(gt);
+  out.regions = ScoreRegions(objects, s.regions, options.regions);
   const RegionScores& rs = out.regions;
 
   for (const std::string& c : kResultClasses) {
@@ -98,6 +101,13 @@ MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segme
     std::vector<LineSegment> truth;
     for (const scenegen::GtLine& l : gt.lines) truth.push_back(l.segment);
     out.lines = ScoreLines(truth, s.lines, options.lines);
+  }
+  const bool labelled = std::any_of(s.regions.begin(), s.regions.end(),
+                                    [](const Region& r) { return r.label.has_value(); });
+  if (labelled) {
+    SemanticMetricOptions semantic = options.semantic;
+    semantic.min_object_area_px2 = options.regions.min_object_area_px2;
+    out.semantics = ScoreSemantics(objects, s.regions, semantic);
   }
   out.n_regions = static_cast<int>(s.regions.size());
   out.n_lines = static_cast<int>(s.lines.size());
