@@ -261,9 +261,11 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   ScaleToInput(image.size(), input.cols, input.rows, &s);
   if (entry.HasLines()) AddManhattanFrame(options.paper.manhattan, &s);
   // Classes for every method's regions; the pixel methods have no lines, so no frame, and
-  // are classed by position alone.
+  // are classed by position alone, their outlines (pixel staircases) straightened first.
   if (options.paper.manhattan.enabled && !options.lines_only) {
-    ClassifySegmentedRegions(SemanticsOptions{}, &s);
+    SemanticsOptions semantics;
+    if (!entry.HasLines()) semantics.outline_tolerance_px = kPixelOutlineTolerancePx;
+    ClassifySegmentedRegions(semantics, &s);
   }
   s.params = MethodOptionsToJson(options);
   s.timing_ms.total = MsSince(t_total);

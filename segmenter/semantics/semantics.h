@@ -50,6 +50,13 @@ const char* RegionClassName(RegionClass c);
 // Throws Error naming `where` for another name.
 RegionClass RegionClassFromName(const std::string& name, const std::string& where);
 
+// The straightening of a pixel method's outline [px]: a staircase along pixel borders lies
+// within 1 px of the line it traces, and the corners of a real boundary much farther out.
+// Measured (lineseg eval, class IoU of Felzenszwalb): floor 0.025 -> 0.586 and ceiling
+// 0.009 -> 0.784 on the training seeds 17, 0.014 -> 0.548 and 0.018 -> 0.806 on the
+// validation seeds 1001.
+inline constexpr double kPixelOutlineTolerancePx = 1.5;
+
 struct SemanticsOptions {
   // An outline edge counts as vertical within this angle [deg], (0, 30]. 4 degrees: the
   // Manhattan stage's 2 degrees plus the outline's snapping on short edges.
@@ -58,9 +65,9 @@ struct SemanticsOptions {
   // [0, 0.5]. Lines meeting the horizon at the vanishing point put a few pixels across it.
   double plane_tolerance = 0.1;
   // Outlines are straightened at this distance [px], [0, 10] (0: as they are) before their
-  // edge directions are measured. 1.5 px: a staircase along pixel borders deviates by at
-  // most 1 px from the line it traces, and a line method's corners lie much farther out.
-  double outline_tolerance_px = 1.5;
+  // edge directions are measured. 0 for line methods, whose outlines are straight by
+  // construction; kPixelOutlineTolerancePx for pixel methods.
+  double outline_tolerance_px = 0.0;
   // A region with at least this fraction of vertical inner boundary is a wall (or door),
   // [0, 1]: floor and ceiling outlines run along depth and cross directions only.
   double wall_min_vertical = 0.25;

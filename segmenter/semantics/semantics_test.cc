@@ -83,13 +83,14 @@ TEST(Semantics, APixelOutlineIsClassedLikeTheStraightOne) {
   ring.insert(ring.end(), left.rbegin(), left.rend() - 1);
   ASSERT_GT(ring.size(), 200u);
   const MultiPolygon floor{Polygon{ring, {}}};
+  SemanticsOptions pixel;
+  pixel.outline_tolerance_px = kPixelOutlineTolerancePx;
+  EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), pixel)[0].region_class,
+            RegionClass::kFloor);
+  // Measured on the steps themselves (the default, for line methods), half the inner
+  // boundary is vertical: a wall.
   EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), SemanticsOptions{})[0]
                 .region_class,
-            RegionClass::kFloor);
-  // Measured on the steps themselves, half the inner boundary is vertical: a wall.
-  SemanticsOptions raw;
-  raw.outline_tolerance_px = 0.0;
-  EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), raw)[0].region_class,
             RegionClass::kWall);
 }
 
