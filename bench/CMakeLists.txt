@@ -25,6 +25,10 @@ add_executable(scenegen_bench scenegen_bench.cc)
 target_link_libraries(scenegen_bench PRIVATE lineseg_scenegen_views benchmark::benchmark)
 target_compile_definitions(scenegen_bench PRIVATE LINESEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Render + ground truth over random corridors, split into its parts (issue 15).
+add_executable(render_parts_bench render_parts_bench.cc)
+target_link_libraries(render_parts_bench PRIVATE lineseg_scenegen_views benchmark::benchmark)
+
 # The paper's pipeline (issue 3): per-stage times at 384x288 with cv::Canny as the reference.
 add_executable(segment_bench segment_bench.cc)
 target_link_libraries(segment_bench PRIVATE lineseg_segmenter_pipeline benchmark::benchmark)

@@ -106,6 +106,10 @@ void WriteImage(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
   OIIO::ImageSpec spec(rgb.cols, rgb.rows, rgb.channels(), type);
   spec.attribute("CompressionQuality", jpeg_quality);
   spec.attribute("Software", "lineseg");
+  // PNG at zlib level 1 (OIIO's default is 6): lossless either way, the same pixels read
+  // back; level 1 encodes a 384x288 frame and its 16-bit ids several times faster
+  // (issue 15, bench/render_parts_bench "files") for files about 1.3x larger.
+  spec.attribute("png:compressionLevel", 1);
   // Colours as given (unassociated alpha), as ReadImage reads them back.
   spec.attribute("oiio:UnassociatedAlpha", 1);
   // Encoded into memory, then written by WriteFileAtomic (temporary name, every write

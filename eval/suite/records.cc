@@ -445,7 +445,8 @@ Json SummaryReducer::ToJson() const {
     if (it == sums_.end()) continue;
     const Json& s = it->second;
     Json iou = Json::object();
-    for (const auto& [c, v] : s.value("class_iou", Json::object()).items()) {
+    const Json class_iou = s.value("class_iou", Json::object());
+    for (const auto& [c, v] : class_iou.items()) {
       const double frames = D(v, "frames");
       iou[c] = frames > 0 ? Json(D(v, "sum") / frames) : Json(nullptr);
     }

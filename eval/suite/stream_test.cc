@@ -163,6 +163,10 @@ TEST(StreamedRun, JobsTwoShardsAndResumeGiveThePlainRunsResults) {
   const Json plain = WithoutTimings(RunEval(frames, dir / "plain", 1));
   ASSERT_EQ(plain["frames"].size(), 5u);
   EXPECT_EQ(plain["summary"]["paper"]["frames"].get<double>(), 5.0);
+  // The summary's class means are the mean over frames of the frames' class means.
+  double sum = 0;
+  for (const Json& f : plain["frames"]) sum += f["methods"]["paper"]["classes"]["all"]["mean_iou"].get<double>();
+  EXPECT_NEAR(plain["summary"]["paper"]["mean_iou"]["all"].get<double>(), sum / 5, 1e-6);
   EXPECT_FALSE(fs::exists(dir / "plain" / "frames")) << "frames are kept only when asked";
   // Records: one line per (frame, method).
   size_t lines = 0;

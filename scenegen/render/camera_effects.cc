@@ -138,7 +138,14 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
   const bool noise = effects.shot_noise > 0.0f || effects.read_noise > 0.0f;
   const float shot2 = effects.shot_noise * effects.shot_noise;
   const float read2 = effects.read_noise * effects.read_noise;
-  const auto quantize = std::make_unique<GammaQuantizer>(effects.gamma);
+  // The quantizer's 64k-entry table, built once per thread and gamma (not per frame).
+  thread_local std::unique_ptr<GammaQuantizer> cached;
+  thread_local double cached_gamma = -1.0;
+  if (!cached || cached_gamma != effects.gamma) {
+    cached = std::make_unique<GammaQuantizer>(effects.gamma);
+    cached_gamma = effects.gamma;
+  }
+  const GammaQuantizer* quantize = cached.get();
   cv::Mat image(h, w, CV_8UC3);
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
     for (int j = rows.start; j < rows.end; ++j) {

@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -601,6 +602,12 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   if (!CheckCameraEffects(effects, &error)) throw Error("render: " + error);
   Impl& im = *impl_;
   im.MakeCurrent();
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
+  RenderTiming timing;
+  Clock::time_point t = Clock::now();
   const int w = camera.width, h = camera.height;
   const bool sun = world.sun.enabled && world.sun.intensity > 0.0f &&
                    glm::length(world.sun.direction) > 0.0;
@@ -609,10 +616,15 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   im.UploadWorld(world);
   glm::dmat4 sun_clip_from_world(1.0);
   double sun_texel_m = 0.0;
+  timing.geometry = ms_since(t);
+  t = Clock::now();
   if (sun) {
     sun_clip_from_world = SunClipFromWorld(im.vertices, num_casters, world.sun.direction,
                                            im.options.shadow_map_size, &sun_texel_m);
     im.RenderShadowMap(num_casters, sun_clip_from_world);
+    glFinish();
+    timing.shadow = ms_since(t);
+    t = Clock::now();
   }
 
   // Main pass.
@@ -643,9 +655,16 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   glDrawArrays(GL_TRIANGLES, static_cast<GLint>(num_casters),
                static_cast<GLsizei>(im.vertices.size() - num_casters));
   CheckGlError("rendering the view");
+  glFinish();
+  timing.draw = ms_since(t);
+  t = Clock::now();
 
   RenderedView view = ReadBackView(w, h);
+  timing.readback = ms_since(t);
+  t = Clock::now();
   view.image = ApplyCameraEffects(view.radiance, effects);
+  timing.effects = ms_since(t);
+  view.timing_ms = timing;
   return view;
 }
 

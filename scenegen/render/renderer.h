@@ -12,10 +12,22 @@
 
 namespace lineseg::scenegen {
 
+// Wall time of the parts of one Render call, ms (for the renderer's profile,
+// bench/render_parts_bench.cc). The draw is waited for (glFinish) before the read-back so
+// the two are told apart.
+struct RenderTiming {
+  double geometry = 0;  // clip + triangle fan on the CPU, vertex and material upload
+  double shadow = 0;    // the sun's shadow-map pass (0 without sun)
+  double draw = 0;      // main pass: radiance and instance ids, to completion
+  double readback = 0;  // glReadPixels of both attachments, flip and BGR order
+  double effects = 0;   // ApplyCameraEffects on the CPU
+};
+
 struct RenderedView {
   cv::Mat image;     // CV_8UC3 BGR, after CameraEffects (what a camera would deliver)
   cv::Mat ids;       // CV_16U instance ids rendered by GL (WorldFace::object_id), 0 = nothing
   cv::Mat radiance;  // CV_32FC3 BGR linear radiance before camera effects
+  RenderTiming timing_ms;
 };
 
 // Mesa's software drivers this renderer accepts in GALLIUM_DRIVER (unset = Mesa's default,
