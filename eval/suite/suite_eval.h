@@ -28,7 +28,7 @@
 
 namespace lineseg::eval {
 
-inline constexpr const char* kResultsSchema = "lineseg.results/2";
+inline constexpr const char* kResultsSchema = "lineseg.results/3";
 // The classes of a results row; "all" = every scored object of the frame.
 inline const std::vector<std::string> kResultClasses = {"floor", "ceiling", "wall", "door",
                                                         "all"};
