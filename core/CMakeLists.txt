@@ -9,6 +9,7 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY
 # and lineseg_core, all three: what the harness layers (scenegen/ and up) and tests link.
 lineseg_add_library(core_base
   SOURCES geometry.cc file_io.cc json_io.cc noise.cc process.cc option_table.cc rasterize.cc
+          progress.cc
   DEPS Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 target_include_directories(lineseg_core_base PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
@@ -26,5 +27,5 @@ endif()
 lineseg_add_test(core
   SOURCES geometry_test.cc polygon_ops_test.cc io_test.cc binary_image_test.cc
           disjoint_sets_test.cc timer_test.cc process_test.cc option_table_test.cc
-          noise_test.cc
+          noise_test.cc progress_test.cc
   DEPS lineseg_core)
