@@ -64,10 +64,12 @@ lineseg_add_test(segmenter/objects SOURCES objects/objects_test.cc DEPS lineseg_
 lineseg_add_library(segmenter_pipeline
   SOURCES pipeline/polygon_stages.cc pipeline/pipeline.cc pipeline/options_io.cc
           pipeline/presets.cc pipeline/segmentation_io.cc pipeline/panels.cc
+          pipeline/segmentation_export.cc
   DEPS lineseg_segmenter_lines lineseg_segmenter_objects lineseg_segmenter_manhattan
        lineseg_segmenter_semantics)
 lineseg_add_test(segmenter/pipeline
   SOURCES pipeline/pipeline_test.cc pipeline/polygon_stages_test.cc pipeline/presets_test.cc
+          pipeline/segmentation_export_test.cc
   DEPS lineseg_segmenter_pipeline)
 lineseg_add_test(segmenter/merge SUFFIX evidence SOURCES merge/evidence_merge_test.cc
   DEPS lineseg_segmenter_pipeline)
