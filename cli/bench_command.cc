@@ -1,5 +1,6 @@
 // lineseg bench FRAMES... [--size WxH|native] [--runs N] [--methods LIST] [--lines LIST]
-//               [--params FILE.json] [--out FILE.json]
+//               [--params FILE.json] [--set [method:]section.option=value]... [--out FILE.json]
+//               (method options: cli/option_grammar.h)
 // lineseg bench --growth [--growth-counts LIST] [--growth-hits K] [--size WxH] [--runs N]
 // Speed comparison over the same frames, one thread, all in one run (issue 4): the whole
 // pipeline per method (from the decoded frame to regions) and the line stage per line
@@ -20,6 +21,8 @@
 #include "baselines/registry/registry.h"
 #include "cli/commands.h"
 #include "cli/flags.h"
+#include "cli/image_inputs.h"
+#include "cli/option_grammar.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
@@ -40,16 +43,12 @@ using Clock = SteadyClock;
 // expanded to their images; a folder without images but with frame folders (NAME/image.png,
 // as `lineseg render` and `lineseg eval --frames` write them) expands to those.
 std::vector<fs::path> FramePaths(const std::vector<std::string>& args) {
-  static const std::set<std::string> kExtensions = {".jpg", ".jpeg", ".png", ".tif",
-                                                    ".tiff", ".ppm", ".pgm", ".exr"};
   std::vector<fs::path> paths;
   for (const std::string& a : args) {
     if (fs::is_directory(a)) {
       std::vector<fs::path> in_dir, frame_dirs;
       for (const auto& e : fs::directory_iterator(a)) {
-        std::string ext = e.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-        if (e.is_regular_file() && kExtensions.count(ext)) in_dir.push_back(e.path());
+        if (e.is_regular_file() && IsImageFileName(e.path())) in_dir.push_back(e.path());
         if (e.is_directory() && fs::is_regular_file(e.path() / "image.png")) {
           frame_dirs.push_back(e.path() / "image.png");
         }
@@ -97,15 +96,18 @@ TimedRun FromSegmentation(const Segmentation& s, double total_ms) {
 
 // The options of each method and line source named, checked, so that a bad name fails
 // before frames are read.
-std::vector<MethodOptions> MethodsToTime(const std::string& names, const Json& params_json,
-                                         const std::string& params_file) {
+std::vector<MethodOptions> MethodsToTime(const std::vector<std::string>& names,
+                                         const eval::MethodParams& params) {
   std::vector<MethodOptions> out;
-  for (const std::string& m : SplitCommas(names)) {
-    // The method's own options (its preset: lineseg's differ from paper's), then --params.
-    MethodOptions o = MethodOptionsFor(m);
-    if (!params_file.empty()) ApplyMethodOptionsJson(params_json, params_file, &o);
-    std::string error;
-    if (!o.Check(&error)) throw Error("--methods: " + error);
+  for (const std::string& m : names) {
+    // The method's own options (its preset: lineseg's differ from paper's), then --params
+    // and --set (cli/option_grammar.h).
+    MethodOptions o;
+    try {
+      o = eval::MethodOptionsOf(m, params);
+    } catch (const Error& e) {
+      throw Error(std::string("--methods: ") + e.what());
+    }
     out.push_back(o);
   }
   return out;
@@ -240,7 +242,8 @@ int RunBench(int argc, char** argv) {
   std::string growth_counts = "10,20,50,100,200,500,1000,2000";
   int growth_hits = 2, growth_max_full = 1000;
   std::string size_text = "384x288", methods_text = "lineseg,paper,issa,felzenszwalb,meanshift",
-              lines_text = "paper,issa,lsd,edlines,fld,houghp", params_file, out_file;
+              lines_text = "paper,issa,lsd,edlines,fld,houghp", out_file;
+  MethodOptionFlags option_flags;
   int runs = 3;
   app.add_option("frames", inputs, "images, folders of images, or folders of frame folders (NAME/image.png)");
   app.add_flag("--growth", growth,
@@ -257,7 +260,7 @@ int RunBench(int argc, char** argv) {
   app.add_option("--runs", runs, "runs over all frames (each run times every entry once)");
   app.add_option("--methods", methods_text, "whole-pipeline methods, comma-separated");
   app.add_option("--lines", lines_text, "line sources of the line-stage table");
-  app.add_option("--params", params_file, "JSON options, as for lineseg segment --params");
+  AddMethodOptionFlags(&app, &option_flags);
   app.add_option("--out", out_file, "also write the table as JSON (lineseg.bench/1)");
   CLI11_PARSE(app, argc, argv);
   if (app.count("--out") > 0) CheckOutputFile(out_file);  // before minutes of timing
@@ -269,14 +272,15 @@ int RunBench(int argc, char** argv) {
   if (inputs.empty()) throw Error("no frames (lineseg bench FRAMES... or --growth)");
 
   const cv::Size size = ParseSize(size_text);
-  MethodOptions base;
-  Json params_json;
-  if (!params_file.empty()) {
-    params_json = ReadJsonFile(params_file);
-    ApplyMethodOptionsJson(params_json, params_file, &base);
-  }
+  // The line table's options: the paper's with --params and the unprefixed --set (and
+  // those prefixed paper:).
+  const std::vector<std::string> method_names = SplitCommas(methods_text);
+  std::vector<std::string> known = method_names;
+  known.push_back("paper");
+  const eval::MethodParams params = ToMethodParams(option_flags, known, "bench");
+  const MethodOptions base = eval::MethodOptionsOf("paper", params);
 
-  const std::vector<MethodOptions> methods = MethodsToTime(methods_text, params_json, params_file);
+  const std::vector<MethodOptions> methods = MethodsToTime(method_names, params);
   const std::vector<MethodOptions> line_sources = LineSourcesToTime(lines_text, base);
   const std::vector<BenchFrame> frames = ReadBenchFrames(inputs, size);
   std::vector<cv::Mat> greys;

@@ -1,13 +1,13 @@
 // lineseg eval: scores methods against ground truth.
 //   lineseg eval --suite scenes/ [--random N --seed S] --methods paper,issa --out DIR
-//                [--repeats R] [--set key=value]... [--param method:key=value]...
-//                [--sweep AXIS [--quick]] [--frames DIR] [--oracle]
+//                [--repeats R] [--scene-set key=value]... [--params FILE]
+//                [--set [method:]section.option=value]... [--sweep AXIS [--quick]]
+//                [--frames DIR] [--oracle]   (method options: cli/option_grammar.h)
 //   lineseg eval frame --gt gt.json --segmentation seg.json [--lines]
 //   lineseg eval lines --dataset DIR --lines lsd,edlines,fld,houghp [--out DIR]
 //   lineseg eval vp --dataset DIR [--method M] [--lines SRC] [--uncalibrated] [--out DIR]
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -16,9 +16,11 @@
 
 #include "cli/commands.h"
 #include "cli/flags.h"
+#include "cli/option_grammar.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_io.h"
+#include "core/progress.h"
 #include "core/polygon_ops.h"
 #include "eval/datasets/line_dataset.h"
 #include "eval/line_eval/line_eval.h"
@@ -42,12 +44,10 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
   const std::vector<LineDatasetImage> dataset = ReadLineDataset(dataset_dir);
   // One thread: timings compare detectors, not how well each one parallelises.
   cv::setNumThreads(1);
-  const bool show_progress = !quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  const LineEvalResult result =
-      EvaluateLineSources(dataset, options, [&](int done, int total) {
-        if (show_progress) std::fprintf(stderr, "\r  image %d/%d", done, total);
-        if (show_progress && done == total) std::fprintf(stderr, "\n");
-      });
+  Progress progress("image", static_cast<int>(dataset.size()), !quiet && ProgressWanted());
+  const LineEvalResult result = EvaluateLineSources(
+      dataset, options, [&](int done, int) { progress.Set(done); });
+  progress.Finish();
   for (const std::string& f : result.failures) {
     std::fprintf(stderr, "lineseg eval lines: error: %s\n", f.c_str());
   }
@@ -74,11 +74,10 @@ int RunEvalVp(const std::string& dataset_dir, const std::string& out_dir,
   if (!out_dir.empty()) EnsureWritableDirectory(out_dir);
   const std::vector<VpDatasetImage> dataset = ReadVpDataset(dataset_dir);
   cv::setNumThreads(1);  // times of one thread, as in `eval lines`
-  const bool show_progress = !quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  const VpEvalResult result = EvaluateVanishingPoints(dataset, options, [&](int done, int total) {
-    if (show_progress) std::fprintf(stderr, "\r  image %d/%d", done, total);
-    if (show_progress && done == total) std::fprintf(stderr, "\n");
-  });
+  Progress progress("image", static_cast<int>(dataset.size()), !quiet && ProgressWanted());
+  const VpEvalResult result = EvaluateVanishingPoints(
+      dataset, options, [&](int done, int) { progress.Set(done); });
+  progress.Finish();
   std::printf("%s", FormatVpEvalTable(result, options).c_str());
   if (!out_dir.empty()) {
     const fs::path json = fs::path(out_dir) / "vp_results.json";
@@ -94,7 +93,8 @@ struct SuiteArgs {
   std::string scenes_dir, out_dir, frames_dir, methods = "lineseg,paper,issa", sweep;
   int random_count = 0;
   uint64_t seed = 1;
-  std::vector<std::string> overrides, params;
+  std::vector<std::string> overrides;  // --scene-set
+  MethodOptionFlags option_flags;      // --params, --set
   bool quick = false, quiet = false, no_segmentations = false;
   eval::EvalOptions options;
 };
@@ -102,7 +102,7 @@ struct SuiteArgs {
 int RunEvalSuite(SuiteArgs args) {
   eval::EvalOptions options = args.options;
   options.methods = SplitCommas(args.methods);
-  for (const std::string& p : args.params) eval::AddMethodParam(p, &options.params);
+  options.params = ToMethodParams(args.option_flags, options.methods, "eval");
   options.write_segmentations = !args.no_segmentations;
   std::string error;
   if (!options.Check(&error)) throw Error(error);
@@ -137,12 +137,11 @@ int RunEvalSuite(SuiteArgs args) {
   EnsureWritableDirectory(args.out_dir);
   EnsureWritableDirectory(frames_dir);
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
-  const bool show_progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
+  Progress progress("frame", static_cast<int>(frames.size()), !args.quiet && ProgressWanted());
   eval::SuiteResult result =
-      eval::EvaluateFrames(frames, frames_dir, args.out_dir, options, [&](int done, int total) {
-        if (show_progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
-        if (show_progress && done == total) std::fprintf(stderr, "\n");
-      });
+      eval::EvaluateFrames(frames, frames_dir, args.out_dir, options,
+                           [&](int done, int) { progress.Set(done); });
+  progress.Finish();
   result.suite = args.scenes_dir.empty() ? "random" : args.scenes_dir;
   if (args.random_count > 0)
     result.suite += " + random " + std::to_string(args.random_count) + " seed " +
@@ -217,8 +216,10 @@ int RunEval(int argc, char** argv) {
                  "render into / reuse frames from this folder (default OUT/frames)");
   app.add_option("--repeats", suite.options.repeats, "runs per frame and method (median ms)")
       ->capture_default_str();
-  app.add_option("--set", suite.overrides, "scene override key=value (lineseg render --set keys)");
-  app.add_option("--param", suite.params, "method parameter method:key=value");
+  app.add_option("--scene-set", suite.overrides,
+                 "scene override key=value for every frame (the keys of lineseg render --set, "
+                 "scenes/README.md)");
+  AddMethodOptionFlags(&app, &suite.option_flags, /*deprecated_param=*/true);
   app.add_option("--sweep", suite.sweep,
                  "vary one lighting axis (exposure, color_temperature, lamps, lamp_intensity, "
                  "sun, sun_intensity, floor_gloss, noise, or all)");

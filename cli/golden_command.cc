@@ -1,6 +1,7 @@
 // lineseg golden: the accuracy goldens of golden/<suite>/<method>.json.
 //   lineseg golden check  [--suite default,seeds] [--methods paper,issa] [--frames DIR]
-//                         [--golden-dir DIR] [--source-dir DIR] [--param method:key=value]...
+//                         [--golden-dir DIR] [--source-dir DIR] [--params FILE]
+//                         [--set [method:]section.option=value]... (cli/option_grammar.h)
 //   lineseg golden update [--allow-new] (same options): shows the diff, then rewrites.
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
@@ -14,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/data_dir.h"
 #include "cli/flags.h"
+#include "cli/option_grammar.h"
 #include "core/error.h"
 #include "eval/golden/golden.h"
 
@@ -26,7 +28,7 @@ struct GoldenArgs {
   std::string suites = "default,seeds", methods = "lineseg,paper,issa";
   std::string golden_dir, source_dir;  // default: DataDir()/golden and DataDir()
   std::string frames_dir;
-  std::vector<std::string> params;
+  MethodOptionFlags option_flags;  // --params, --set
   bool allow_new = false;
 };
 
@@ -36,7 +38,7 @@ std::vector<eval::Golden> Evaluate(const GoldenArgs& args, const eval::GoldenSui
   eval::EvalOptions options;
   options.methods = methods;
   options.write_segmentations = false;
-  for (const std::string& p : args.params) eval::AddMethodParam(p, &options.params);
+  options.params = ToMethodParams(args.option_flags, methods, "golden");
   const fs::path frames_dir =
       args.frames_dir.empty() ? fs::temp_directory_path() / "lineseg-golden-frames" / suite.name
                               : fs::path(args.frames_dir);
@@ -156,7 +158,7 @@ int RunGolden(int argc, char** argv) {
                     "folder holding scenes/ (default: the data folder, cli/data_dir.h)");
     sub->add_option("--frames", args.frames_dir,
                     "render into / reuse frames from this folder (default: the temp folder)");
-    sub->add_option("--param", args.params, "method parameter method:key=value");
+    AddMethodOptionFlags(sub, &args.option_flags, /*deprecated_param=*/true);
     if (sub->get_name() == "update")
       sub->add_flag("--allow-new", args.allow_new, "accept scenes the goldens have not seen");
   }

@@ -28,7 +28,7 @@ if(LINESEG_BUILD_TESTS)
   # finds almost no line, so its regions collapse and the check must fail with the table.
   add_test(NAME eval/accuracy/gate_fails_on_degraded_params
     COMMAND ${CMAKE_COMMAND}
-      "-DCOMMAND=$<TARGET_FILE:lineseg>;golden;check;--suite;default;--methods;paper;--frames;${PROJECT_BINARY_DIR}/accuracy/frames-default;--golden-dir;${_golden_dir};--source-dir;${PROJECT_SOURCE_DIR};--param;paper:edges.high_threshold=900;--param;paper:edges.low_threshold=400"
+      "-DCOMMAND=$<TARGET_FILE:lineseg>;golden;check;--suite;default;--methods;paper;--frames;${PROJECT_BINARY_DIR}/accuracy/frames-default;--golden-dir;${_golden_dir};--source-dir;${PROJECT_SOURCE_DIR};--set;paper:edges.high_threshold=900;--set;paper:edges.low_threshold=400"
       -DEXPECT_RC=1
       "-DEXPECT_REGEX=FAILED, [0-9]+ metric\\(s\\) fell below golden;\\(suite mean\\) +all.mean_iou"
       -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
@@ -38,7 +38,7 @@ if(LINESEG_BUILD_TESTS)
   # were never found.
   add_test(NAME eval/accuracy/gate_fails_on_degraded_params.lineseg
     COMMAND ${CMAKE_COMMAND}
-      "-DCOMMAND=$<TARGET_FILE:lineseg>;golden;check;--suite;default;--methods;lineseg;--frames;${PROJECT_BINARY_DIR}/accuracy/frames-default;--golden-dir;${_golden_dir};--source-dir;${PROJECT_SOURCE_DIR};--param;lineseg:edges.high_threshold=900;--param;lineseg:edges.low_threshold=400"
+      "-DCOMMAND=$<TARGET_FILE:lineseg>;golden;check;--suite;default;--methods;lineseg;--frames;${PROJECT_BINARY_DIR}/accuracy/frames-default;--golden-dir;${_golden_dir};--source-dir;${PROJECT_SOURCE_DIR};--set;lineseg:edges.high_threshold=900;--set;lineseg:edges.low_threshold=400"
       -DEXPECT_RC=1
       "-DEXPECT_REGEX=FAILED, [0-9]+ metric\\(s\\) fell below golden;\\(suite mean\\) +all.mean_iou"
       -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)

@@ -3,12 +3,16 @@
 #include "baselines/registry/registry.h"
 #include "core/error.h"
 
+#include <algorithm>
+
 namespace lineseg::eval {
 namespace {
 
 // The options of an evaluation method, with its overrides applied.
 MethodOptions OptionsOf(const std::string& method, const MethodParams& params) {
   MethodOptions options = MethodOptionsFor(method);
+  if (!params.file.is_null()) ApplyMethodOptionsJson(params.file, params.file_name, &options);
+  for (const std::string& a : params.every_method) ApplyMethodOptionAssignment(a, &options);
   const auto it = params.overrides.find(method);
   if (it != params.overrides.end())
     for (const std::string& a : it->second) ApplyMethodOptionAssignment(a, &options);
@@ -32,15 +36,23 @@ bool MethodHasLines(const std::string& name) {
   return m && m->HasLines();
 }
 
-void AddMethodParam(const std::string& argument, MethodParams* params) {
+void AddMethodParam(const std::string& argument, MethodParams* params, const std::string& flag) {
   const size_t eq = argument.find('=');
-  const size_t colon = eq == std::string::npos ? std::string::npos : argument.rfind(':', eq);
-  if (colon == std::string::npos)
-    throw Error("--param '" + argument +
-                "': expected method:section.key=value, e.g. paper:edges.high_threshold=400");
+  if (eq == std::string::npos || eq == 0)
+    throw Error(flag + " '" + argument +
+                "': expected [method:]section.key=value, e.g. edges.high_threshold=400 or "
+                "paper:edges.high_threshold=400");
+  // The method prefix ends at the last ':' before the first '.' ("lines:lsd:lsd.scale=1").
+  const size_t dot = argument.find('.');
+  const size_t colon = argument.rfind(':', std::min(eq, dot));
+  if (colon == std::string::npos) {
+    params->every_method.push_back(argument);
+    return;
+  }
   const std::string method = argument.substr(0, colon);
   if (!IsMethodName(method))
-    throw Error("--param '" + argument + "': unknown method '" + method + "'");
+    throw Error(flag + " '" + argument + "': unknown method '" + method + "' (valid: " +
+                MethodNameList(", ") + ")");
   params->overrides[method].push_back(argument.substr(colon + 1));
 }
 

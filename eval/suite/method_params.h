@@ -24,16 +24,25 @@ bool IsMethodName(const std::string& name);
 // Pixel methods produce no line segments (MethodEntry::HasLines).
 bool MethodHasLines(const std::string& name);
 
-// Parameter overrides per method, "section.key=value" as `lineseg segment --set` takes them
+// Parameter overrides, "section.key=value" as `lineseg segment --set` takes them
 // (ApplyMethodOptionAssignment: the paper pipeline's sections, and "issa.<key>",
-// "felzenszwalb.<key>", "meanshift.<key>", "lsd.<key>", ... for the baselines).
+// "felzenszwalb.<key>", "meanshift.<key>", "lsd.<key>", ... for the baselines), in the
+// order of the command-line grammar (cli/option_grammar.h): each method's own preset,
+// then `file` (--params FILE), then `every_method` (--set section.key=value), then the
+// method's own `overrides` (--set method:section.key=value).
 struct MethodParams {
+  nlohmann::json file;                    // a params object for every method; null: none
+  std::string file_name;                  // where `file` came from (messages)
+  std::vector<std::string> every_method;  // assignments for every method, in order
   std::map<std::string, std::vector<std::string>> overrides;  // method -> assignments
 };
 
-// Parses "method:section.key=value" (e.g. "paper:edges.high_threshold=400") into `params`. Throws
-// Error naming the argument when the method is unknown or the form is wrong.
-void AddMethodParam(const std::string& argument, MethodParams* params);
+// Parses "method:section.key=value" (e.g. "paper:edges.high_threshold=400") into `params`,
+// or "section.key=value" (for every method) when there is no "method:" prefix. Throws
+// Error naming the argument when the method is unknown or the form is wrong; `flag` names
+// the flag in messages.
+void AddMethodParam(const std::string& argument, MethodParams* params,
+                    const std::string& flag = "--set");
 
 // Every option in effect for `method` after the overrides, as JSON (for results.json and
 // goldens). Throws Error naming the key on an unknown or out-of-range option.

@@ -106,6 +106,35 @@ TEST(Methods, NamesAndParams) {
   EXPECT_THROW(MethodParamsJson("paper", bad), Error);
 }
 
+// The grammar's order: preset, params file, --set for every method, --set method:...
+TEST(Methods, ParamsApplyInGrammarOrder) {
+  MethodParams p;
+  p.file = {{"merge", {{"max_colour_distance", 12}}}, {"edges", {{"high_threshold", 300}}}};
+  p.file_name = "params.json";
+  AddMethodParam("merge.max_colour_distance=20", &p);
+  AddMethodParam("lineseg:merge.max_colour_distance=25", &p);
+  // Every method gets the file and the unprefixed assignment ...
+  EXPECT_EQ(MethodParamsJson("paper", p)["merge"]["max_colour_distance"].get<double>(), 20.0);
+  EXPECT_EQ(MethodParamsJson("paper", p)["edges"]["high_threshold"].get<double>(), 300.0);
+  EXPECT_EQ(MethodParamsJson("issa", p)["edges"]["high_threshold"].get<double>(), 300.0);
+  // ... and the prefixed one only its method, last.
+  EXPECT_EQ(MethodParamsJson("lineseg", p)["merge"]["max_colour_distance"].get<double>(), 25.0);
+  // A value may hold ':' and '.'; a method prefix is recognised before the key only.
+  MethodParams q;
+  AddMethodParam("lines:lsd:lsd.scale=0.5", &q);
+  EXPECT_EQ(q.overrides.at("lines:lsd").front(), "lsd.scale=0.5");
+  EXPECT_TRUE(q.every_method.empty());
+  MethodParams bad_file;
+  bad_file.file = {{"merge", {{"no_such_key", 1}}}};
+  bad_file.file_name = "bad.json";
+  try {
+    MethodParamsJson("paper", bad_file);
+    ADD_FAILURE() << "an unknown key in the params file was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+  }
+}
+
 fs::path TempDir(const std::string& name) {
   const fs::path d = fs::path(LINESEG_BINARY_DIR) / "suite_test" / name;
   fs::remove_all(d);
