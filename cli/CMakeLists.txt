@@ -6,6 +6,8 @@ add_executable(lineseg
   data_dir.cc
   eval_command.cc
   flags.cc
+  image_inputs.cc
+  option_grammar.cc
   render_command.cc
   report_command.cc
   golden_command.cc
@@ -123,7 +125,7 @@ if(LINESEG_BUILD_TESTS)
 endif()
 
 # `lineseg segment` end to end (runs the executable built above).
-lineseg_add_test(cli SOURCES segment_command_test.cc robustness_test.cc
+lineseg_add_test(cli SOURCES segment_command_test.cc robustness_test.cc segment_inputs_test.cc
   DEPS lineseg_segmenter_pipeline lineseg_scenegen_groundtruth)
 if(LINESEG_BUILD_TESTS)
   add_dependencies(test_cli lineseg)
@@ -134,9 +136,14 @@ if(LINESEG_BUILD_TESTS)
   # eval/RESULTS_SCHEMA.md and reports/README.md by cli/report_test.py. The fixture renders
   # and evaluates 48 frames x 5 methods (a few minutes on 2 loaded cores).
   set(report_dir ${PROJECT_BINARY_DIR}/test_tmp/report)
+  # With the York photographs here, the real-photograph section too (two photographs).
+  set(_report_york "")
+  if(EXISTS "${LINESEG_YORK_DIR}/P1020825.jpg")
+    set(_report_york --york ${LINESEG_YORK_DIR} --york-gallery 2)
+  endif()
   add_test(NAME cli/report_quick_run
            COMMAND ${CMAKE_COMMAND} -E env CI=1 MPLCONFIGDIR=${PROJECT_BINARY_DIR}/test_tmp/mplconfig
-                   $<TARGET_FILE:lineseg> report --quick --out ${report_dir})
+                   $<TARGET_FILE:lineseg> report --quick --out ${report_dir} ${_report_york})
   set_tests_properties(cli/report_quick_run PROPERTIES LABELS render TIMEOUT 900
     FIXTURES_SETUP report_quick PASS_REGULAR_EXPRESSION "test_tmp/report/index.html")
   add_test(NAME cli/report_quick_outputs

@@ -1,9 +1,14 @@
-// lineseg segment IMAGE... --out DIR [--params FILE.json] [--set section.option=value]...
-//                 [--stages] [--method paper|issa|felzenszwalb|meanshift]
+// lineseg segment PATH... --out DIR [--params FILE.json] [--set section.option=value]...
+//                 [--overlay] [--labels] [--format json|geojson|json,geojson]
+//                 [--stages] [--method lineseg|paper|issa|felzenszwalb|meanshift|lines:SRC]
 //                 [--lines paper|issa|lsd|edlines|fld|houghp] [--lines-only]
-//                 [--jobs N] [--max-side N] [--camera fx,fy,cx,cy]
-// Runs the paper's pipeline on each image and writes DIR/<stem>.json
-// (lineseg.segmentation/1) and, with --stages, the Fig. 6 panels DIR/<stem>.<panel>.png.
+//                 [--jobs N] [--max-side N] [--camera fx,fy,cx,cy] [--quiet]
+// PATH: image files, folders (recursive) and @list files (cli/image_inputs.h, which also
+// names the outputs: NAME is the input's path relative to the inputs' common root, without
+// extension). Runs the method on each image and writes DIR/NAME.json
+// (lineseg.segmentation/2), with --format geojson DIR/NAME.geojson, with --overlay
+// DIR/NAME.overlay.png, with --labels DIR/NAME.labels.png (segmenter/pipeline/
+// segmentation_export.h) and with --stages the Fig. 6 panels DIR/NAME.<panel>.png.
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -20,13 +25,17 @@
 #include "baselines/registry/registry.h"
 #include "cli/commands.h"
 #include "cli/flags.h"
+#include "cli/image_inputs.h"
+#include "cli/option_grammar.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/progress.h"
 #include "segmenter/pipeline/options_io.h"
 #include "segmenter/pipeline/panels.h"
 #include "segmenter/pipeline/pipeline.h"
+#include "segmenter/pipeline/segmentation_export.h"
 #include "segmenter/pipeline/segmentation_io.h"
 
 namespace lineseg::cli {
@@ -36,10 +45,14 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SegmentArgs {
-  std::vector<std::string> images;
-  std::string out_dir, params_file;
-  std::vector<std::string> assignments;
-  bool stages = false, list_params = false, lines_only = false;
+  std::vector<std::string> paths;      // files, folders, @lists
+  std::vector<ImageInput> images;      // what they expand to
+  std::string out_dir;
+  MethodOptionFlags option_flags;      // --params, --set (cli/option_grammar.h)
+  bool stages = false, lines_only = false;
+  bool overlay = false, labels = false, quiet = false;
+  std::string format = "json";
+  bool write_json = true, write_geojson = false;
   uint64_t seed = 6;
   std::string method = "lineseg", lines;
   int jobs = 1;      // images processed at once
@@ -49,15 +62,25 @@ struct SegmentArgs {
 
 // The flags of `lineseg segment` into `args`.
 void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
-  app->add_option("images", args->images, "input images (any format OpenImageIO reads)");
-  app->add_option("--out", args->out_dir, "output folder");
-  app->add_flag("--list-params", args->list_params,
-                "print every option (path, type, default, range, meaning) and exit");
-  app->add_option("--params", args->params_file,
-                  "JSON file of options, {\"section\": {\"option\": value}} (see "
-                  "segmenter/README.md; the params block of an output JSON works too)");
-  app->add_option("--set", args->assignments, "override one option: section.option=value")
-      ->take_all();
+  app->add_option("paths", args->paths,
+                  "images (any format OpenImageIO reads), folders (every image below, "
+                  "sorted) and @LIST files (one path a line)");
+  app->add_option("--out", args->out_dir,
+                  "output folder; each input's path relative to the inputs' common folder is "
+                  "kept under it (DIR/NAME.json)");
+  AddMethodOptionFlags(app, &args->option_flags);
+  app->add_flag("--overlay", args->overlay,
+                "also write DIR/NAME.overlay.png: the image with the regions tinted (by class "
+                "when classified) and outlined, the lines in red");
+  app->add_flag("--labels", args->labels,
+                "also write DIR/NAME.labels.png: 16-bit, pixel = region id + 1 (the JSON's "
+                "\"id\" + 1), 0 where no region covers the pixel centre");
+  app->add_option("--format", args->format,
+                  "json (lineseg.segmentation/2, the default), geojson (DIR/NAME.geojson: a "
+                  "FeatureCollection, one Polygon per region polygon, y-down pixel "
+                  "coordinates), or json,geojson for both")
+      ->capture_default_str();
+  app->add_flag("--quiet", args->quiet, "no progress line on the terminal");
   app->add_flag("--stages", args->stages, "also write the Fig. 6 panels as PNG");
   AddSeedOption(app, &args->seed, "seed of the panels' random colours");
   // The method registry (baselines/registry/registry.h).
@@ -127,26 +150,23 @@ MethodOptions ResolveMethodOptions(const SegmentArgs& args) {
   MethodOptions options = MethodOptionsFor(args.method);
   if (!args.lines.empty()) options.lines = args.lines;
   options.lines_only = args.lines_only;
-  if (!args.params_file.empty()) {
-    ApplyMethodOptionsJson(ReadJsonFile(args.params_file), args.params_file, &options);
-  }
-  for (const std::string& a : args.assignments) ApplyMethodOptionAssignment(a, &options);
+  ApplyMethodOptionFlags(args.option_flags, "segment", &options);
   if (!args.camera.empty()) ApplyCameraFlag(args.camera, &options.paper.manhattan);
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   return options;
 }
 
-// Two inputs with one stem would overwrite each other's output: refused before any work.
-void CheckDistinctStems(const std::vector<std::string>& images) {
-  std::map<std::string, std::string> stems;
-  for (const std::string& image : images) {
-    const std::string stem = fs::path(image).stem().string();
-    auto [it, inserted] = stems.emplace(stem, image);
-    if (!inserted) {
-      throw Error("inputs " + it->second + " and " + image + " would both write " + stem +
-                  ".json; rename one or run them separately");
-    }
+// --format json|geojson|json,geojson into args. Throws Error naming the value.
+void ParseFormat(SegmentArgs* args) {
+  args->write_json = args->write_geojson = false;
+  for (const std::string& f : SplitCommas(args->format)) {
+    if (f == "json") args->write_json = true;
+    else if (f == "geojson") args->write_geojson = true;
+    else throw Error("--format " + args->format + ": '" + f + "' is not one of json, geojson");
+  }
+  if (!args->write_json && !args->write_geojson) {
+    throw Error("--format '" + args->format + "': expected json, geojson or json,geojson");
   }
 }
 
@@ -164,11 +184,12 @@ std::string Format(const char* format, auto... values) {
   return buffer;
 }
 
-void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
+void SegmentOneImage(const ImageInput& image_input, const SegmentArgs& args,
                      const MethodOptions& method_options, bool paper_stages,
                      ImageMessages* messages) {
   const PaperSegmenterOptions& options = method_options.paper;
-  const cv::Mat input = ReadImage(image_path);
+  const std::string image_path = image_input.path.string();
+  const cv::Mat input = ReadImage(image_input.path);
   if (input.empty() || input.cols == 0 || input.rows == 0) {
     throw Error(image_path + ": empty image");
   }
@@ -200,13 +221,18 @@ void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
   if (side_scale != 1.0) ScaleToInput(image.size(), input.cols, input.rows, &s);
   s.method = method_options.Entry()->name;
   s.image = fs::path(image_path).filename().string();
-  const fs::path stem = fs::path(image_path).stem();
+  // DIR/NAME.*: the views first, the JSON last (its presence means the image is complete).
+  const std::string base = (fs::path(args.out_dir) / image_input.output).string();
+  fs::create_directories(fs::path(base).parent_path());
   if (args.stages) {
     for (const auto& [name, panel] : RenderStagePanels(debug, args.seed)) {
-      WriteImage(fs::path(args.out_dir) / (stem.string() + "." + name + ".png"), panel);
+      WriteImage(base + "." + name + ".png", panel);
     }
   }
-  WriteSegmentation(fs::path(args.out_dir) / (stem.string() + ".json"), s);
+  if (args.overlay) WriteImage(base + ".overlay.png", DrawOverlay(input, s));
+  if (args.labels) WriteImage(base + ".labels.png", RegionIdImage(s));
+  if (args.write_geojson) WriteJsonFile(base + ".geojson", SegmentationToGeoJson(s));
+  if (args.write_json) WriteSegmentation(base + ".json", s);
   messages->out += Format("%s: %zu lines, %zu regions, %.2f ms\n", image_path.c_str(),
                           s.lines.size(), s.regions.size(), s.timing_ms.total);
   if (!s.manhattan_warning.empty()) {
@@ -227,24 +253,26 @@ void SegmentOneImage(const std::string& image_path, const SegmentArgs& args,
 
 int RunSegment(int argc, char** argv) {
   CLI::App app{
-      "Segment images into objects (walls, doors, floor, ...) with the paper's line-and-polygon "
-      "method. Writes OUT/<stem>.json (lineseg.segmentation/1) per image."};
+      "Segment images into objects (walls, doors, floor, ...) with a line-and-polygon method "
+      "(default lineseg, the improved one; --method paper for the paper's). PATH: image files, "
+      "folders (recursive, sorted) and @LIST files. Writes OUT/NAME.json "
+      "(lineseg.segmentation/2) per image, NAME being the input's path relative to the "
+      "inputs' common folder without extension (frames/a/image.png -> OUT/a/image.json).\n"
+      "Options: --params FILE and --set [method:]section.option=value, the same in segment, "
+      "eval, bench, report and golden; --list-params lists them."};
   app.name("lineseg segment");
   SegmentArgs args;
   AddSegmentFlags(&app, &args);
   CLI11_PARSE(app, argc, argv);
-  if (args.list_params) {
-    std::vector<OptionSpec> specs = SegmenterOptionSpecs();
-    for (const OptionSpec& s : BaselineOptionSpecs()) specs.push_back(s);
-    std::fputs(FormatOptionList(specs).c_str(), stdout);
-    return 0;
+  if (args.paths.empty()) {
+    throw Error("no input images (lineseg segment IMAGE|FOLDER|@LIST... --out DIR)");
   }
-  if (args.images.empty()) throw Error("no input images (lineseg segment IMAGE... --out DIR)");
   if (args.out_dir.empty()) {
     throw Error(app.count("--out") > 0 ? "--out '': the output folder name is empty"
                                        : "--out is required");
   }
 
+  ParseFormat(&args);
   const MethodOptions method_options = ResolveMethodOptions(args);
   // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
   // can also return the intermediates the Fig. 6 panels draw.
@@ -256,8 +284,8 @@ int RunSegment(int argc, char** argv) {
                 "--method " + method_options.method + " --lines " + method_options.lines +
                 (method_options.lines_only ? " --lines-only" : ""));
   }
+  args.images = ExpandImageInputs(args.paths, args.out_dir);
   EnsureWritableDirectory(args.out_dir);
-  CheckDistinctStems(args.images);
 
   // --jobs N: N workers take the images in turn; each image runs on one thread (OpenCV's
   // own threads off), so its output is that of --jobs 1. With --jobs > 1 the messages print
@@ -267,7 +295,9 @@ int RunSegment(int argc, char** argv) {
   if (jobs > 1) cv::setNumThreads(1);
   std::vector<ImageMessages> messages(num_images);
   std::vector<char> failed(num_images, 0);
+  Progress progress("image", num_images, num_images > 1 && !args.quiet && ProgressWanted());
   auto run_one = [&](int i) {
+    const std::string name = args.images[i].path.string();
     try {
       SegmentOneImage(args.images[i], args, method_options, paper_stages, &messages[i]);
     } catch (const std::exception& e) {
@@ -275,18 +305,17 @@ int RunSegment(int argc, char** argv) {
       // and the batch goes on.
       failed[i] = 1;
       messages[i].err +=
-          Format("lineseg segment: error: %s\n", NameInMessage(args.images[i], e.what()).c_str());
+          Format("lineseg segment: error: %s\n", NameInMessage(name, e.what()).c_str());
     } catch (...) {
       failed[i] = 1;
-      messages[i].err +=
-          Format("lineseg segment: error: %s: unknown failure\n", args.images[i].c_str());
+      messages[i].err += Format("lineseg segment: error: %s: unknown failure\n", name.c_str());
     }
+    progress.Step(args.images[i].output.string());
   };
   int failures = 0;
   auto print = [&](int i) {
-    std::fputs(messages[i].out.c_str(), stdout);
-    std::fflush(stdout);
-    std::fputs(messages[i].err.c_str(), stderr);
+    progress.Print(stdout, messages[i].out);
+    progress.Print(stderr, messages[i].err);
     failures += failed[i];
   };
   if (jobs <= 1) {
@@ -303,8 +332,10 @@ int RunSegment(int argc, char** argv) {
       });
     }
     for (std::thread& t : workers) t.join();
+    progress.Finish();
     for (int i = 0; i < num_images; ++i) print(i);
   }
+  progress.Finish();
   if (failures > 0) {
     std::fprintf(stderr, "lineseg segment: %d of %zu images failed\n", failures,
                  args.images.size());
