@@ -2,7 +2,9 @@
 // which documents the frames and the layout of DIR).
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
 //                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
-//                  [--sweep-scenes K] [--gallery N] [--quiet]
+//                  [--sweep-scenes K] [--gallery N] [--quiet] [--york DIR [--york-gallery N]]
+//                  [--params FILE] [--set [method:]section.option=value]...
+//                  [--scene-set key=value]...   (method options: cli/option_grammar.h)
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/data_dir.h"
 #include "cli/flags.h"
+#include "cli/option_grammar.h"
 #include "eval/report/report.h"
 
 namespace lineseg::cli {
@@ -38,12 +41,24 @@ int RunReport(int argc, char** argv) {
   app.add_option("--gallery", args.gallery, "worst frames per method in the gallery (0..12)")
       ->capture_default_str();
   app.add_flag("--quiet", args.quiet, "print only the path of index.html");
+  MethodOptionFlags option_flags;
+  AddMethodOptionFlags(&app, &option_flags);
+  app.add_option("--scene-set", args.scene_overrides,
+                 "scene override key=value for every frame (the keys of lineseg render --set)");
+  app.add_option("--york", args.york_dir,
+                 "York Urban style folder (NAME.jpg + NAME.lines): add the real-photograph "
+                 "section, its line table and a gallery of segmented photographs");
+  app.add_option("--york-gallery", args.york_gallery,
+                 "photographs in the real-photograph gallery (1..12)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 12));
   CLI11_PARSE(app, argc, argv);
   args.out_dir = out_dir;
   args.scenes_dir = scenes_dir;
   const std::filesystem::path data_dir = DataDir();
   args.default_scenes_dir = data_dir / "scenes";
   args.methods = SplitCommas(methods);
+  args.params = ToMethodParams(option_flags, args.methods, "report");
   // The interpreter the presets pin (/usr/bin/python3, with matplotlib) and the data folder
   // holding reports/make_report.py (cli/data_dir.h).
   args.python = LINESEG_PYTHON;

@@ -12,12 +12,18 @@ What is checked, from the contracts rather than from a previous run:
 - eval/results.json names the software, with a non-empty GL_RENDERER;
 - every PNG that reports/README.md promises for this run exists in plots/, is a complete PNG
   (signature, IHDR, IEND) of the size in reports/README.md's table, and index.html
-  embeds it (data-file="plots/<name>").
+  embeds it (data-file="plots/<name>");
+- index.html names no machine path, opens with the findings (its winner recomputed from
+  results.csv), names commit, date, CPU and GL renderer in Software, and has the
+  real-photograph section (York line table and overlays when run with --york, else a
+  note that it was not run).
 """
 
 import csv
+import html
 import json
 import os
+import re
 import struct
 import sys
 import unittest
@@ -121,6 +127,73 @@ class ReportQuickTest(unittest.TestCase):
                 self.assertTrue(os.path.isfile(path), f"{path} missing")
                 self.assertEqual(png_size(path), size, name)
                 self.assertIn(f'data-file="plots/{name}"', page)
+
+    def page(self):
+        with open(os.path.join(REPORT, "index.html"), encoding="utf-8") as f:
+            return f.read()
+
+    def test_no_machine_paths(self):
+        page = self.page()
+        for prefix in ("/work", "/tmp", "/home", "/root", os.path.abspath(REPORT)):
+            self.assertNotIn(prefix, page, f"index.html names a machine path ({prefix})")
+
+    def test_findings_computed_from_the_numbers(self):
+        page = self.page()
+        match = re.search(r'<p class="findings">(.*?)</p>', page, re.S)
+        self.assertTrue(match, "no findings paragraph")
+        text = html.unescape(match.group(1))
+        self.assertLess(page.index('id="findings"'), page.index('id="summary"'),
+                        "the findings come first")
+        # The winner it names is the method with the highest mean IoU over all objects on
+        # the default suite in results.csv (recomputed here from the rows).
+        with open(os.path.join(REPORT, "eval", "results.csv"), newline="") as f:
+            rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))
+                    if r["sweep"] == "none" and r["class"] == "all" and r["mean_iou"] != ""]
+        iou = {}
+        for r in rows:
+            iou.setdefault(r["method"], []).append(float(r["mean_iou"]))
+        means = {m: sum(v) / len(v) for m, v in iou.items()}
+        winner = max(sorted(means), key=lambda m: means[m])
+        labels = {"lineseg": "lineseg", "paper": "paper", "issa": "ISSA",
+                  "felzenszwalb": "Felzenszwalb", "meanshift": "mean shift"}
+        self.assertRegex(text, r"Best mean IoU over all objects on the default suite "
+                               r"\(\d+ frames\): ([^,]+), (\d\.\d\d)")
+        named, value = re.search(r"default suite \(\d+ frames\): ([^,]+), (\d\.\d\d)",
+                                 text).groups()
+        self.assertIn(labels.get(winner, winner).split()[0], named, text)
+        self.assertAlmostEqual(float(value), means[winner], delta=0.006)
+        self.assertIn("Fastest:", text)
+        self.assertIn("breaks most under", text)
+
+    def test_software_names_commit_date_cpu_renderer(self):
+        page = self.page()
+        section = page[page.index('id="software"'):]
+        for key in ("commit", "date", "cpu", "gl_renderer"):
+            self.assertIn(f"<code>{key}</code>", section)
+        with open(os.path.join(REPORT, "eval", "results.json")) as f:
+            software = json.load(f)["software"]
+        self.assertRegex(software["date"], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$")
+        self.assertIn(html.escape(software["gl_renderer"]), section)
+        self.assertIn(html.escape(software["cpu"]), section)
+
+    def test_real_photograph_section(self):
+        page = self.page()
+        section = page[page.index('id="york"'):page.index('id="params"')]
+        york = os.path.join(REPORT, "york", "york.json")
+        if not os.path.isfile(york):
+            self.assertIn("Not run", section)
+            return
+        with open(york) as f:
+            data = json.load(f)
+        self.assertEqual(data["schema"], "lineseg.report_york/1")
+        self.assertNotIn("/", data["dataset"])
+        for source in ("paper", "issa", "lsd", "edlines", "fld", "houghp"):
+            self.assertIn(f'<td class="name">{source}</td>', section)
+        self.assertGreater(len(data["gallery"]), 0)
+        self.assertEqual(section.count('<img src="data:image/png;base64,'), len(data["gallery"]))
+        for entry in data["gallery"]:
+            w, h = png_size(os.path.join(REPORT, "york", entry["file"]))
+            self.assertEqual((w, h), (entry["width"], entry["height"]), entry["file"])
 
     def test_panels_written(self):
         for name in ("edges", "chains", "lines", "intersections", "faces", "objects"):

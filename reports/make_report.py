@@ -4,7 +4,7 @@
     /usr/bin/python3 reports/make_report.py --results EVAL_DIR --out REPORT_DIR
         [--panels PANEL_DIR | --panels EDGES THINNED LINES INTERSECTIONS FACES OBJECTS]
         [--panels-title TEXT] [--gallery N] [--frames-root DIR] [--methods a,b,...]
-        [--title TEXT] [--quiet]
+        [--title TEXT] [--york YORK_DIR] [--quiet]
 
 Reads only EVAL_DIR/results.csv and EVAL_DIR/results.json (schema lineseg.results/1, see
 eval/RESULTS_SCHEMA.md) and, for the Fig. 6 sheet and the gallery, the stage panels and
@@ -21,7 +21,9 @@ import importlib.util
 import math
 import os
 import re
+import json
 import shutil
+import subprocess
 import sys
 import tempfile
 
@@ -40,6 +42,7 @@ if _MISSING:
           f"python3-jinja2)", file=sys.stderr)
     sys.exit(EXIT_NO_PYTHON_PACKAGES)
 
+import findings  # noqa: E402
 import labels  # noqa: E402
 import lineseg_results  # noqa: E402
 import sheets_inputs  # noqa: E402
@@ -69,6 +72,10 @@ def parse_args(argv):
     parser.add_argument("--methods", metavar="A,B",
                         help="methods to show, in this order (default: results.json order)")
     parser.add_argument("--title", default="lineseg report", help="page title")
+    parser.add_argument("--york", metavar="DIR",
+                        help="the real-photograph section written by `lineseg report --york`: "
+                             "DIR/york.json and the overlays it names (default: the section "
+                             "says it was not run)")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args(argv)
     if args.gallery < 0 or args.gallery > 12:
@@ -114,6 +121,7 @@ class Inputs:
         self.gallery, self.gallery_note = {}, ""
         if args.gallery > 0:
             self._load_gallery(args)
+        self.york = load_york(args.york) if args.york else None
 
     def _load_gallery(self, args):
         base = args.frames_root or args.results
@@ -134,6 +142,73 @@ class Inputs:
                 entries.append((row, sheets_inputs.load_gallery_frame(base, frames[key],
                                                                       method)))
             self.gallery[method] = entries
+
+
+def load_york(york_dir):
+    """york.json of `lineseg report --york` with each gallery entry's overlay as a data URI;
+    raises SchemaError naming the file when it is missing or of another schema."""
+    path = os.path.join(york_dir, "york.json")
+    try:
+        with open(path, encoding="utf-8") as handle:
+            york = json.load(handle)
+    except (OSError, ValueError) as error:
+        raise SchemaError(f"{path}: cannot read the real-photograph section: {error}")
+    if york.get("schema") != "lineseg.report_york/1":
+        raise SchemaError(f"{path}: schema {york.get('schema')!r}, expected "
+                          f"'lineseg.report_york/1'")
+    for entry in york.get("gallery", []):
+        image = os.path.join(york_dir, entry["file"])
+        if not os.path.isfile(image):
+            raise SchemaError(f"{path}: gallery file {entry['file']} is missing")
+        entry["uri"] = data_uri(image)
+    return york
+
+
+# An absolute path in a text shown on the page (a suite folder given by hand): replaced by
+# its last part, so that the page names no machine path.
+_ABSOLUTE_PATH = re.compile(r"(?<![\w.])/(?:[^\s/]+/)*[^\s/]*")
+
+
+def without_paths(text):
+    return _ABSOLUTE_PATH.sub(lambda m: m.group(0).rstrip("/").split("/")[-1] or "/", text)
+
+
+def source_commit():
+    """The commit of the checkout this script runs from (hash and commit date; not the
+    subject, which may name paths), "(with uncommitted changes)" when
+    its tracked files differ, or None when it does not run from a lineseg git checkout
+    (an installed tree)."""
+    here = os.path.realpath(HERE)
+
+    def git(*args):
+        result = subprocess.run(["git", "-C", here, *args], capture_output=True, text=True,
+                                timeout=20, check=False)
+        return result.stdout.strip() if result.returncode == 0 else None
+
+    try:
+        top = git("rev-parse", "--show-toplevel")
+        if not top or os.path.realpath(os.path.join(top, "reports")) != here:
+            return None
+        commit = git("log", "-1", "--format=%H (committed %cI)")
+        if not commit:
+            return None
+        if git("status", "--porcelain", "--untracked-files=no"):
+            commit += " (with uncommitted changes)"
+        return commit
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def software_rows(software):
+    """The Software table: commit, date, CPU and GL renderer first, then the rest sorted."""
+    commit = source_commit()
+    first = [("commit", commit or "not recorded (not run from a git checkout)"),
+             ("date", software.get("date", "not recorded")),
+             ("cpu", software.get("cpu", "not recorded")),
+             ("gl_renderer", software.get("gl_renderer", "not recorded"))]
+    rest = sorted((k, v) for k, v in software.items()
+                  if k not in ("date", "cpu", "gl_renderer"))
+    return [(k, without_paths(str(v))) for k, v in first + rest]
 
 
 def data_uri(path):
@@ -275,7 +350,9 @@ def render_html(inputs, args, made, colors, plot_dir):
     params = inputs.results.get("params", {})
     context = {
         "title": args.title,
-        "suite": inputs.results.get("suite", ""),
+        "suite": without_paths(inputs.results.get("suite", "")),
+        "findings": findings.findings(inputs.rows, inputs.methods, style.method_label),
+        "york": inputs.york,
         "methods": inputs.methods,
         "colors": colors,
         "sweeps": inputs.sweeps,
@@ -295,7 +372,7 @@ def render_html(inputs, args, made, colors, plot_dir):
         "timing": timing_table(inputs),
         "oracle_rows": oracle_rows(inputs),
         "classes": lineseg_results.CLASSES,
-        "software": sorted(software.items()),
+        "software": software_rows(software),
         "gl_renderer": software.get("gl_renderer", "not recorded"),
         "params": [(m, sorted(params[m].items()) if isinstance(params.get(m), dict) else [])
                    for m in inputs.methods if m in params],

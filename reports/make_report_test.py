@@ -25,6 +25,7 @@ import zlib
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import findings  # noqa: E402
 import labels  # noqa: E402
 import lineseg_results  # noqa: E402
 import sheets_inputs  # noqa: E402
@@ -333,6 +334,29 @@ class SummaryKnownAnswerTest(unittest.TestCase):
         self.assertEqual(entry["frames"], 3)
         # fps per frame 250, 200, 500 -> median 250.
         self.assertAlmostEqual(entry["fps"], 250.0, places=9)
+
+    def test_findings_name_winner_fastest_and_breaking_axis(self):
+        rows = self.read(
+            [{"scene": s, "method": m, "mean_iou": iou, "ms_total": ms}
+             for m, ious, ms in (("paper", (0.8, 0.6), 10), ("issa", (0.5, 0.5), 5))
+             for s, iou in zip("ab", ious)] +
+            [{"scene": s, "method": m, "class": "door", "mean_iou": iou}
+             for m, iou in (("paper", 0.3), ("issa", 0.4)) for s in "ab"] +
+            [{"sweep": "noise", "sweep_value": v, "scene": "a", "method": m, "mean_iou": iou,
+              "ms_total": 5}
+             for m, series in (("paper", ((0.0, 0.7), (0.05, 0.2))),
+                               ("issa", ((0.0, 0.5), (0.05, 0.49))))
+             for v, iou in series])
+        text = " ".join(findings.findings(rows, ["paper", "issa"]))
+        # IoU over all objects on the default suite: paper 0.70, issa 0.50.
+        self.assertIn("default suite (2 frames): paper, 0.70, 0.20 above issa (0.50)", text)
+        self.assertIn("door issa (0.40, +0.10 over paper)", text)
+        # fps: issa 200 (every frame 5 ms), paper: median of 100, 100, 200, 200 = 150.
+        self.assertIn("Fastest: issa at 200 frames per second", text)
+        self.assertIn("1.3× paper (150 fps)", text)
+        self.assertIn("paper breaks most under sensor noise: median IoU 0.70 at 0, 0.20 at "
+                      "0.05 (−0.50)", text)
+        self.assertIn("issa holds up on every lighting axis", text)
 
     def test_sweep_series_and_breaking_point(self):
         rows = self.read(

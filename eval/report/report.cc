@@ -1,24 +1,31 @@
 #include "eval/report/report.h"
 
 #include <opencv2/core.hpp>
-#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/process.h"
+#include "core/progress.h"
 #include "core/strings.h"
 #include "core/version.h"
+#include "baselines/registry/registry.h"
+#include "eval/datasets/line_dataset.h"
+#include "eval/line_eval/line_eval.h"
 #include "eval/suite/frames.h"
 #include "eval/suite/suite_eval.h"
 #include "scenegen/render/renderer.h"
 #include "segmenter/pipeline/panels.h"
 #include "segmenter/pipeline/pipeline.h"
+#include "segmenter/pipeline/segmentation_export.h"
 
 namespace lineseg::eval {
 namespace {
@@ -55,6 +62,101 @@ std::vector<fs::path> WritePanels(const fs::path& image_path, const fs::path& pa
   return files;
 }
 
+// A folder's own name ("scenes" for /a/b/scenes/): what the page shows instead of a path.
+std::string FolderName(const fs::path& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+// The CPU of this machine as /proc/cpuinfo names it ("model name"), or "not recorded".
+std::string CpuModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos) break;
+    const size_t begin = line.find_first_not_of(" \t", colon + 1);
+    if (begin != std::string::npos) return line.substr(begin);
+  }
+  return "not recorded";
+}
+
+// Now in UTC, ISO 8601 to the second.
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+// The real-photograph section (reports/README.md, "York"): `lineseg eval lines` on the
+// dataset (every line source, one thread, one call per image) and overlays of
+// york_gallery photographs, spread evenly over the dataset's sorted names, segmented by
+// the first two methods of the report. Writes DIR/york/lines_results.{json,csv},
+// DIR/york/gallery/NAME.METHOD.png and DIR/york/york.json (written last: the section's
+// index). The dataset is named by its folder's name only (no machine path in the page).
+void WriteYorkSection(const ReportOptions& args, const fs::path& out, bool progress) {
+  const fs::path york = out / "york";
+  EnsureWritableDirectory(york / "gallery");
+  const std::vector<LineDatasetImage> dataset = ReadLineDataset(args.york_dir);
+  const std::string name = FolderName(args.york_dir);
+  LineEvalOptions line_options;
+  line_options.sources = {"paper", "issa", "lsd", "edlines", "fld", "houghp"};
+  std::string error;
+  if (!line_options.Check(&error)) throw Error("york line table: " + error);
+  cv::setNumThreads(1);
+  Progress line_progress("York image (lines)", static_cast<int>(dataset.size()), progress);
+  const LineEvalResult lines = EvaluateLineSources(
+      dataset, line_options, [&](int done, int) { line_progress.Set(done); });
+  line_progress.Finish();
+  const nlohmann::json lines_json = LineEvalToJson(lines, line_options, name);
+  WriteJsonFile(york / "lines_results.json", lines_json);
+  WriteFileAtomic(york / "lines_results.csv", LineEvalToCsv(lines));
+
+  std::vector<std::string> methods(args.methods.begin(),
+                                   args.methods.begin() + std::min<size_t>(2, args.methods.size()));
+  const int count = std::min<int>(args.york_gallery, static_cast<int>(dataset.size()));
+  nlohmann::json gallery = nlohmann::json::array();
+  Progress gallery_progress("York photograph", count * static_cast<int>(methods.size()), progress);
+  for (int k = 0; k < count; ++k) {
+    const LineDatasetImage& image = dataset[static_cast<size_t>(k) * dataset.size() / count];
+    const cv::Mat bgr = ReadImage(image.image_path);
+    for (const std::string& method : methods) {
+      const MethodOptions options = MethodOptionsOf(method, args.params);
+      const Segmentation s = SegmentImageWithMethod(bgr, options);
+      const std::string file = "gallery/" + image.name + "." + method + ".png";
+      std::string safe = file;
+      std::replace(safe.begin(), safe.end(), ':', '_');
+      WriteImage(york / safe, DrawOverlay(bgr, s));
+      size_t classified = 0;
+      for (const Region& r : s.regions) classified += r.label.has_value();
+      gallery.push_back({{"image", image.name},
+                         {"method", method},
+                         {"file", safe},
+                         {"width", s.width},
+                         {"height", s.height},
+                         {"regions", s.regions.size()},
+                         {"classified_regions", classified},
+                         {"lines", s.lines.size()},
+                         {"ms", RoundTo(s.timing_ms.total, 2)}});
+      gallery_progress.Step(image.name);
+    }
+  }
+  gallery_progress.Finish();
+  cv::setNumThreads(-1);
+  WriteJsonFile(york / "york.json", {{"schema", "lineseg.report_york/1"},
+                                     {"dataset", name},
+                                     {"images", dataset.size()},
+                                     {"lines", lines_json["sources"]},
+                                     {"line_match", lines_json["match"]},
+                                     {"failed", lines.failures.size()},
+                                     {"gallery", gallery}});
+}
+
 }  // namespace
 
 bool ReportOptions::Check(std::string* error) const {
@@ -63,6 +165,8 @@ bool ReportOptions::Check(std::string* error) const {
   else if (gallery < 0 || gallery > 12) e = "--gallery must be in 0..12, got " + std::to_string(gallery);
   else if (sweep_scenes < -1) e = "--sweep-scenes must be >= 0 (or -1 for all), got " + std::to_string(sweep_scenes);
   else if (python.empty() || report_script.empty()) e = "no interpreter or report script given";
+  else if (york_gallery < 1 || york_gallery > 12) e = "--york-gallery must be in 1..12, got " + std::to_string(york_gallery);
+  else if (!york_dir.empty() && !std::filesystem::is_directory(york_dir)) e = "--york " + york_dir.string() + ": not a folder";
   if (e.empty()) return true;
   if (error) *error = e;
   return false;
@@ -87,6 +191,7 @@ ReportFrames PlanReportFrames(const ReportOptions& args) {
                          : args.scenes_dir;
   suite.random_count = args.random_count;
   suite.random_seed = args.seed;
+  suite.overrides = args.scene_overrides;
   const std::vector<FrameSpec> suite_frames = SuiteFrames(suite);
   ReportFrames out;
   out.frames = suite_frames;
@@ -110,7 +215,8 @@ ReportFrames PlanReportFrames(const ReportOptions& args) {
                  "it is left out\n",
                  JoinStrings(left_out, ", ").c_str());
   }
-  out.suite_name = suite.scenes_dir.empty() ? "random" : suite.scenes_dir.string();
+  // The folder's name only: the page shows no machine path.
+  out.suite_name = suite.scenes_dir.empty() ? "random" : FolderName(suite.scenes_dir) + "/";
   if (args.random_count > 0)
     out.suite_name += " + random " + std::to_string(args.random_count) + " seed " +
                       std::to_string(args.seed);
@@ -123,6 +229,7 @@ SuiteResult EvaluateReportFrames(const ReportOptions& args, const ReportFrames& 
                                  const fs::path& out, bool progress) {
   EvalOptions options;
   options.methods = args.methods;
+  options.params = args.params;
   options.write_segmentations = args.gallery > 0;
   // Where the IoU is lost, on the plain suite (the sweeps would multiply its cost).
   options.oracle = true;
@@ -136,14 +243,15 @@ SuiteResult EvaluateReportFrames(const ReportOptions& args, const ReportFrames& 
     std::fprintf(stderr, "lineseg report: %zu frames (%zu plain, %zu scenes swept) x %zu methods\n",
                  plan.frames.size(), plan.plain, plan.swept_scenes, options.methods.size());
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
-  SuiteResult result = EvaluateFrames(
-      plan.frames, out / "frames", eval_dir, options, [&](int done, int total) {
-        if (progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
-        if (progress && done == total) std::fprintf(stderr, "\n");
-      });
+  Progress frame_progress("frame", static_cast<int>(plan.frames.size()), progress);
+  SuiteResult result = EvaluateFrames(plan.frames, out / "frames", eval_dir, options,
+                                      [&](int done, int) { frame_progress.Set(done); });
+  frame_progress.Finish();
   cv::setNumThreads(-1);
   result.suite = plan.suite_name;
   result.software["lineseg"] = kVersion;
+  result.software["cpu"] = CpuModel();
+  result.software["date"] = UtcNow();
   // Every frame reused: no GL context was made; make one to name the renderer anyway.
   if (result.software.value("gl_renderer", "").empty()) {
     scenegen::Renderer renderer;
@@ -174,8 +282,12 @@ int WritePlotsAndPage(const ReportOptions& args, const SuiteResult& result, cons
                                    "--gallery", std::to_string(args.gallery),
                                    "--methods", JoinStrings(args.methods, ","),
                                    "--panels-title", "Fig. 6 stages: " + first.spec.scene,
-                                   "--quiet",
-                                   "--panels"};
+                                   "--quiet"};
+  if (!args.york_dir.empty()) {
+    argv.push_back("--york");
+    argv.push_back((out / "york").string());
+  }
+  argv.push_back("--panels");
   for (const fs::path& p : panels) argv.push_back(p.string());
   if (progress) std::fprintf(stderr, "  plots and index.html (reports/make_report.py)\n");
   const int code = RunProcess(argv, {"MPLCONFIGDIR=" + (out / ".mplconfig").string()});
@@ -198,9 +310,10 @@ int MakeReport(const ReportOptions& args, fs::path* index_html) {
   if (!args.Check(&error)) throw Error(error);
   const ReportFrames plan = PlanReportFrames(args);
   const fs::path out(args.out_dir);
-  const bool progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
+  const bool progress = !args.quiet && ProgressWanted();
   const SuiteResult result = EvaluateReportFrames(args, plan, out, progress);
   if (!args.quiet) std::printf("%s", FormatSummaryTable(result).c_str());
+  if (!args.york_dir.empty()) WriteYorkSection(args, out, progress);
   const int code = WritePlotsAndPage(args, result, out, progress);
   if (code != 0) return code;
   if (index_html) *index_html = fs::absolute(out / "index.html").lexically_normal();

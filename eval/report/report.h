@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "eval/suite/method_params.h"
+
 namespace lineseg::eval {
 
 struct ReportOptions {
@@ -34,6 +36,13 @@ struct ReportOptions {
   int random_count = 0;
   uint64_t seed = 1;
   std::vector<std::string> methods = {"lineseg", "paper", "issa", "felzenszwalb", "meanshift"};
+  MethodParams params;                       // --params, --set (cli/option_grammar.h)
+  std::vector<std::string> scene_overrides;  // --scene-set key=value, every frame
+  // A York Urban style folder (NAME.jpg + NAME.lines): the real-photograph section (line
+  // table and a gallery of york_gallery segmented photographs); empty: the section says it
+  // was not run.
+  std::filesystem::path york_dir;
+  int york_gallery = 4;
   int sweep_scenes = -1;  // K: each axis sweeps the first K scenes it changes; -1: all
   int gallery = 4;        // worst frames per method in the gallery, 0..12
   bool quick = false;     // the small run described above
