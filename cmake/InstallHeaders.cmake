@@ -1,8 +1,9 @@
-# Run at install time (cmake/LinesegInstall.cmake): installs lineseg/lineseg.h and every
+# Run at install time (cmake/LinesegInstall.cmake): installs LINESEG_HEADER_START (lineseg/lineseg.h,
+# and scenegen/scenegen.h, eval/eval.h when those components are built) and every
 # header it reaches through #include "..." under LINESEG_HEADER_DEST/lineseg/, with each
 # such include rewritten from "core/x.h" to "lineseg/core/x.h" (and "lineseg/x.h" kept). A header is looked for in
 # LINESEG_HEADER_ROOTS (the source tree, then the generated headers of the build tree).
-set(_todo "lineseg/lineseg.h")
+set(_todo ${LINESEG_HEADER_START})  # lineseg/lineseg.h and the components' umbrella headers
 set(_done "")
 while(_todo)
   list(POP_FRONT _todo _header)
@@ -27,8 +28,8 @@ while(_todo)
     list(APPEND _todo "${_inc}")
   endforeach()
   file(READ "${_file}" _text)
-  # lineseg/lineseg.h itself stays where it is; everything else moves under lineseg/.
-  if(NOT _header STREQUAL "lineseg/lineseg.h")
+  # lineseg/lineseg.h stays where it is; everything else moves under lineseg/.
+  if(NOT _header MATCHES "^lineseg/[^/]+\\.h$")
     set(_dest_name "lineseg/${_header}")
   else()
     set(_dest_name "${_header}")

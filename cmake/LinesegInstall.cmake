@@ -82,7 +82,94 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/lineseg-segmenter.pc.in
 install(FILES ${PROJECT_BINARY_DIR}/package/lineseg-segmenter.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+
+# --- Components: lineseg::scenegen and lineseg::eval ------------------------------------------
+#   find_package(lineseg CONFIG REQUIRED COMPONENTS scenegen eval)
+#   LIBDIR/liblineseg_scenegen.a   the corridor renderer, its scenes and exact ground truth,
+#                                  image files and polygon booleans (core/image_io,
+#                                  core/polygon_ops); needs OSMesa, GLM, OpenImageIO, Clipper
+#   LIBDIR/liblineseg_eval.a       metrics, suite / line / vanishing-point evaluation, the
+#                                  oracle, speed comparison and the baselines (registry)
+#   PREFIX/include/lineseg/scenegen/scenegen.h, .../eval/eval.h  their umbrella headers
+# Each is one static library made of its folder libraries' objects, like the segmenter's,
+# and links the one below it (eval -> scenegen -> segmenter), so no object is in two.
+# Walks the link graph from `roots`: the lineseg_* static libraries it reaches that are
+# not in `exclude` (their objects) into ${out_parts}, everything else it links (imported
+# targets of the dependencies) into ${out_external}.
+function(_lineseg_collect_parts roots exclude out_parts out_external)
+  set(_todo ${roots})
+  set(_parts "")
+  set(_ext "")
+  set(_seen "")
+  while(_todo)
+    list(POP_FRONT _todo _target)
+    if(_target IN_LIST _seen)
+      continue()
+    endif()
+    list(APPEND _seen ${_target})
+    get_target_property(_type ${_target} TYPE)
+    if(_type STREQUAL "INTERFACE_LIBRARY")
+      get_target_property(_deps ${_target} INTERFACE_LINK_LIBRARIES)
+    else()
+      get_target_property(_deps ${_target} LINK_LIBRARIES)
+      if(NOT _target IN_LIST exclude)
+        list(APPEND _parts ${_target})
+      endif()
+    endif()
+    foreach(_dep IN LISTS _deps)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" _dep "${_dep}")
+      if(_dep MATCHES "^lineseg_")
+        if(NOT _dep IN_LIST exclude)
+          list(APPEND _todo ${_dep})
+        endif()
+      elseif(_dep AND NOT _dep MATCHES "^\\$<")
+        list(APPEND _ext ${_dep})
+      endif()
+    endforeach()
+  endwhile()
+  list(REMOVE_DUPLICATES _ext)
+  set(${out_parts} ${_parts} PARENT_SCOPE)
+  set(${out_external} ${_ext} PARENT_SCOPE)
+endfunction()
+
+# One component: library lineseg_package_<name> exported as lineseg::<name> in
+# linseg<Name>Targets.cmake, linking `below` (the package targets it builds on).
+function(_lineseg_add_component name roots exclude below)
+  _lineseg_collect_parts("${roots}" "${exclude}" _parts _external)
+  add_library(lineseg_package_${name} STATIC)
+  foreach(_part IN LISTS _parts)
+    target_sources(lineseg_package_${name} PRIVATE $<TARGET_OBJECTS:${_part}>)
+  endforeach()
+  target_link_libraries(lineseg_package_${name} INTERFACE ${below} ${_external})
+  target_include_directories(lineseg_package_${name} INTERFACE
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(lineseg_package_${name} PROPERTIES LINKER_LANGUAGE CXX
+    EXPORT_NAME ${name} OUTPUT_NAME lineseg_${name})
+  string(SUBSTRING ${name} 0 1 _first)
+  string(TOUPPER ${_first} _first)
+  string(SUBSTRING ${name} 1 -1 _rest)
+  install(TARGETS lineseg_package_${name} EXPORT lineseg${_first}${_rest}Targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT lineseg${_first}${_rest}Targets NAMESPACE lineseg::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lineseg)
+  set(LINESEG_COMPONENT_PARTS_${name} ${_parts} PARENT_SCOPE)
+endfunction()
+
+set(LINESEG_HEADER_START "lineseg/lineseg.h")
+if(LINESEG_BUILD_SCENEGEN)
+  _lineseg_add_component(scenegen "lineseg_scenegen_views" "${LINESEG_SEGMENTER_PARTS}"
+                         lineseg_segmenter)
+  list(APPEND LINESEG_HEADER_START "scenegen/scenegen.h")
+endif()
+if(LINESEG_BUILD_EVAL)
+  _lineseg_add_component(eval
+    "lineseg_eval_suite;lineseg_eval_line_eval;lineseg_eval_vp_eval;lineseg_eval_speed"
+    "${LINESEG_SEGMENTER_PARTS};${LINESEG_COMPONENT_PARTS_scenegen}"
+    "lineseg_package_scenegen")
+  list(APPEND LINESEG_HEADER_START "eval/eval.h")
+endif()
 install(CODE "
+  set(LINESEG_HEADER_START \"${LINESEG_HEADER_START}\")
   set(LINESEG_HEADER_ROOTS \"${PROJECT_SOURCE_DIR};${PROJECT_BINARY_DIR}/generated\")
   set(LINESEG_HEADER_DEST \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}\")
   include(\"${PROJECT_SOURCE_DIR}/cmake/InstallHeaders.cmake\")")

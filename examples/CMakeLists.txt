@@ -1,4 +1,6 @@
 # examples/: programs as a user writes them, each run by a test.
+#   consumer_eval/ a C++ project using the scenegen and eval components (find_package with
+#                  COMPONENTS), scoring a rendered frame against its ground truth
 #   consumer/      a C++ project built against the installed package with find_package, and
 #                  README's C++ program with pkg-config, each after `cmake --install` of this
 #                  build tree into a scratch prefix (examples/consumer/ConsumerTest.cmake)
@@ -19,6 +21,21 @@ foreach(mode cmake pkg-config)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
   set_tests_properties(examples/consumer_${mode} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
+
+# The components: examples/consumer_eval renders a random corridor (seed 7), segments it and
+# scores it against its ground truth, with find_package(lineseg CONFIG REQUIRED COMPONENTS
+# scenegen eval).
+if(LINESEG_BUILD_EVAL)
+  add_test(NAME examples/consumer_components
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK=${PROJECT_BINARY_DIR}/test_tmp/consumer_components
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer_eval
+            -DCXX=${CMAKE_CXX_COMPILER} -DIMAGE=7
+            -DMODE=components
+            "-DEXPECT_REGEX=^[0-9]+x[0-9]+, [1-9][0-9]* regions, [1-9][0-9]* objects, mean IoU 0\\.[0-9]+, line recall"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
+  set_tests_properties(examples/consumer_components PROPERTIES LABELS unit TIMEOUT 300)
+endif()
 
 # The segmenter alone configures with OpenCV, Eigen and nlohmann-json: every other package
 # is hidden from find_package (configure only; building it is what consumer_* test).

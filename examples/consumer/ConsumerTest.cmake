@@ -1,8 +1,10 @@
 # cmake -DBUILD_DIR=<lineseg build> -DWORK=<scratch dir> -DSOURCE=<examples/consumer>
-#       -DCXX=<compiler> -DIMAGE=<image> -DMODE=cmake|pkg-config -DEXPECT_REGEX=<re>
+#       -DCXX=<compiler> -DIMAGE=<image> -DMODE=cmake|pkg-config|components -DEXPECT_REGEX=<re>
 #       -P ConsumerTest.cmake
 # Installs the lineseg build tree into WORK/prefix (`cmake --install`), then builds the user
-# program examples/consumer against that prefix only with find_package (MODE=cmake), or the
+# program examples/consumer against that prefix only with find_package (MODE=cmake), the
+# evaluation program examples/consumer_eval with COMPONENTS scenegen eval (MODE=components,
+# IMAGE is then its argument, a seed), or the
 # C++ program of README (-DREADME=README.md) with pkg-config (MODE=pkg-config), and runs it
 # on IMAGE; its output must match EXPECT_REGEX.
 function(run)
@@ -17,11 +19,15 @@ endfunction()
 set(prefix ${WORK}/prefix)
 file(REMOVE_RECURSE ${WORK})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-if(MODE STREQUAL "cmake")
+if(MODE STREQUAL "cmake" OR MODE STREQUAL "components")
   run(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G Ninja -DCMAKE_BUILD_TYPE=Release
       -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix})
   run(${CMAKE_COMMAND} --build ${WORK}/build)
-  set(exe ${WORK}/build/consumer)
+  if(MODE STREQUAL "components")
+    set(exe ${WORK}/build/consumer_eval)
+  else()
+    set(exe ${WORK}/build/consumer)
+  endif()
 else()
   file(GLOB_RECURSE pc_files ${prefix}/*/lineseg-segmenter.pc)
   list(GET pc_files 0 pc_file)
