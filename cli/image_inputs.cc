@@ -28,6 +28,7 @@ bool IsUnder(const fs::path& path, const fs::path& dir) {
 
 struct Collected {
   std::vector<fs::path> files;   // in order
+  std::vector<std::string> errors;  // per file: why it fails before it is read ("" none)
   std::vector<fs::path> roots;   // normalised folders the output names are relative to
 };
 
@@ -57,13 +58,17 @@ void AddFolder(const fs::path& dir, const fs::path& skip_dir, Collected* out) {
                                       p.filename() != "image.png";
                              }),
               found.end());
+  out->roots.push_back(Normal(dir));
   if (found.empty()) {
-    throw Error(dir.string() + ": folder holds no image files (.jpg .jpeg .png .tif .tiff .ppm "
-                ".pgm .pnm .bmp .exr)");
+    out->files.push_back(dir);
+    out->errors.push_back(dir.string() +
+                          ": found a folder without image files (.jpg .jpeg .png .tif .tiff "
+                          ".ppm .pgm .pnm .bmp .exr)");
+    return;
   }
   std::sort(found.begin(), found.end());
   out->files.insert(out->files.end(), found.begin(), found.end());
-  out->roots.push_back(Normal(dir));
+  out->errors.resize(out->files.size());
 }
 
 void AddArgument(const std::string& argument, const fs::path& base, const fs::path& skip_dir,
@@ -95,6 +100,7 @@ void AddArgument(const std::string& argument, const fs::path& base, const fs::pa
   }
   // A file (or a missing one: reading it fails by name, and the batch goes on).
   out->files.push_back(path);
+  out->errors.emplace_back();
   out->roots.push_back(Normal(path).parent_path());
 }
 
@@ -129,8 +135,9 @@ std::vector<ImageInput> ExpandImageInputs(const std::vector<std::string>& argume
   // Once each, first occurrence kept.
   std::vector<ImageInput> inputs;
   std::set<fs::path> seen;
-  for (const fs::path& f : collected.files) {
-    if (seen.insert(Normal(f)).second) inputs.push_back({f, {}});
+  for (size_t i = 0; i < collected.files.size(); ++i) {
+    const fs::path& f = collected.files[i];
+    if (seen.insert(Normal(f)).second) inputs.push_back({f, {}, collected.errors[i]});
   }
   const fs::path root = CommonRoot(collected.roots);
   std::map<fs::path, int> uses;

@@ -3,7 +3,8 @@
 //   PATH            an image file (any name: it is read, and fails by name if it is not one)
 //   FOLDER          every image file below it (recursive; extensions of IsImageFileName,
 //                   case-insensitive), in sorted path order; a frame folder of the
-//                   renderer (image.png beside gt.json) gives its image.png only
+//                   renderer (image.png beside gt.json) gives its image.png only; a folder
+//                   without image files is one failed input of the batch
 //   @LIST           a text file of paths, one a line (files, folders or further @lists);
 //                   relative paths are relative to LIST's folder; blank lines and lines
 //                   starting with '#' are skipped
@@ -25,13 +26,16 @@ namespace lineseg::cli {
 struct ImageInput {
   std::filesystem::path path;     // to read, as given or found
   std::filesystem::path output;   // relative output name without extension (see above)
+  // Non-empty for a given folder without image files: this input fails with the message
+  // (like an unreadable file, it is one of the batch's failures; the others go on).
+  std::string error;
 };
 
 // True for .jpg .jpeg .png .tif .tiff .ppm .pgm .pnm .bmp .exr (any case).
 bool IsImageFileName(const std::filesystem::path& path);
 
-// Throws Error naming the argument for an unreadable list file, a folder without images,
-// or lists nested more than 8 deep.
+// Throws Error naming the argument for a missing or unreadable list file or lists nested
+// more than 8 deep (before any image is read).
 std::vector<ImageInput> ExpandImageInputs(const std::vector<std::string>& arguments,
                                           const std::filesystem::path& skip_dir = {});
 

@@ -133,7 +133,8 @@ class ReportQuickTest(unittest.TestCase):
             return f.read()
 
     def test_no_machine_paths(self):
-        page = self.page()
+        # The embedded PNGs are base64, whose alphabet spells "/tmp" by chance: left out.
+        page = re.sub(r"data:image/png;base64,[A-Za-z0-9+/=]+", "data:", self.page())
         for prefix in ("/work", "/tmp", "/home", "/root", os.path.abspath(REPORT)):
             self.assertNotIn(prefix, page, f"index.html names a machine path ({prefix})")
 

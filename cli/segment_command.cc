@@ -189,6 +189,7 @@ void SegmentOneImage(const ImageInput& image_input, const SegmentArgs& args,
                      ImageMessages* messages) {
   const PaperSegmenterOptions& options = method_options.paper;
   const std::string image_path = image_input.path.string();
+  if (!image_input.error.empty()) throw Error(image_input.error);
   const cv::Mat input = ReadImage(image_input.path);
   if (input.empty() || input.cols == 0 || input.rows == 0) {
     throw Error(image_path + ": empty image");

@@ -128,9 +128,15 @@ TEST(SegmentInputs, FolderWithoutImagesAndMissingListAreNamed) {
   const fs::path dir = TempDir("empty");
   fs::create_directories(dir / "nothing");
   WriteFileAtomic(dir / "nothing" / "a.txt", "x");
-  RunResult r = Lineseg("segment", (dir / "nothing").string() + " --out " + (dir / "out").string(), dir);
+  WriteImage(dir / "good.png", DoorImage());
+  // One failure of the batch: the image beside it is still segmented.
+  RunResult r = Lineseg("segment", (dir / "nothing").string() + " " + (dir / "good.png").string() +
+                                       " --out " + (dir / "out").string(),
+                        dir);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("nothing: folder holds no image files"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nothing: found a folder without image files"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of 2 images failed"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "good.json"));
   r = Lineseg("segment", "@" + (dir / "no-list.txt").string() + " --out " + (dir / "out").string(), dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no-list.txt"), std::string::npos) << r.err;
