@@ -1,7 +1,8 @@
 // lineseg eval: scores methods against ground truth.
 //   lineseg eval --suite scenes/ [--random N --seed S] --methods paper,issa --out DIR
-//                [--repeats R] [--set key=value]... [--param method:key=value]...
-//                [--sweep AXIS [--quick]] [--frames DIR] [--oracle]
+//                [--repeats R] [--scene-set key=value]... [--params FILE]
+//                [--set [method:]section.option=value]... [--sweep AXIS [--quick]]
+//                [--frames DIR] [--oracle]   (method options: cli/option_grammar.h)
 //                [--jobs N] [--shard i/N] [--resume] [--keep-frames] [--keep-segmentations]
 //   lineseg eval merge DIR... --out DIR
 //   lineseg eval frame --gt gt.json --segmentation seg.json [--lines]
@@ -9,7 +10,6 @@
 //   lineseg eval vp --dataset DIR [--method M] [--lines SRC] [--uncalibrated] [--out DIR]
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -19,9 +19,11 @@
 
 #include "cli/commands.h"
 #include "cli/flags.h"
+#include "cli/option_grammar.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_io.h"
+#include "core/progress.h"
 #include "core/polygon_ops.h"
 #include "eval/datasets/line_dataset.h"
 #include "eval/line_eval/line_eval.h"
@@ -46,12 +48,10 @@ int RunEvalLines(const std::string& dataset_dir, const std::string& sources,
   const std::vector<LineDatasetImage> dataset = ReadLineDataset(dataset_dir);
   // One thread: timings compare detectors, not how well each one parallelises.
   cv::setNumThreads(1);
-  const bool show_progress = !quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  const LineEvalResult result =
-      EvaluateLineSources(dataset, options, [&](int done, int total) {
-        if (show_progress) std::fprintf(stderr, "\r  image %d/%d", done, total);
-        if (show_progress && done == total) std::fprintf(stderr, "\n");
-      });
+  Progress progress("image", static_cast<int>(dataset.size()), !quiet && ProgressWanted());
+  const LineEvalResult result = EvaluateLineSources(
+      dataset, options, [&](int done, int) { progress.Set(done); });
+  progress.Finish();
   for (const std::string& f : result.failures) {
     std::fprintf(stderr, "lineseg eval lines: error: %s\n", f.c_str());
   }
@@ -78,11 +78,10 @@ int RunEvalVp(const std::string& dataset_dir, const std::string& out_dir,
   if (!out_dir.empty()) EnsureWritableDirectory(out_dir);
   const std::vector<VpDatasetImage> dataset = ReadVpDataset(dataset_dir);
   cv::setNumThreads(1);  // times of one thread, as in `eval lines`
-  const bool show_progress = !quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  const VpEvalResult result = EvaluateVanishingPoints(dataset, options, [&](int done, int total) {
-    if (show_progress) std::fprintf(stderr, "\r  image %d/%d", done, total);
-    if (show_progress && done == total) std::fprintf(stderr, "\n");
-  });
+  Progress progress("image", static_cast<int>(dataset.size()), !quiet && ProgressWanted());
+  const VpEvalResult result = EvaluateVanishingPoints(
+      dataset, options, [&](int done, int) { progress.Set(done); });
+  progress.Finish();
   std::printf("%s", FormatVpEvalTable(result, options).c_str());
   if (!out_dir.empty()) {
     const fs::path json = fs::path(out_dir) / "vp_results.json";
@@ -98,7 +97,8 @@ struct SuiteArgs {
   std::string scenes_dir, out_dir, frames_dir, methods = "lineseg,paper,issa", sweep;
   int random_count = 0;
   uint64_t seed = 1;
-  std::vector<std::string> overrides, params;
+  std::vector<std::string> overrides;  // --scene-set
+  MethodOptionFlags option_flags;      // --params, --set
   bool quick = false, quiet = false, no_segmentations = false;
   // Issue 15: the streamed run (eval/suite/stream_eval.h).
   int jobs = 1;
@@ -110,7 +110,7 @@ struct SuiteArgs {
 int RunEvalSuite(SuiteArgs args) {
   eval::EvalOptions options = args.options;
   options.methods = SplitCommas(args.methods);
-  for (const std::string& p : args.params) eval::AddMethodParam(p, &options.params);
+  options.params = ToMethodParams(args.option_flags, options.methods, "eval");
   options.write_segmentations = args.keep_segmentations && !args.no_segmentations;
   std::string error;
   if (!options.Check(&error)) throw Error(error);
@@ -158,12 +158,10 @@ int RunEvalSuite(SuiteArgs args) {
     run.suite += " + random " + std::to_string(args.random_count) + " seed " +
                  std::to_string(args.seed);
   cv::setNumThreads(1);  // timings compare methods, not how well each one parallelises
-  const bool show_progress = !args.quiet && isatty(fileno(stderr)) && !std::getenv("CI");
-  run.progress = [&](int done, int total) {
-    if (show_progress) std::fprintf(stderr, "\r  frame %d/%d", done, total);
-    if (show_progress && done == total) std::fprintf(stderr, "\n");
-  };
+  Progress progress("frame", static_cast<int>(frames.size()), !args.quiet && ProgressWanted());
+  run.progress = [&](int done, int) { progress.Set(done); };
   const eval::StreamedRun streamed = eval::RunStreamedEvaluation(frames, options, run);
+  progress.Finish();
   if (streamed.recorded_before > 0)
     std::fprintf(stderr, "lineseg eval: resumed: %zu (frame, method) records kept, %zu evaluated now\n",
                  streamed.recorded_before, streamed.evaluated);
@@ -245,8 +243,10 @@ int RunEval(int argc, char** argv) {
                  "render into / reuse frames from this folder (default OUT/frames)");
   app.add_option("--repeats", suite.options.repeats, "runs per frame and method (median ms)")
       ->capture_default_str();
-  app.add_option("--set", suite.overrides, "scene override key=value (lineseg render --set keys)");
-  app.add_option("--param", suite.params, "method parameter method:key=value");
+  app.add_option("--scene-set", suite.overrides,
+                 "scene override key=value for every frame (the keys of lineseg render --set, "
+                 "scenes/README.md)");
+  AddMethodOptionFlags(&app, &suite.option_flags, /*deprecated_param=*/true);
   app.add_option("--sweep", suite.sweep,
                  "vary one lighting axis (exposure, color_temperature, lamps, lamp_intensity, "
                  "sun, sun_intensity, floor_gloss, noise, or all)");

@@ -3,7 +3,9 @@
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
 //                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
 //                  [--sweep-scenes K] [--gallery N] [--quiet] [--jobs N] [--resume]
-//                  [--keep-frames]
+//                  [--keep-frames] [--york DIR [--york-gallery N]]
+//                  [--params FILE] [--set [method:]section.option=value]...
+//                  [--scene-set key=value]...   (method options: cli/option_grammar.h)
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/data_dir.h"
 #include "cli/flags.h"
+#include "cli/option_grammar.h"
 #include "eval/report/report.h"
 
 namespace lineseg::cli {
@@ -46,12 +49,24 @@ int RunReport(int argc, char** argv) {
                "evaluate only what it lacks");
   app.add_flag("--keep-frames", args.keep_frames,
                "store every frame in DIR/frames (default: only the frames the page shows)");
+  MethodOptionFlags option_flags;
+  AddMethodOptionFlags(&app, &option_flags);
+  app.add_option("--scene-set", args.scene_overrides,
+                 "scene override key=value for every frame (the keys of lineseg render --set)");
+  app.add_option("--york", args.york_dir,
+                 "York Urban style folder (NAME.jpg + NAME.lines): add the real-photograph "
+                 "section, its line table and a gallery of segmented photographs");
+  app.add_option("--york-gallery", args.york_gallery,
+                 "photographs in the real-photograph gallery (1..12)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 12));
   CLI11_PARSE(app, argc, argv);
   args.out_dir = out_dir;
   args.scenes_dir = scenes_dir;
   const std::filesystem::path data_dir = DataDir();
   args.default_scenes_dir = data_dir / "scenes";
   args.methods = SplitCommas(methods);
+  args.params = ToMethodParams(option_flags, args.methods, "report");
   // The interpreter the presets pin (/usr/bin/python3, with matplotlib) and the data folder
   // holding reports/make_report.py (cli/data_dir.h).
   args.python = LINESEG_PYTHON;
