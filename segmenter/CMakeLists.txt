@@ -36,7 +36,8 @@ lineseg_add_test(segmenter/semantics SOURCES semantics/semantics_test.cc
 
 # Stages 6-10: arrangement (with its validator), convex faces, homogeneity, merge, objects.
 lineseg_add_library(segmenter_arrangement
-  SOURCES arrangement/arrangement.cc arrangement/kinetic.cc arrangement/validate.cc
+  SOURCES arrangement/arrangement.cc arrangement/kinetic.cc arrangement/snap_round.cc
+          arrangement/validate.cc
   DEPS lineseg_core_base)
 lineseg_add_library(segmenter_polygons SOURCES polygons/polygons.cc
   DEPS lineseg_segmenter_arrangement)
@@ -51,7 +52,20 @@ lineseg_add_library(segmenter_objects SOURCES objects/objects.cc DEPS lineseg_se
 lineseg_add_test(segmenter/arrangement
   SOURCES arrangement/arrangement_test.cc arrangement/arrangement_steps_test.cc
           arrangement/validate_test.cc arrangement/kinetic_test.cc
+          arrangement/snap_round_test.cc arrangement/findings_test.cc
   DEPS lineseg_segmenter_polygons)
+# The planarity property test (issue 16): random and degenerate line sets, every partition.
+lineseg_add_test(segmenter/arrangement SUFFIX planarity
+  SOURCES arrangement/planarity_property_test.cc DEPS lineseg_segmenter_polygons TIMEOUT 600)
+# CGAL (exact predicates and constructions) as the oracle of face counts; tests only.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  lineseg_add_test(segmenter/arrangement SUFFIX cgal
+    SOURCES arrangement/cgal_oracle_test.cc DEPS lineseg_segmenter_polygons CGAL::CGAL
+    TIMEOUT 600)
+else()
+  message(STATUS "CGAL not found (libcgal-dev): the arrangement's CGAL oracle test is not built")
+endif()
 lineseg_add_test(segmenter/polygons SOURCES polygons/polygons_test.cc
   DEPS lineseg_segmenter_polygons)
 lineseg_add_test(segmenter/homogeneity SOURCES homogeneity/homogeneity_test.cc

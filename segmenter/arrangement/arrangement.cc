@@ -12,6 +12,7 @@
 #include "core/option_checks.h"
 #include "segmenter/arrangement/arrangement_steps.h"
 #include "segmenter/arrangement/kinetic.h"
+#include "segmenter/arrangement/snap_round.h"
 
 namespace lineseg {
 
@@ -475,13 +476,18 @@ VertexBuilds ClusterCrossings(const std::vector<Crossing>& crossings, const Imag
 }
 
 // Projection onto the borders can bring two clusters within `snap` (two clusters near a
-// corner both land on it): merges those (single linkage, weighted mean, projected again), so
-// no two vertices are closer than `snap`.
+// corner both land on it): merges those (weighted mean, projected again). The groups are
+// kept compact as in ClusterCrossings (a bounding-box diagonal of at most `snap`): single
+// linkage alone chained the clusters of a knot of ~24 nearly concurrent lines into one
+// vertex 1.3 px from some of its lines, bending a face past the convexity tolerance (fuzz
+// finding crash-27f0...). So a vertex lies within 2 snap of each of its crossings.
 VertexBuilds MergeNearClusters(const VertexBuilds& clusters, const ImageRect& rect,
                                double snap) {
   const int nc = clusters.Size();
   DisjointSets near(nc);
-  UniteWithinDistance(nc, [&](int c) { return clusters.position[c]; }, snap, &near);
+  auto position = [&](int c) { return clusters.position[c]; };
+  UniteWithinDistance(nc, position, snap, &near);
+  near = SplitChainedSets(nc, position, snap, &near);
   int num_groups = 0;
   const std::vector<int> group_of = SetIds(&near, nc, &num_groups);
   const FlatLists groups = GroupByKey(group_of, num_groups);
@@ -683,7 +689,7 @@ std::vector<EdgeBuild> BuildEdgesAlongLines(const std::vector<LineCandidate>& li
 }
 
 // ---------------------------------------------------------------------------------------
-// Step 6: split crossings.
+// Step 6 is snap rounding (snap_round.cc); its grid is shared with the validator.
 
 SegmentGrid MakeSegmentGrid(const std::vector<std::pair<Vec2, Vec2>>& segments, int width,
                             int height) {
@@ -730,124 +736,6 @@ SegmentGrid MakeSegmentGrid(const std::vector<std::pair<Vec2, Vec2>>& segments, 
   return grid;
 }
 
-std::vector<char> DisplacedVertices(const LineIncidence& incidence) {
-  const VertexBuilds& vertices = incidence.vertices;
-  std::vector<char> displaced(vertices.Size(), 0);
-  for (int v = 0; v < vertices.Size(); ++v) {
-    displaced[v] = vertices.weight[v] > 1 ||
-                   vertices.LinesEnd(v) - vertices.LinesBegin(v) != 2 ||
-                   incidence.has_added_lines[v];
-  }
-  return displaced;
-}
-
-namespace {
-
-// The edges as segments between their vertices' positions.
-std::vector<std::pair<Vec2, Vec2>> EdgeSegments(const Arrangement& arrangement,
-                                                const std::vector<EdgeBuild>& edges) {
-  std::vector<std::pair<Vec2, Vec2>> segments;
-  segments.reserve(edges.size());
-  for (const EdgeBuild& e : edges) {
-    segments.emplace_back(arrangement.vertex(VertexId(e.a)).position,
-                          arrangement.vertex(VertexId(e.b)).position);
-  }
-  return segments;
-}
-
-// Edge e at parameter s_e crosses edge f at s_f (both in (0, 1)).
-struct EdgeCrossing {
-  int e, f;
-  double s_e, s_f;
-  std::pair<int, int> Key() const { return {std::min(e, f), std::max(e, f)}; }
-};
-
-// Every pair of edges in a cell, one of them with a displaced end and no end shared, that
-// cross at interior points of both; each pair once (the first cell that finds it).
-std::vector<EdgeCrossing> FindEdgeCrossings(const std::vector<char>& displaced,
-                                            const Arrangement& arrangement,
-                                            const std::vector<EdgeBuild>& edges,
-                                            const SegmentGrid& grid) {
-  auto position = [&](int v) -> const Vec2& { return arrangement.vertex(VertexId(v)).position; };
-  const std::vector<int>& offset = grid.offset;
-  const std::vector<int>& in_cell = grid.data;
-  std::vector<EdgeCrossing> crossings;
-  for (int c = 0; c < grid.NumCells(); ++c) {
-    for (int x = offset[c]; x < offset[c + 1]; ++x) {
-      const int ie = in_cell[x];
-      const EdgeBuild& e = edges[ie];
-      const bool e_displaced = displaced[e.a] || displaced[e.b];
-      for (int y = x + 1; y < offset[c + 1]; ++y) {
-        const int jf = in_cell[y];
-        const EdgeBuild& f = edges[jf];
-        if (jf == ie || !(e_displaced || displaced[f.a] || displaced[f.b])) continue;
-        if (e.a == f.a || e.a == f.b || e.b == f.a || e.b == f.b) continue;
-        const Vec2& p = position(e.a);
-        const Vec2 d = position(e.b) - p;
-        const Vec2& r = position(f.a);
-        const Vec2 g = position(f.b) - r;
-        const double den = Cross(d, g);
-        if (std::abs(den) < 1e-12) continue;
-        const double s_e = Cross(r - p, g) / den, s_f = Cross(r - p, d) / den;
-        constexpr double kInterior = 1e-9;
-        if (!(s_e > kInterior && s_e < 1 - kInterior && s_f > kInterior && s_f < 1 - kInterior))
-          continue;
-        crossings.push_back({ie, jf, s_e, s_f});
-      }
-    }
-  }
-  // A pair sharing several cells was found several times: keep its first finding.
-  std::stable_sort(crossings.begin(), crossings.end(),
-                   [](const EdgeCrossing& p, const EdgeCrossing& q) { return p.Key() < q.Key(); });
-  crossings.erase(std::unique(crossings.begin(), crossings.end(),
-                              [](const EdgeCrossing& p, const EdgeCrossing& q) {
-                                return p.Key() == q.Key();
-                              }),
-                  crossings.end());
-  return crossings;
-}
-
-}  // namespace
-
-void SplitCrossingEdges(const std::vector<char>& displaced, Arrangement* arrangement,
-                        std::vector<EdgeBuild>* edges) {
-  const SegmentGrid grid = MakeSegmentGrid(EdgeSegments(*arrangement, *edges),
-                                          arrangement->width(), arrangement->height());
-  const std::vector<EdgeCrossing> crossings =
-      FindEdgeCrossings(displaced, *arrangement, *edges, grid);
-  if (crossings.empty()) return;
-  auto position = [&](int v) -> const Vec2& { return arrangement->vertex(VertexId(v)).position; };
-  struct Split {
-    int edge;
-    double s;  // parameter along the edge, (0, 1)
-    int vertex;
-  };
-  std::vector<Split> splits;
-  for (const EdgeCrossing& x : crossings) {
-    const EdgeBuild& e = (*edges)[x.e];
-    const int v =
-        arrangement->AddVertex(position(e.a) + x.s_e * (position(e.b) - position(e.a))).value;
-    splits.push_back({x.e, x.s_e, v});
-    splits.push_back({x.f, x.s_f, v});
-  }
-  std::sort(splits.begin(), splits.end(), [](const Split& p, const Split& q) {
-    return p.edge < q.edge || (p.edge == q.edge && p.s < q.s);
-  });
-  std::vector<EdgeBuild> out;
-  out.reserve(edges->size() + splits.size());
-  size_t k = 0;
-  for (int e = 0; e < static_cast<int>(edges->size()); ++e) {
-    const EdgeBuild& edge = (*edges)[e];
-    int from = edge.a;
-    for (; k < splits.size() && splits[k].edge == e; ++k) {
-      out.push_back({from, splits[k].vertex, edge.line, edge.support_fraction});
-      from = splits[k].vertex;
-    }
-    out.push_back({from, edge.b, edge.line, edge.support_fraction});
-  }
-  *edges = std::move(out);
-}
-
 // ---------------------------------------------------------------------------------------
 // Step 7: the DCEL.
 
@@ -870,18 +758,24 @@ void LinkTurnRight(Arrangement* arrangement) {
   std::vector<int> offset(nv + 1, 0);
   for (int h = 0; h < nh; ++h) ++offset[arrangement->Origin(HalfEdgeId(h)).value + 1];
   for (int v = 0; v < nv; ++v) offset[v + 1] += offset[v];
-  std::vector<std::pair<double, int>> outgoing(nh);
+  std::vector<std::pair<Vec2, int>> outgoing(nh);
   {
     std::vector<int> fill(offset.begin(), offset.end() - 1);
     for (int h = 0; h < nh; ++h) {
       const HalfEdgeId id(h);
       const Vec2 d = arrangement->DestPosition(id) - arrangement->OriginPosition(id);
-      outgoing[fill[arrangement->Origin(id).value]++] = {PseudoAngle(d), h};
+      outgoing[fill[arrangement->Origin(id).value]++] = {d, h};
     }
   }
+  // Exact on the snap-rounded grid (AngleLess); ties (none in a planar graph) by id.
+  auto angle_less = [](const std::pair<Vec2, int>& p, const std::pair<Vec2, int>& q) {
+    if (AngleLess(p.first, q.first)) return true;
+    if (AngleLess(q.first, p.first)) return false;
+    return p.second < q.second;
+  };
   std::vector<int> index_at_origin(nh);
   for (int v = 0; v < nv; ++v) {
-    std::sort(outgoing.begin() + offset[v], outgoing.begin() + offset[v + 1]);
+    std::sort(outgoing.begin() + offset[v], outgoing.begin() + offset[v + 1], angle_less);
     for (int k = offset[v]; k < offset[v + 1]; ++k) index_at_origin[outgoing[k].second] = k;
   }
   for (int h = 0; h < nh; ++h) {
@@ -930,17 +824,17 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   }
   VertexBuilds vertices = SnapCrossings(crossings, rect, snap);
 
-  Arrangement arrangement(width, height);
-  for (const LineCandidate& line : lines) arrangement.AddLine(line.line);
-  for (const Vec2& position : vertices.position) arrangement.AddVertex(position);
-
   const LineIncidence incidence = PutVerticesOnNearbyLines(
       lines, std::move(vertices), snap, kinetic ? &partition.extents : nullptr);
-  std::vector<EdgeBuild> edges = BuildEdgesAlongLines(lines, incidence);
-  if (options.split_crossings) {
-    SplitCrossingEdges(DisplacedVertices(incidence), &arrangement, &edges);
-  }
-  AddEdges(edges, options.min_support_fraction, &arrangement);
+  const std::vector<EdgeBuild> edges = BuildEdgesAlongLines(lines, incidence);
+  // Planar by construction: the edges snap rounded to a grid of 2^-bits px (snap_round.h).
+  const SnapRounded planar = SnapRoundEdges(incidence.vertices.position, edges, width, height,
+                                            SnapGridBits(width, height));
+
+  Arrangement arrangement(width, height);
+  for (const LineCandidate& line : lines) arrangement.AddLine(line.line);
+  for (const Vec2& position : planar.positions) arrangement.AddVertex(position);
+  AddEdges(planar.edges, options.min_support_fraction, &arrangement);
   LinkTurnRight(&arrangement);
   return arrangement;
 }

@@ -9,7 +9,7 @@
 //   PutVerticesOnNearbyLines   a vertex within snap of a line is on it (shallow crossings,
 //                         stretches along a border)
 //   BuildEdgesAlongLines  consecutive vertices of a line -> one edge per vertex pair
-//   SplitCrossingEdges    (split_crossings) edges crossing without a shared vertex are split
+//   SnapRoundEdges        the edges snap rounded to a fine grid: planar (snap_round.h)
 //   AddEdges, LinkTurnRight   the DCEL: half-edge pairs, then next/prev by "turn right"
 //
 // Ids inside the steps are plain ints: line l is the l-th LineCandidate (= LineId(l) of the
@@ -121,7 +121,8 @@ struct VertexBuilds {
 // closest first while the cluster's bounding box keeps a diagonal <= snap; the vertex is the
 // mean, then joined by the borders within `snap` and projected onto them (corners exact).
 // Clusters that the projection brought within `snap` of each other are merged (weighted
-// mean, projected again). Vertices are numbered in order of their first crossing.
+// mean, projected again; merged groups compact like the clusters, so a vertex is within
+// 2 snap of each of its crossings). Vertices are numbered in order of their first crossing.
 VertexBuilds SnapCrossings(const std::vector<Crossing>& crossings, const ImageRect& rect,
                            double snap);
 
@@ -195,18 +196,6 @@ struct SegmentGrid {
 };
 SegmentGrid MakeSegmentGrid(const std::vector<std::pair<Vec2, Vec2>>& segments, int width,
                             int height);
-
-// The vertices that may lie off one of their lines: snapped clusters (weight > 1), vertices
-// of other than two lines (borders joined, or lines added by step 4). The others are the
-// exact crossing of two lines.
-std::vector<char> DisplacedVertices(const LineIncidence& incidence);
-
-// Step 6 (ArrangementOptions::split_crossings). Every two edges, one with a displaced end,
-// that cross at interior points of both (parameters in (1e-9, 1 - 1e-9)) get a new vertex
-// at the crossing (appended to the arrangement) and are split there; the pieces keep their
-// edge's line and support and replace it in place, in order along it.
-void SplitCrossingEdges(const std::vector<char>& displaced, Arrangement* arrangement,
-                        std::vector<EdgeBuild>* edges);
 
 // Step 7a. One half-edge pair per edge, in order, with its support (supported when the
 // fraction is >= min_support_fraction).

@@ -129,30 +129,6 @@ TEST(BuildEdgesAlongLines, OneEdgePerVertexPairWithTheLargestSupport) {
   EXPECT_DOUBLE_EQ(edges[0].support_fraction, 0.5);
 }
 
-TEST(SplitCrossingEdges, SplitsCrossingEdgesWithADisplacedEnd) {
-  for (const bool displaced_end : {true, false}) {
-    Arrangement a(kWidth, kHeight);
-    for (const Vec2& p : {Vec2(0, 0), Vec2(10, 10), Vec2(0, 10), Vec2(10, 0)}) a.AddVertex(p);
-    std::vector<EdgeBuild> edges = {{0, 1, 4, 1.0}, {2, 3, 5, 0.0}};
-    SplitCrossingEdges({static_cast<char>(displaced_end), 0, 0, 0}, &a, &edges);
-    if (!displaced_end) {
-      EXPECT_EQ(edges.size(), 2u);  // two exact lines cross only at a shared vertex
-      continue;
-    }
-    ASSERT_EQ(a.NumVertices(), 5);
-    EXPECT_TRUE(a.vertex(VertexId(4)).position.isApprox(Vec2(5, 5), 1e-12));
-    ASSERT_EQ(edges.size(), 4u);
-    EXPECT_EQ(edges[0].a, 0);
-    EXPECT_EQ(edges[0].b, 4);
-    EXPECT_EQ(edges[1].a, 4);
-    EXPECT_EQ(edges[1].b, 1);
-    EXPECT_EQ(edges[1].line, 4);
-    EXPECT_EQ(edges[1].support_fraction, 1.0);
-    EXPECT_EQ(edges[2].a, 2);
-    EXPECT_EQ(edges[3].b, 3);
-  }
-}
-
 TEST(SegmentGrid, ListsASegmentInEveryCellItPasses) {
   // A 12 px horizontal segment from x = 1 to 13 at y = 1 passes cells 0..3 of row 0.
   const SegmentGrid grid = MakeSegmentGrid({{Vec2(1, 1), Vec2(13, 1)}}, kWidth, kHeight);

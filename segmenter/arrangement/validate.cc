@@ -8,6 +8,7 @@
 
 #include "core/disjoint_sets.h"
 #include "segmenter/arrangement/arrangement_steps.h"
+#include "segmenter/arrangement/snap_round.h"
 
 namespace lineseg {
 namespace {
@@ -90,20 +91,19 @@ bool CheckUniquePositions(const Arrangement& a, std::string* error) {
 }
 
 // Check 3: around each vertex v, g -> next(twin(g)) visits every half-edge leaving v and
-// turns clockwise through exactly one full turn. With pseudo-angles (the order of
-// LinkTurnRight) the sequence strictly decreases except for exactly one step up (the
-// wrap through the +x axis); a degree-1 vertex has nothing to order.
+// turns clockwise through exactly one full turn. In counter-clockwise order from +x
+// (AngleLess, exact on the snap-rounded grid) the sequence strictly decreases except for
+// exactly one step up (the wrap through the +x axis); a degree-1 vertex has nothing to order.
 bool CheckVertexOrder(const Arrangement& a, std::string* error) {
-  using arrangement_steps::PseudoAngle;
+  using arrangement_steps::AngleLess;
   const int n = a.NumHalfEdges();
   std::vector<int> degree(a.NumVertices(), 0);
-  std::vector<double> angle_of(n);
+  std::vector<Vec2> direction(n);
   for (int h = 0; h < n; ++h) {
     const HalfEdgeId g(h);
     ++degree[a.Origin(g).value];
-    angle_of[h] = PseudoAngle(a.DestPosition(g) - a.OriginPosition(g));
+    direction[h] = a.DestPosition(g) - a.OriginPosition(g);
   }
-  auto angle = [&](HalfEdgeId g) { return angle_of[g.value]; };
   for (int v = 0; v < a.NumVertices(); ++v) {
     auto fail = [&](const std::string& what) {
       return Fail(error, "vertex " + std::to_string(v) + " at " +
@@ -115,9 +115,11 @@ bool CheckVertexOrder(const Arrangement& a, std::string* error) {
     int visited = 0, steps_up = 0;
     do {
       const HalfEdgeId following = a.Next(Arrangement::Twin(g));
-      const double from = angle(g), to = angle(following);
-      if (to == from) return fail("two half-edges leave it in the same direction");
-      steps_up += to > from;
+      const Vec2& from = direction[g.value];
+      const Vec2& to = direction[following.value];
+      const bool up = AngleLess(from, to);
+      if (!up && !AngleLess(to, from)) return fail("two half-edges leave it in the same direction");
+      steps_up += up;
       g = following;
       if (++visited > degree[v]) break;
     } while (g != first);

@@ -25,7 +25,7 @@
 // A non-planar graph can pass 1 and 5: the signed areas of all cycles sum to zero however
 // the edges cross, and a crossing in a knot of short edges bends a face by less than the
 // convexity tolerance. That is how edges crossing without a vertex went unseen on 73 of 102
-// York runs before 4 existed.
+// York runs before 4 existed (and before stage 6 snap rounded its edges).
 
 #include <string>
 
@@ -49,12 +49,11 @@ struct ValidateOptions {
   bool check_unique_positions = true;
   // Check 3: the angular order of the half-edges around each vertex. O(H).
   bool check_vertex_order = true;
-  // Check 4: Euler per component and no edges meeting without a shared vertex. Off by
-  // default: with ArrangementOptions::split_crossings off (the default, for speed) edges do
-  // cross in knots of nearly concurrent lines, so the check would fail there by design; it
-  // holds with split_crossings on (pipeline_york_test). Costs about 40% of BuildArrangement
-  // (York 384x288: 7.9 ms CPU against 18.8 ms for the build on a loaded machine).
-  bool check_planarity = false;
+  // Check 4: Euler per component and no edges meeting without a shared vertex. On by
+  // default: stage 6 snap rounds its edges (snap_round.h), so the partition is planar by
+  // construction and its coordinates are on a grid on which these predicates are exact.
+  // Before that, edges crossed in knots of nearly concurrent lines on 73 of 102 York runs.
+  bool check_planarity = true;
 };
 
 // Checks the invariants above; returns false and describes the first violation in *error.

@@ -150,7 +150,7 @@ std::vector<BoundOption> ArrangementFields(ArrangementOptions* ar) {
       Number("arrangement", "min_segment_length_px", &ar->min_segment_length_px, 0, kInf, "px",
              "shorter segments are not extended (0: all are)"),
       Bool("arrangement", "split_crossings", &ar->split_crossings,
-           "split edges that cross without a shared vertex (planar at every knot)"),
+           "obsolete, no effect: every partition is snap rounded, planar (read for old files)"),
       Enum("arrangement", "partition", &ar->partition,
            {{PartitionKind::kFull, "full"}, {PartitionKind::kKinetic, "kinetic"}},
            "full: every line across the image (paper); kinetic: segments grow until their "

@@ -1,7 +1,9 @@
 // Stages 6-7 on real photos (label `accuracy`; skipped when the York Urban data is absent):
 // the arrangement of the paper's lines on every York training photo, at the paper's
-// 384x288 and at the photos' 640x480, must pass Validate (tiles the image rectangle with
-// convex faces, 1 px tolerance); with split_crossings on, also its planarity check.
+// 384x288 and at the photos' 640x480, as the full arrangement and as the lineseg preset's
+// kinetic partition (K = 6), must pass every check of Validate, planarity included, with
+// V - E + F = 2. (Before stage 6 snap rounded its edges, 73 of the 102 full arrangements
+// had V - E + F != 2.)
 
 #include <gtest/gtest.h>
 
@@ -27,32 +29,25 @@ TEST(PipelineYork, ArrangementsValidate) {
       if (paper_size) cv::resize(bgr, bgr, cv::Size(384, 288), 0, 0, cv::INTER_AREA);
       const PreprocessedImage pre = Preprocess(bgr, options.lines.preprocess);
       const std::vector<LineSegment> lines = DetectPaperLines(pre.grey, options.lines).segments;
-      Arrangement a = BuildArrangement(lines, bgr.cols, bgr.rows, options.polygons.arrangement);
-      BuildFaces(&a);
-      // The default (split_crossings off) must validate; with the split it is also planar.
-      ArrangementOptions split = options.polygons.arrangement;
-      split.split_crossings = true;
-      Arrangement planar = BuildArrangement(lines, bgr.cols, bgr.rows, split);
-      BuildFaces(&planar);
-      // With the split every check holds, planarity included (ValidateOptions).
-      ValidateOptions all_checks;
-      all_checks.check_planarity = true;
-      std::string planar_error;
-      EXPECT_TRUE(Validate(planar, &planar_error, all_checks))
-          << file.filename() << ": " << planar_error;
-      EXPECT_EQ(planar.NumVertices() - planar.NumEdges() + planar.NumFaces(), 2)
-          << file.filename() << " at " << bgr.cols << "x" << bgr.rows << " (split_crossings)";
-      std::string error;
-      EXPECT_TRUE(Validate(a, &error))
-          << file.filename() << " at " << bgr.cols << "x" << bgr.rows << ": " << error;
-      // Without the split, edges crossing without a vertex in knots of nearly concurrent lines
-      // leave V - E + F below 2 (segmenter/README.md, stage 7): counted, not asserted.
-      euler_deficient += a.NumVertices() - a.NumEdges() + a.NumFaces() != 2;
+      for (const int hits : {0, 6}) {  // 0: the full arrangement (the paper's)
+        ArrangementOptions arrangement = options.polygons.arrangement;
+        if (hits > 0) {
+          arrangement.partition = PartitionKind::kKinetic;
+          arrangement.kinetic_hits = hits;
+        }
+        Arrangement a = BuildArrangement(lines, bgr.cols, bgr.rows, arrangement);
+        BuildFaces(&a);
+        std::string error;
+        EXPECT_TRUE(Validate(a, &error)) << file.filename() << " at " << bgr.cols << "x"
+                                         << bgr.rows << ", K = " << hits << ": " << error;
+        euler_deficient += a.NumVertices() - a.NumEdges() + a.NumFaces() != 2;
+      }
       ++runs;
     }
   }
-  std::printf("%d of %d default arrangements have V - E + F != 2 (0 with split_crossings)\n",
-              euler_deficient, runs);
+  std::printf("%d of %d partitions (full and K = 6 on each of %d photo runs) have V - E + F != 2\n",
+              euler_deficient, 2 * runs, runs);
+  EXPECT_EQ(euler_deficient, 0);
 }
 
 }  // namespace

@@ -36,7 +36,12 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   if (options.validate) {
     ValidateOptions v;
     v.convexity_tolerance_px = 2.0 * options.arrangement.snap_distance_px;
-    if (!Validate(r.arrangement, &error, v)) r.validation_error = error;
+    // A partition that fails is never passed on as a result: the image fails by name.
+    if (!Validate(r.arrangement, &error, v)) {
+      throw Error("stage 6: the partition of the " + std::to_string(yuv.cols) + "x" +
+                  std::to_string(yuv.rows) + " image from " + std::to_string(lines.size()) +
+                  " segments failed validation: " + error);
+    }
   }
   r.ms_polygons = MsSince(t);
 

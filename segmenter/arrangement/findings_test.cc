@@ -1,0 +1,53 @@
+// The arrangement fuzzer's findings (fuzz/regressions/arrangement/, issue 16) as regression
+// tests: before stage 6 snap rounded its edges, each failed the validator -- two edges meeting
+// without a shared vertex near a corner (crash-3b0c..., crash-db33..., with the old
+// split_crossings on) and a face bent 1.29 px past convexity at a knot vertex
+// (crash-27f0...). Each must now validate as the full arrangement and as the kinetic
+// partition with K = 1 and 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "segmenter/arrangement/arrangement.h"
+#include "segmenter/arrangement/line_bytes.h"
+#include "segmenter/arrangement/validate.h"
+#include "segmenter/polygons/polygons.h"
+
+namespace lineseg {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(FuzzFindings, EveryArrangementFindingValidates) {
+  const fs::path dir = fs::path(LINESEG_SOURCE_DIR) / "fuzz" / "regressions" / "arrangement";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+    LineBytes set;
+    ASSERT_TRUE(DecodeLineBytes(bytes.data(), bytes.size(), &set)) << entry.path();
+    ++files;
+    for (const int hits : {0, 1, 2}) {  // 0: the full arrangement
+      ArrangementOptions options;
+      if (hits > 0) {
+        options.partition = PartitionKind::kKinetic;
+        options.kinetic_hits = hits;
+      }
+      Arrangement a = BuildArrangement(set.segments, set.width, set.height, options);
+      BuildFaces(&a);
+      std::string error;
+      EXPECT_TRUE(Validate(a, &error)) << entry.path().filename() << " (" << set.width << "x"
+                                       << set.height << ", " << set.segments.size()
+                                       << " segments), K = " << hits << ": " << error;
+    }
+  }
+  EXPECT_EQ(files, 3);
+}
+
+}  // namespace
+}  // namespace lineseg
