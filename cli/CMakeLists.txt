@@ -120,6 +120,12 @@ if(LINESEG_BUILD_TESTS)
     set_tests_properties(cli/bench_york_one_frame PROPERTIES LABELS unit
       PASS_REGULAR_EXPRESSION "meanshift.*\n.*lines.*paper.*issa.*lsd.*edlines.*fld.*houghp.*canny")
   endif()
+  # Batch load (issue 16): 120 mixed good, corrupt, empty, huge and odd-format images through
+  # segment and eval lines (ci/batch_load.py; the measured one-off ran 10 000).
+  add_test(NAME cli/batch_load
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/batch_load.py $<TARGET_FILE:lineseg>
+                   ${PROJECT_BINARY_DIR}/cli_out/batch_load --count 120)
+  set_tests_properties(cli/batch_load PROPERTIES LABELS unit TIMEOUT 600)
 endif()
 
 # `lineseg segment` end to end (runs the executable built above).

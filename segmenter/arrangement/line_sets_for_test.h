@@ -141,9 +141,10 @@ inline int SetCount(const char* name, int fallback) {
   return value != nullptr && *value != '\0' ? std::max(1, std::atoi(value)) : fallback;
 }
 
-// The kind of the i-th set of a run: every kind in turn, the thousands only every 200th.
+// The kind of the i-th set of a run: every kind in turn, the thousands (seconds each) only
+// every 1000th.
 inline Kind KindOf(int i) {
-  if (i % 200 == 199) return Kind::kThousands;
+  if (i % 1000 == 999) return Kind::kThousands;
   return static_cast<Kind>(i % (static_cast<int>(Kind::kNumKinds) - 1));
 }
 

@@ -41,6 +41,17 @@ std::string CheckPartition(const LineSet& set, const ArrangementOptions& options
   return "";
 }
 
+TEST(Planarity, ThousandsOfSegmentsValidate) {
+  // One set of 1000-3000 random segments in 640 x 480 (past 1500 the full arrangement falls
+  // back to the kinetic partition with K = 2).
+  const LineSet set = test_sets::MakeSet(Kind::kThousands, 0);
+  ASSERT_GE(set.segments.size(), 1000u);
+  ArrangementOptions full, kinetic;
+  kinetic.partition = PartitionKind::kKinetic;
+  EXPECT_EQ(CheckPartition(set, full), "") << set.segments.size() << " segments, full";
+  EXPECT_EQ(CheckPartition(set, kinetic), "") << set.segments.size() << " segments, kinetic";
+}
+
 TEST(Planarity, EveryPartitionOfRandomAndDegenerateSetsValidates) {
   const int count = test_sets::SetCount("LINESEG_PLANARITY_SETS", 300);
   ArrangementOptions full, kinetic1, kinetic2;

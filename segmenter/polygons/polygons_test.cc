@@ -140,26 +140,21 @@ TEST(Polygons, LinesAlongABorderShareItsEdges) {
 }
 
 // Seeds of DegenerateLines (from seeds 2000..21999) where two short edges in a knot of
-// nearly concurrent lines crossed without a vertex, so that V - E + F was 0, not 2; the
-// arrangement splits them at their crossing (ArrangementOptions::split_crossings).
-TEST(Polygons, EdgesThatCrossBetweenSnappedVerticesAreSplit) {
+// nearly concurrent lines crossed without a vertex, so that V - E + F was 0, not 2, unless
+// the old split_crossings was on. Stage 6 now snap rounds every partition (snap_round.h):
+// planar whatever split_crossings says (it has no effect any more).
+TEST(Polygons, EdgesThatCrossedBetweenSnappedVerticesArePlanar) {
   for (const bool split : {true, false}) {
     ArrangementOptions options;
     options.split_crossings = split;
-    int planar = 0;
     const std::vector<unsigned> seeds = {4829, 5146, 6895, 8420, 14586};
     for (unsigned seed : seeds) {
       std::mt19937 rng(seed);
       Arrangement a = BuildArrangement(DegenerateLines(&rng, 384, 288), 384, 288, options);
       BuildFaces(&a);
       std::string error;
-      EXPECT_TRUE(Validate(a, &error)) << "seed " << seed << ": " << error;
-      planar += a.NumVertices() - a.NumEdges() + a.NumFaces() == 2;
-    }
-    if (split) {
-      EXPECT_EQ(planar, static_cast<int>(seeds.size()));
-    } else {
-      EXPECT_LT(planar, static_cast<int>(seeds.size()));  // the seeds do exercise the split
+      EXPECT_TRUE(Validate(a, &error)) << "seed " << seed << ": " << error;  // planarity too
+      EXPECT_EQ(a.NumVertices() - a.NumEdges() + a.NumFaces(), 2) << "seed " << seed;
     }
   }
 }
