@@ -119,7 +119,9 @@ def run_timed(cmd, log):
     with open(log) as f:
         text = f.read()
     m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
-    return rc, text, int(m.group(1)) if m else -1, seconds
+    # Only the program's own lines (time -v's report quotes the whole command line).
+    own = "\n".join(l for l in text.splitlines() if l.startswith("lineseg"))
+    return rc, own, int(m.group(1)) if m else -1, seconds
 
 
 def main():
@@ -157,9 +159,14 @@ def main():
         try:
             with open(path) as f:
                 s = json.load(f)
+            # Complete: the schema, the image's size, regions inside the image (regions are
+            # the segmented objects, which need not cover every pixel).
             area = sum(r["area"] for r in s["regions"])
-            if abs(area - s["width"] * s["height"]) > 1e-6 * s["width"] * s["height"] + 1:
-                failures.append("%s: region areas %.1f != %dx%d" % (n, area, s["width"], s["height"]))
+            size = s["width"] * s["height"]
+            if not s["schema"].startswith("lineseg.segmentation/") or size <= 0 or \
+                    area > size * (1 + 1e-6) + 1:
+                failures.append("%s: incomplete output (%s, %dx%d, region area %.1f)" %
+                                (n, s["schema"], s["width"], s["height"], area))
             else:
                 complete += 1
         except (OSError, ValueError, KeyError) as e:

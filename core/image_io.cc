@@ -3,7 +3,10 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <fstream>
+#include <iterator>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -11,6 +14,36 @@
 namespace lineseg {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// True when a JPEG file's entropy-coded data ends without its EOI marker (FF D9) after the
+// last start of scan (FF DA): libjpeg only warns on that ("premature end of JPEG file") and
+// fills the missing rows, so OpenImageIO reports no error (a 1.8 KB JPEG cut in half was
+// read without a word: ci/batch_load.py). Files ending in EOI (nearly all) cost one seek.
+bool JpegTruncated(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[2] = {0, 0};
+  if (!in.read(head, 2) || static_cast<unsigned char>(head[0]) != 0xFF ||
+      static_cast<unsigned char>(head[1]) != 0xD8) {
+    return false;  // not a JPEG: the decoder decides
+  }
+  in.seekg(-2, std::ios::end);
+  char tail[2] = {0, 0};
+  if (in.read(tail, 2) && static_cast<unsigned char>(tail[0]) == 0xFF &&
+      static_cast<unsigned char>(tail[1]) == 0xD9) {
+    return false;
+  }
+  // Trailing bytes after EOI (some cameras append data): look for EOI after the last SOS.
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t sos = bytes.rfind("\xFF\xDA");
+  if (sos == std::string::npos) return true;  // no scan at all
+  return bytes.find("\xFF\xD9", sos) == std::string::npos;
+}
+
+}  // namespace
 
 cv::Mat ReadImage(const fs::path& path) {
   std::error_code ec;
@@ -50,6 +83,10 @@ cv::Mat ReadImage(const fs::path& path) {
                 (error.empty() ? std::string("unknown decoder error") : error.substr(0, 300)));
   }
   in->close();
+  if (JpegTruncated(path)) {
+    throw Error("cannot decode image " + path.string() +
+                ": the JPEG data ends before its end marker (truncated file)");
+  }
   cv::Mat out;
   switch (c) {
     case 1: out = raw; break;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -193,6 +194,28 @@ TEST(ImageIo, TruncatedJpegIsRefusedByName) {
   WriteFileAtomic(d / "half.jpg", bytes.substr(0, bytes.size() / 2));
   const std::string why = ErrorOf([&] { ReadImage(d / "half.jpg"); });
   EXPECT_NE(why.find("half.jpg"), std::string::npos) << why;
+}
+
+// A smooth image's JPEG cut anywhere inside its scan: libjpeg only warns and fills the rows,
+// so the missing end marker is what names it (ci/batch_load.py found a 1.8 KB one accepted).
+// Bytes appended after the end marker (some cameras do) are still read.
+TEST(ImageIo, JpegCutAnywhereInItsScanIsRefused) {
+  const TempDir d("cut");
+  cv::Mat smooth(48, 64, CV_8UC3, cv::Scalar(90, 140, 200));
+  cv::rectangle(smooth, cv::Rect(10, 8, 30, 20), cv::Scalar(20, 60, 30), cv::FILLED);
+  WriteImage(d / "full.jpg", smooth);
+  const std::string bytes = ReadFile(d / "full.jpg");
+  const size_t sos = bytes.rfind("\xFF\xDA");
+  ASSERT_NE(sos, std::string::npos);
+  int refused = 0, cuts = 0;
+  for (size_t cut = sos + 4; cut + 2 <= bytes.size(); cut += 7) {
+    WriteFileAtomic(d / "cut.jpg", bytes.substr(0, cut));
+    ++cuts;
+    refused += ErrorOf([&] { ReadImage(d / "cut.jpg"); }).find("cut.jpg") != std::string::npos;
+  }
+  EXPECT_EQ(refused, cuts);
+  WriteFileAtomic(d / "trailing.jpg", bytes + "camera data");
+  EXPECT_EQ(ReadImage(d / "trailing.jpg").size(), cv::Size(64, 48));
 }
 
 TEST(ImageIo, AlphaIsDroppedNotPremultiplied) {
