@@ -2,7 +2,8 @@
 // (issue 16). Tests only: CGAL is never linked into the library.
 //
 //  1. Lines in general position (no two within 0.05 rad, every crossing at least 2 px from
-//     every other line and from the borders, chords of at least 3 px): nothing merges or
+//     every other line and from the borders, the lines' border points at least 2 px from
+//     each other and from the corners): nothing merges or
 //     snaps, so the bounded faces of the full arrangement must be exactly those of CGAL's
 //     arrangement of the exact chords (CGAL clips each line to the image rectangle), and
 //     1 + lines + crossings (every chord spans the rectangle).
@@ -18,6 +19,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -82,6 +84,29 @@ bool GeneralPosition(std::mt19937_64* rng, int width, int height,
       for (int k = 0; k < n; ++k) {
         if (k != i && k != j && std::abs(cross(d[k], c - p[k])) < 2.0) return false;
       }
+    }
+  }
+  // Where the lines meet the border: at least 2 px from each other and from the corners
+  // (else the snapping joins two border vertices, and a corner triangle or a sliver along
+  // the border rightly vanishes).
+  std::vector<Vec2> ends = {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+  for (int i = 0; i < n; ++i) {
+    double lo = -1e9, hi = 1e9;  // Liang-Barsky on [x0, x1] x [y0, y1]
+    for (int k = 0; k < 2; ++k) {
+      const double pk = k ? p[i].y() : p[i].x(), dk = k ? d[i].y() : d[i].x();
+      const double mn = k ? y0 : x0, mx = k ? y1 : x1;
+      if (std::abs(dk) < 1e-12) continue;
+      double a = (mn - pk) / dk, b = (mx - pk) / dk;
+      if (a > b) std::swap(a, b);
+      lo = std::max(lo, a);
+      hi = std::min(hi, b);
+    }
+    ends.push_back(p[i] + lo * d[i]);
+    ends.push_back(p[i] + hi * d[i]);
+  }
+  for (size_t a = 0; a < ends.size(); ++a) {
+    for (size_t b = std::max<size_t>(a + 1, 4); b < ends.size(); ++b) {
+      if ((ends[a] - ends[b]).norm() < 2.0) return false;
     }
   }
   for (int i = 0; i < n; ++i) lines->push_back({p[i] - 10 * d[i], p[i] + 10 * d[i]});
