@@ -5,11 +5,13 @@
 //
 // ctest runs LINESEG_PLANARITY_SETS sets (default 300); the measured one-off of
 // segmenter/arrangement/README.md runs 100000:
-//   LINESEG_PLANARITY_SETS=100000 build/release/segmenter/test_segmenter_arrangement_planarity
+//   LINESEG_PLANARITY_SETS=100000 LINESEG_PLANARITY_THOUSANDS=0 \
+//     build/release/segmenter/test_segmenter_arrangement_planarity
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -65,8 +67,13 @@ TEST(Planarity, EveryPartitionOfRandomAndDegenerateSetsValidates) {
   int failures = 0;
   int64_t segments = 0;
   std::vector<int> per_kind(static_cast<int>(Kind::kNumKinds), 0);
+  // LINESEG_PLANARITY_THOUSANDS=0 leaves out the sets of thousands of segments (seconds
+  // each; ThousandsOfSegmentsValidate runs one), for the 100000-set measured run.
+  const char* thousands_env = std::getenv("LINESEG_PLANARITY_THOUSANDS");
+  const bool thousands = thousands_env == nullptr || std::string(thousands_env) != "0";
   for (int i = 0; i < count; ++i) {
     const Kind kind = test_sets::KindOf(i);
+    if (kind == Kind::kThousands && !thousands) continue;
     const LineSet set = test_sets::MakeSet(kind, i);
     ++per_kind[static_cast<int>(kind)];
     segments += static_cast<int64_t>(set.segments.size());
