@@ -42,7 +42,7 @@ HEADER = ("sweep,sweep_value,scene,method,class,n_objects,n_excluded,mean_iou,co
           "ms_homogeneity,ms_merge,exposure,color_temperature_k,lamp_count,lamp_intensity,"
           "sun_enabled,sun_intensity,floor_gloss,shot_noise,read_noise,oracle_gt_lines,"
           "oracle_detected_lines,oracle_kept_faces,loss_holes,loss_fragments,loss_absorbed,"
-          "loss_spill")
+          "loss_spill,sem_intersection,sem_union,door_tp,door_fp,door_fn")
 # reports/README.md, "What it draws": file -> (width, height).
 EXPECTED_PNGS = dict(
     [(f"iou_{axis}.png", (1200, 860)) for axis in SWEEPS] +
