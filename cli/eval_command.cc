@@ -227,11 +227,12 @@ int RunEvalFrame(const std::string& gt_file, const std::string& segmentation_fil
 
 }  // namespace
 
-int RunEval(int argc, char** argv) {
-  CLI::App app{"Score methods against ground truth."};
-  app.name("lineseg eval");
-  app.require_subcommand(0, 1);
-  SuiteArgs suite;
+namespace {
+
+// The flags of the suite evaluation (the verb without a subcommand) into `suite`.
+void AddSuiteFlags(CLI::App* app_ptr, SuiteArgs* suite_ptr) {
+  CLI::App& app = *app_ptr;
+  SuiteArgs& suite = *suite_ptr;
   app.add_option("--suite", suite.scenes_dir, "folder of scene JSON files (e.g. scenes/)");
   app.add_option("--random", suite.random_count, "also N procedural corridors");
   AddSeedOption(&app, &suite.seed, "seed of the procedural corridors");
@@ -275,83 +276,144 @@ int RunEval(int argc, char** argv) {
                "only the (frame, method) pairs it lacks");
   app.add_flag("--quiet", suite.quiet, "no progress on the terminal");
 
-  CLI::App* frame = app.add_subcommand(
-      "frame", "Score one segmentation file (lineseg.segmentation/1) against one gt.json.");
-  std::string gt_file, segmentation_file;
-  eval::EvalOptions frame_options;
-  frame->add_option("--gt", gt_file, "ground truth (lineseg.gt/1)")->required();
-  frame->add_option("--segmentation", segmentation_file, "segmentation (lineseg.segmentation/1)")
-      ->required();
+}
 
-  CLI::App* lines = app.add_subcommand(
+struct FrameArgs {
+  std::string gt_file, segmentation_file;
+  eval::EvalOptions options;
+};
+
+// `lineseg eval frame`: its flags into `args`.
+CLI::App* AddFrameSubcommand(CLI::App* app, FrameArgs* args) {
+  CLI::App* frame = app->add_subcommand(
+      "frame", "Score one segmentation file (lineseg.segmentation/1) against one gt.json.");
+  frame->add_option("--gt", args->gt_file, "ground truth (lineseg.gt/1)")->required();
+  frame->add_option("--segmentation", args->segmentation_file,
+                    "segmentation (lineseg.segmentation/1)")
+      ->required();
+  return frame;
+}
+
+// The line sources, comma-separated, for the help texts.
+std::string LineSourceList() {
+  std::string valid;
+  for (const std::string& n : LineSourceNames()) valid += (valid.empty() ? "" : ",") + n;
+  return valid;
+}
+
+struct LinesArgs {
+  std::string dataset_dir, sources = "paper,lsd,edlines,fld,houghp", out_dir;
+  LineEvalOptions options;
+  bool quiet = false;
+};
+
+// `lineseg eval lines`: its flags into `args`.
+CLI::App* AddLinesSubcommand(CLI::App* app, LinesArgs* args) {
+  CLI::App* lines = app->add_subcommand(
       "lines",
       "Score line detection on a folder of NAME.jpg + NAME.lines (York Urban style): "
       "recall, precision and F by length-based coverage, and ms per image, for each line "
       "source in one run, single thread.");
-  std::string dataset_dir, sources = "paper,lsd,edlines,fld,houghp", out_dir;
-  LineEvalOptions options;
-  bool quiet = false;
-  std::string valid;
-  for (const std::string& n : LineSourceNames()) valid += (valid.empty() ? "" : ",") + n;
-  lines->add_option("--dataset", dataset_dir, "dataset folder (NAME.jpg + NAME.lines)")
+  lines->add_option("--dataset", args->dataset_dir, "dataset folder (NAME.jpg + NAME.lines)")
       ->required();
-  lines->add_option("--lines", sources, "comma-separated line sources (" + valid + ")")
+  lines->add_option("--lines", args->sources, "comma-separated line sources (" + LineSourceList() + ")")
       ->capture_default_str();
-  lines->add_option("--out", out_dir, "write lines_results.json and lines_results.csv here");
-  lines->add_option("--repeats", options.repeats, "detector calls per image for timing (median)")
+  lines->add_option("--out", args->out_dir, "write lines_results.json and lines_results.csv here");
+  lines->add_option("--repeats", args->options.repeats, "detector calls per image for timing (median)")
       ->capture_default_str();
-  lines->add_option("--max-distance", options.match.max_distance_px,
+  lines->add_option("--max-distance", args->options.match.max_distance_px,
                     "coverage distance tolerance, px")
       ->capture_default_str();
-  lines->add_option("--max-angle", options.match.max_angle_deg,
+  lines->add_option("--max-angle", args->options.match.max_angle_deg,
                     "coverage direction tolerance, degrees")
       ->capture_default_str();
-  lines->add_flag("--quiet", quiet, "no progress on the terminal");
+  lines->add_flag("--quiet", args->quiet, "no progress on the terminal");
+  return lines;
+}
 
-  CLI::App* vp = app.add_subcommand(
+struct VpArgs {
+  std::string dataset, out;
+  VpEvalOptions options;
+  std::vector<std::string> sets;
+  bool quiet = false, uncalibrated = false;
+};
+
+// `lineseg eval vp`: its flags into `args`.
+CLI::App* AddVpSubcommand(CLI::App* app, VpArgs* args) {
+  CLI::App* vp = app->add_subcommand(
       "vp",
       "Score the Manhattan frame on a folder of NAME.jpg + NAME.lines + NAME.vp (York Urban): "
       "angular error of each ground-truth direction to the nearest estimated one (mean, "
       "median, AA@10), and ms per image of the line stage and of the Manhattan stage.");
-  std::string vp_dataset, vp_out, vp_camera;
-  VpEvalOptions vp_options;
-  std::vector<std::string> vp_sets;
-  bool vp_quiet = false, vp_uncalibrated = false;
-  vp->add_option("--dataset", vp_dataset, "dataset folder (NAME.jpg + NAME.lines + NAME.vp)")
+  vp->add_option("--dataset", args->dataset, "dataset folder (NAME.jpg + NAME.lines + NAME.vp)")
       ->required();
-  vp->add_option("--method", vp_options.method, "lines method (stage 1 and line source)")
+  vp->add_option("--method", args->options.method, "lines method (stage 1 and line source)")
       ->capture_default_str();
-  vp->add_option("--lines", vp_options.lines, "another line source (" + valid + ")");
-  vp->add_flag("--uncalibrated", vp_uncalibrated,
+  vp->add_option("--lines", args->options.lines, "another line source (" + LineSourceList() + ")");
+  vp->add_flag("--uncalibrated", args->uncalibrated,
                "run without the dataset's calibration (focal estimated or the fallback)");
-  vp->add_option("--set", vp_sets, "Manhattan option manhattan.key=value")->take_all();
-  vp->add_option("--out", vp_out, "write vp_results.json and vp_results.csv here");
-  vp->add_flag("--quiet", vp_quiet, "no progress on the terminal");
+  vp->add_option("--set", args->sets, "Manhattan option manhattan.key=value")->take_all();
+  vp->add_option("--out", args->out, "write vp_results.json and vp_results.csv here");
+  vp->add_flag("--quiet", args->quiet, "no progress on the terminal");
+  return vp;
+}
 
-  CLI::App* merge = app.add_subcommand(
+// `lineseg eval vp` after parsing: the calibration choice and the manhattan.* assignments.
+int RunEvalVpArgs(VpArgs args) {
+  args.options.use_calibration = !args.uncalibrated;
+  PaperSegmenterOptions holder;
+  holder.manhattan = args.options.manhattan;
+  for (const std::string& a : args.sets) {
+    if (a.rfind("manhattan.", 0) != 0) throw Error("--set " + a + ": only manhattan.* here");
+    ApplyOptionAssignment(a, &holder);
+  }
+  args.options.manhattan = holder.manhattan;
+  return RunEvalVp(args.dataset, args.out, args.options, args.quiet);
+}
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
+// `lineseg eval merge`: its arguments into `args`.
+CLI::App* AddMergeSubcommand(CLI::App* app, MergeArgs* args) {
+  CLI::App* merge = app->add_subcommand(
       "merge",
       "Combine the folders of shards of one evaluation (--shard i/N, each with run.json and "
       "records.jsonl) into one result, identical to the unsharded run's.");
-  std::vector<std::string> merge_dirs;
-  std::string merge_out;
-  merge->add_option("dirs", merge_dirs, "the shards' --out folders")->required();
-  merge->add_option("--out", merge_out, "write the merged run here")->required();
+  merge->add_option("dirs", args->dirs, "the shards' --out folders")->required();
+  merge->add_option("--out", args->out, "write the merged run here")->required();
+  return merge;
+}
+
+}  // namespace
+
+int RunEval(int argc, char** argv) {
+  CLI::App app{"Score methods against ground truth."};
+  app.name("lineseg eval");
+  app.require_subcommand(0, 1);
+  SuiteArgs suite;
+  AddSuiteFlags(&app, &suite);
+  FrameArgs frame_args;
+  CLI::App* frame = AddFrameSubcommand(&app, &frame_args);
+  LinesArgs lines_args;
+  CLI::App* lines = AddLinesSubcommand(&app, &lines_args);
+  VpArgs vp_args;
+  CLI::App* vp = AddVpSubcommand(&app, &vp_args);
+  MergeArgs merge_args;
+  CLI::App* merge = AddMergeSubcommand(&app, &merge_args);
 
   CLI11_PARSE(app, argc, argv);
-  if (merge->parsed()) return RunEvalMerge(merge_dirs, merge_out);
-  if (vp->parsed()) {
-    vp_options.use_calibration = !vp_uncalibrated;
-    PaperSegmenterOptions holder;
-    holder.manhattan = vp_options.manhattan;
-    for (const std::string& a : vp_sets) {
-      if (a.rfind("manhattan.", 0) != 0) throw Error("--set " + a + ": only manhattan.* here");
-      ApplyOptionAssignment(a, &holder);
-    }
-    vp_options.manhattan = holder.manhattan;
-    return RunEvalVp(vp_dataset, vp_out, vp_options, vp_quiet);
+  if (merge->parsed()) return RunEvalMerge(merge_args.dirs, merge_args.out);
+  if (vp->parsed()) return RunEvalVpArgs(vp_args);
+  if (lines->parsed()) {
+    return RunEvalLines(lines_args.dataset_dir, lines_args.sources, lines_args.out_dir,
+                        lines_args.options, lines_args.quiet);
   }
-  if (lines->parsed()) return RunEvalLines(dataset_dir, sources, out_dir, options, quiet);
-  if (frame->parsed()) return RunEvalFrame(gt_file, segmentation_file, frame_options);
+  if (frame->parsed()) {
+    return RunEvalFrame(frame_args.gt_file, frame_args.segmentation_file, frame_args.options);
+  }
   if (suite.scenes_dir.empty() && suite.random_count == 0) {
     std::fprintf(stderr, "%s", app.help().c_str());
     return 2;

@@ -712,16 +712,17 @@ class StreamedResultsJson {
 
 }  // namespace
 
-SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<size_t>& indices,
-                                       const std::vector<RecordSource>& sources,
-                                       const fs::path& out_dir,
-                                       const std::map<size_t, FrameFiles>& extra_files) {
+namespace {
+
+// Where every record of `sources` lies, checked against the run: its frame index, name and
+// scene hash, its method, and the share; sorted by (frame, method). Notes a torn last line.
+std::vector<Entry> IndexRecords(const RunInfo& run, const std::vector<size_t>& indices,
+                                const std::vector<RecordSource>& sources) {
   const size_t n = run.frames.size();
   std::vector<char> wanted(n, 0);
   for (size_t i : indices) wanted.at(i) = 1;
   std::map<std::string, uint16_t> method_pos;
   for (size_t k = 0; k < run.methods.size(); ++k) method_pos[run.methods[k]] = static_cast<uint16_t>(k);
-
   std::vector<Entry> entries;
   for (size_t s = 0; s < sources.size(); ++s) {
     const fs::path& file = sources[s].file;
@@ -746,82 +747,115 @@ SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<siz
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return std::tie(a.index, a.method) < std::tie(b.index, b.method);
   });
+  return entries;
+}
+
+// Throws Error unless the sorted `entries` hold every (frame of `indices`, method) exactly
+// once, naming the first pair that repeats or is missing.
+void RequireEveryPairOnce(const RunInfo& run, const std::vector<size_t>& indices,
+                          const std::vector<RecordSource>& sources,
+                          const std::vector<Entry>& entries) {
   for (size_t k = 1; k < entries.size(); ++k)
     if (entries[k].index == entries[k - 1].index && entries[k].method == entries[k - 1].method)
       throw Error("two records of frame " + run.frames[entries[k].index] + ", method " +
                   run.methods[entries[k].method] + " (in " + sources[entries[k - 1].source].file.string() +
                   " and " + sources[entries[k].source].file.string() + "): shards overlap");
   const size_t expected = indices.size() * run.methods.size();
-  if (entries.size() != expected) {
-    std::string first;
-    size_t e = 0;
-    std::vector<size_t> sorted = indices;
-    std::sort(sorted.begin(), sorted.end());
-    for (size_t i : sorted) {
-      for (uint16_t m = 0; m < run.methods.size() && first.empty(); ++m) {
-        while (e < entries.size() && std::tie(entries[e].index, entries[e].method) <
-                                         std::tie(i, m)) ++e;
-        if (e >= entries.size() || entries[e].index != i || entries[e].method != m)
-          first = run.frames[i] + ", " + run.methods[m];
-      }
-      if (!first.empty()) break;
+  if (entries.size() == expected) return;
+  std::vector<size_t> sorted = indices;
+  std::sort(sorted.begin(), sorted.end());
+  std::string first;
+  size_t e = 0;
+  for (size_t i : sorted) {
+    for (uint16_t m = 0; m < run.methods.size() && first.empty(); ++m) {
+      while (e < entries.size() && std::tie(entries[e].index, entries[e].method) < std::tie(i, m)) ++e;
+      if (e >= entries.size() || entries[e].index != i || entries[e].method != m)
+        first = run.frames[i] + ", " + run.methods[m];
     }
-    throw Error(std::to_string(expected - entries.size()) + " of " + std::to_string(expected) +
-                " (frame, method) records are missing (first: " + first +
-                "); run the missing shards or --resume the run");
+    if (!first.empty()) break;
+  }
+  throw Error(std::to_string(expected - entries.size()) + " of " + std::to_string(expected) +
+              " (frame, method) records are missing (first: " + first +
+              "); run the missing shards or --resume the run");
+}
+
+// Reads one indexed record back, its file paths rebased from its source's folder to
+// `out_dir` and overridden by `extra_files` (the frames a report re-rendered).
+class RecordReader {
+ public:
+  RecordReader(const std::vector<RecordSource>& sources, const fs::path& out_dir,
+               const std::map<size_t, FrameFiles>& extra_files)
+      : sources_(sources), out_dir_(out_dir), extra_files_(extra_files) {
+    for (const RecordSource& s : sources) files_.emplace_back(s.file, std::ios::binary);
   }
 
-  std::vector<std::ifstream> files;
-  for (const RecordSource& s : sources) files.emplace_back(s.file, std::ios::binary);
-  auto read = [&](const Entry& e) {
-    std::ifstream& in = files[e.source];
+  Json Read(const Entry& e) {
+    std::ifstream& in = files_[e.source];
     in.clear();
     in.seekg(static_cast<std::streamoff>(e.offset));
     std::string line(e.length, '\0');
     in.read(line.data(), static_cast<std::streamsize>(e.length));
-    Json r = ParseJson(line, sources[e.source].file.string());
-    const fs::path& base = sources[e.source].base_dir;
+    Json r = ParseJson(line, sources_[e.source].file.string());
+    const fs::path& base = sources_[e.source].base_dir;
     for (const char* key : {"image", "gt"})
-      if (r.contains(key)) r[key] = Rebase(r[key].get<std::string>(), base, out_dir);
+      if (r.contains(key)) r[key] = Rebase(r[key].get<std::string>(), base, out_dir_);
     if (r["result"].contains("segmentation"))
-      r["result"]["segmentation"] = Rebase(r["result"]["segmentation"].get<std::string>(), base, out_dir);
-    const auto extra = extra_files.find(e.index);
-    if (extra != extra_files.end()) {
+      r["result"]["segmentation"] = Rebase(r["result"]["segmentation"].get<std::string>(), base, out_dir_);
+    const auto extra = extra_files_.find(e.index);
+    if (extra != extra_files_.end()) {
       if (!extra->second.image.empty()) r["image"] = extra->second.image;
       if (!extra->second.gt.empty()) r["gt"] = extra->second.gt;
       const auto seg = extra->second.segmentations.find(r["method"].get<std::string>());
       if (seg != extra->second.segmentations.end()) r["result"]["segmentation"] = seg->second;
     }
     return r;
-  };
+  }
 
-  // results.json, frames in run order; the summary from the same pass (in run order, so
-  // its floating-point sums do not depend on the order the records were written in).
+ private:
+  const std::vector<RecordSource>& sources_;
+  const fs::path& out_dir_;
+  const std::map<size_t, FrameFiles>& extra_files_;
+  std::vector<std::ifstream> files_;
+};
+
+// A record's place in results.csv's row order.
+struct CsvKey {
+  std::string sweep;
+  double sweep_value;
+  std::string scene, method;
+  size_t entry;
+};
+
+// Writes out_dir/results.json, frames in run order, summing the summary in the same pass
+// (in run order, so its floating-point sums do not depend on the order the records were
+// written in); appends each record's CSV key to `keys`.
+SummaryReducer WriteResultsJson(const RunInfo& run, const std::vector<Entry>& entries,
+                                RecordReader* reader, const fs::path& out_dir,
+                                std::vector<CsvKey>* keys) {
   SummaryReducer reducer(run.methods);
-  struct CsvKey {
-    std::string sweep;
-    double sweep_value;
-    std::string scene, method;
-    size_t entry;
-  };
-  std::vector<CsvKey> keys;
-  keys.reserve(entries.size());
+  keys->reserve(entries.size());
   StreamedResultsJson json(out_dir / "results.json");
   for (size_t k = 0; k < entries.size();) {
     std::vector<Json> records;
     size_t j = k;
     for (; j < entries.size() && entries[j].index == entries[k].index; ++j) {
-      records.push_back(read(entries[j]));
+      records.push_back(reader->Read(entries[j]));
       const Json& r = records.back();
       reducer.Add(r);
-      keys.push_back({r["sweep"].get<std::string>(), r["sweep_value"].get<double>(),
-                      r["scene"].get<std::string>(), r["method"].get<std::string>(), j});
+      keys->push_back({r["sweep"].get<std::string>(), r["sweep_value"].get<double>(),
+                       r["scene"].get<std::string>(), r["method"].get<std::string>(), j});
     }
     json.AddFrame(FrameJson(records));
     k = j;
   }
   json.Finish(ResultsHeader(run, reducer.ToJson()));
+  return reducer;
+}
 
+// Writes out_dir/results.csv atomically, rows in the schema's order (sweep, value, scene,
+// method), reading each record again.
+void WriteResultsCsv(std::vector<CsvKey> keys, const std::vector<Entry>& entries,
+                     RecordReader* reader, const fs::path& out_dir) {
   std::stable_sort(keys.begin(), keys.end(), [](const CsvKey& a, const CsvKey& b) {
     return std::tie(a.sweep, a.sweep_value, a.scene, a.method) <
            std::tie(b.sweep, b.sweep_value, b.scene, b.method);
@@ -831,7 +865,7 @@ SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<siz
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << CsvHeader();
-    for (const CsvKey& key : keys) out << CsvRowsOfRecord(read(entries[key.entry]));
+    for (const CsvKey& key : keys) out << CsvRowsOfRecord(reader->Read(entries[key.entry]));
     out.close();
     if (!out) {
       std::error_code ec;
@@ -840,6 +874,20 @@ SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<siz
     }
   }
   fs::rename(tmp, csv);
+}
+
+}  // namespace
+
+SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<size_t>& indices,
+                                       const std::vector<RecordSource>& sources,
+                                       const fs::path& out_dir,
+                                       const std::map<size_t, FrameFiles>& extra_files) {
+  const std::vector<Entry> entries = IndexRecords(run, indices, sources);
+  RequireEveryPairOnce(run, indices, sources, entries);
+  RecordReader reader(sources, out_dir, extra_files);
+  std::vector<CsvKey> keys;
+  SummaryReducer reducer = WriteResultsJson(run, entries, &reader, out_dir, &keys);
+  WriteResultsCsv(std::move(keys), entries, &reader, out_dir);
   return reducer;
 }
 

@@ -103,46 +103,135 @@ CellLists MakeCellLists(int n, int width, int height, Cover cover) {
   return grid;
 }
 
-}  // namespace
+// A rounded edge (zero-length ones are dropped).
+struct Seg {
+  int a, b;  // hot pixels of the ends
+  int edge;  // input edge
+};
 
-SnapRounded SnapRoundEdges(const std::vector<Vec2>& positions,
-                           const std::vector<EdgeBuild>& edges, int width, int height,
-                           int bits) {
-  const double scale = std::ldexp(1.0, bits), unit = std::ldexp(1.0, -bits);
-  auto to_grid = [&](const Vec2& p) {
-    return GridPoint{std::llround(p.x() * scale), std::llround(p.y() * scale)};
-  };
-  // Pixel coordinate of a grid coordinate -> cell index (cell c covers [4c - 0.5, 4c + 3.5)).
-  auto cell_of = [&](double px) {
-    return static_cast<int>(std::floor((px + 0.5) / CellLists::kCellPx));
-  };
-  // Boxes are widened by 2 grid steps, far above the rounding of these doubles.
-  const double margin = 2.0 * unit;
-
-  // 1. Rounded vertices are the first hot pixels.
-  HotPixels hot;
-  hot.Reserve(positions.size() + positions.size() / 4);
-  std::vector<int> hot_of_vertex(positions.size());
-  for (size_t v = 0; v < positions.size(); ++v) hot_of_vertex[v] = hot.Insert(to_grid(positions[v]));
-  const int num_vertex_hot = hot.Size();
-
-  // The rounded edges (zero-length ones dropped).
-  struct Seg {
-    int a, b;  // hot pixels of the ends
-    int edge;  // input edge
-  };
-  std::vector<Seg> segs;
-  segs.reserve(edges.size());
-  for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
-    const int a = hot_of_vertex[edges[e].a], b = hot_of_vertex[edges[e].b];
-    if (a != b) segs.push_back({a, b, e});
+// An edge passing through a hot pixel, ordered along the edge.
+struct Pass {
+  int seg;
+  int64_t along;  // (centre - a) . (b - a), exact
+  int hot;
+  bool operator<(const Pass& o) const {
+    return seg < o.seg || (seg == o.seg && (along < o.along || (along == o.along && hot < o.hot)));
   }
-  const int num_segs = static_cast<int>(segs.size());
-  auto px = [&](int64_t g) { return static_cast<double>(g) * unit; };
-  auto seg_cover = [&](int i, auto&& box) {
-    const GridPoint& p = hot[segs[i].a];
-    const GridPoint& q = hot[segs[i].b];
-    const double x0 = px(p.x), y0 = px(p.y), x1 = px(q.x), y1 = px(q.y);
+  bool operator==(const Pass& o) const { return seg == o.seg && hot == o.hot; }
+};
+
+// The steps of SnapRoundEdges, sharing the grid, the hot pixels and the rounded edges.
+class SnapRounder {
+ public:
+  SnapRounder(int width, int height, int bits)
+      : width_(width), height_(height), scale_(std::ldexp(1.0, bits)),
+        unit_(std::ldexp(1.0, -bits)), margin_(2.0 * unit_) {}
+
+  // Step 1: the rounded vertices are the first hot pixels; the rounded edges between them.
+  void RoundVertices(const std::vector<Vec2>& positions, const std::vector<EdgeBuild>& edges) {
+    hot_.Reserve(positions.size() + positions.size() / 4);
+    std::vector<int> hot_of_vertex(positions.size());
+    for (size_t v = 0; v < positions.size(); ++v) {
+      const Vec2& p = positions[v];
+      hot_of_vertex[v] = hot_.Insert(GridPoint{std::llround(p.x() * scale_), std::llround(p.y() * scale_)});
+    }
+    num_vertex_hot_ = hot_.Size();
+    segs_.reserve(edges.size());
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+      const int a = hot_of_vertex[edges[e].a], b = hot_of_vertex[edges[e].b];
+      if (a != b) segs_.push_back({a, b, e});
+    }
+    seg_cells_ = MakeCellLists(static_cast<int>(segs_.size()), width_, height_,
+                               [&](int i, auto&& box) { SegCover(i, box); });
+  }
+
+  // Step 2: proper crossings of rounded edges make hot pixels (exact: |coordinates| < 2^26,
+  // so every cross product below fits in 64 bits and the crossing's numerator in 128).
+  // Returns how many.
+  int AddCrossings() {
+    for (int c = 0; c < NumCells(); ++c) {
+      for (int x = seg_cells_.offset[c]; x < seg_cells_.offset[c + 1]; ++x) {
+        for (int y = x + 1; y < seg_cells_.offset[c + 1]; ++y)
+          AddCrossing(segs_[seg_cells_.data[x]], segs_[seg_cells_.data[y]]);
+      }
+    }
+    return hot_.Size() - num_vertex_hot_;
+  }
+
+  // Step 3: every edge through the hot pixels whose closed square it meets, sorted along
+  // each edge, each (edge, hot pixel) once.
+  std::vector<Pass> Passes() const {
+    const CellLists hot_cells = MakeCellLists(hot_.Size(), width_, height_, [&](int i, auto&& box) {
+      const double x = Px(hot_[i].x), y = Px(hot_[i].y), r = 0.5 * unit_ + margin_;
+      box(CellOf(x - r), CellOf(y - r), CellOf(x + r), CellOf(y + r));
+    });
+    std::vector<Pass> passes;
+    for (int c = 0; c < NumCells(); ++c) {
+      const int h0 = hot_cells.offset[c], h1 = hot_cells.offset[c + 1];
+      if (h0 == h1) continue;
+      for (int x = seg_cells_.offset[c]; x < seg_cells_.offset[c + 1]; ++x) {
+        for (int k = h0; k < h1; ++k) AddPass(seg_cells_.data[x], hot_cells.data[k], &passes);
+      }
+    }
+    std::sort(passes.begin(), passes.end());
+    passes.erase(std::unique(passes.begin(), passes.end()), passes.end());
+    return passes;
+  }
+
+  // Step 4: the fragments of every edge between the hot pixels it passes, each vertex pair
+  // once (the larger support kept); vertices numbered by first use.
+  void Fragments(const std::vector<EdgeBuild>& edges, const std::vector<Pass>& passes,
+                 SnapRounded* out) const {
+    std::vector<int> vertex_of_hot(hot_.Size(), -1);
+    auto vertex = [&](int h) {
+      if (vertex_of_hot[h] < 0) {
+        vertex_of_hot[h] = static_cast<int>(out->positions.size());
+        out->positions.emplace_back(Px(hot_[h].x), Px(hot_[h].y));
+      }
+      return vertex_of_hot[h];
+    };
+    std::unordered_map<uint64_t, int> fragment_of_pair;
+    fragment_of_pair.reserve(2 * (segs_.size() + passes.size()));
+    out->edges.reserve(segs_.size() + passes.size());
+    auto add_fragment = [&](int ha, int hb, const EdgeBuild& e) {
+      const int va = vertex(ha), vb = vertex(hb);
+      const uint64_t key = (static_cast<uint64_t>(std::min(va, vb)) << 32) |
+                           static_cast<uint64_t>(std::max(va, vb));
+      const auto [it, inserted] = fragment_of_pair.emplace(key, static_cast<int>(out->edges.size()));
+      if (inserted) {
+        out->edges.push_back({va, vb, e.line, e.support_fraction});
+      } else {
+        EdgeBuild& kept = out->edges[it->second];
+        kept.support_fraction = std::max(kept.support_fraction, e.support_fraction);
+      }
+    };
+    size_t k = 0;
+    for (int si = 0; si < static_cast<int>(segs_.size()); ++si) {
+      const Seg& s = segs_[si];
+      int from = s.a;
+      for (; k < passes.size() && passes[k].seg == si; ++k) {
+        add_fragment(from, passes[k].hot, edges[s.edge]);
+        from = passes[k].hot;
+      }
+      add_fragment(from, s.b, edges[s.edge]);
+    }
+  }
+
+ private:
+  double Px(int64_t g) const { return static_cast<double>(g) * unit_; }
+  // Pixel coordinate -> cell index (cell c covers [4c - 0.5, 4c + 3.5)).
+  static int CellOf(double px) {
+    return static_cast<int>(std::floor((px + 0.5) / CellLists::kCellPx));
+  }
+  int NumCells() const { return seg_cells_.cols * seg_cells_.rows; }
+
+  // The cells rounded edge i meets, as boxes along it (widened by 2 grid steps, far above
+  // the rounding of these doubles).
+  template <class Box>
+  void SegCover(int i, Box&& box) const {
+    const GridPoint& p = hot_[segs_[i].a];
+    const GridPoint& q = hot_[segs_[i].b];
+    const double x0 = Px(p.x), y0 = Px(p.y), x1 = Px(q.x), y1 = Px(q.y);
     const double len = std::hypot(x1 - x0, y1 - y0);
     const int steps = 1 + static_cast<int>(len / CellLists::kCellPx);
     double fx = x0, fy = y0;
@@ -150,126 +239,74 @@ SnapRounded SnapRoundEdges(const std::vector<Vec2>& positions,
       const double s = static_cast<double>(k) / steps;
       const double tx = k == steps ? x1 : x0 + s * (x1 - x0);
       const double ty = k == steps ? y1 : y0 + s * (y1 - y0);
-      box(cell_of(std::min(fx, tx) - margin), cell_of(std::min(fy, ty) - margin),
-          cell_of(std::max(fx, tx) + margin), cell_of(std::max(fy, ty) + margin));
+      box(CellOf(std::min(fx, tx) - margin_), CellOf(std::min(fy, ty) - margin_),
+          CellOf(std::max(fx, tx) + margin_), CellOf(std::max(fy, ty) + margin_));
       fx = tx, fy = ty;
     }
-  };
-  const CellLists seg_cells = MakeCellLists(num_segs, width, height, seg_cover);
-
-  // 2. Proper crossings of rounded edges make hot pixels (exact: |coordinates| < 2^26, so
-  // every cross product below fits in 64 bits and the crossing's numerator in 128).
-  const int num_cells = seg_cells.cols * seg_cells.rows;
-  for (int c = 0; c < num_cells; ++c) {
-    for (int x = seg_cells.offset[c]; x < seg_cells.offset[c + 1]; ++x) {
-      const Seg& s = segs[seg_cells.data[x]];
-      const GridPoint a = hot[s.a], b = hot[s.b];
-      const int64_t dx = b.x - a.x, dy = b.y - a.y;
-      for (int y = x + 1; y < seg_cells.offset[c + 1]; ++y) {
-        const Seg& t = segs[seg_cells.data[y]];
-        if (t.a == s.a || t.a == s.b || t.b == s.a || t.b == s.b) continue;
-        const GridPoint p = hot[t.a], q = hot[t.b];
-        const int o1 = Sign(Cross(dx, dy, p.x - a.x, p.y - a.y));
-        const int o2 = Sign(Cross(dx, dy, q.x - a.x, q.y - a.y));
-        if (o1 * o2 >= 0) continue;  // touching or collinear ends are hot already
-        const int64_t ex = q.x - p.x, ey = q.y - p.y;
-        const int o3 = Sign(Cross(ex, ey, a.x - p.x, a.y - p.y));
-        const int o4 = Sign(Cross(ex, ey, b.x - p.x, b.y - p.y));
-        if (o3 * o4 >= 0) continue;
-        // a + s (b - a), s = cross(p - a, e) / cross(d, e).
-        const Int128 den = Int128{dx} * ey - Int128{dy} * ex;
-        const Int128 num = Int128{p.x - a.x} * ey - Int128{p.y - a.y} * ex;
-        hot.Insert({a.x + RoundDiv(num * dx, den), a.y + RoundDiv(num * dy, den)});
-      }
-    }
   }
+
+  // Inserts the rounded proper crossing of s and t as a hot pixel (none for edges sharing
+  // an end, touching or collinear: their ends are hot already).
+  void AddCrossing(const Seg& s, const Seg& t) {
+    if (t.a == s.a || t.a == s.b || t.b == s.a || t.b == s.b) return;
+    const GridPoint a = hot_[s.a], b = hot_[s.b];
+    const int64_t dx = b.x - a.x, dy = b.y - a.y;
+    const GridPoint p = hot_[t.a], q = hot_[t.b];
+    const int o1 = Sign(Cross(dx, dy, p.x - a.x, p.y - a.y));
+    const int o2 = Sign(Cross(dx, dy, q.x - a.x, q.y - a.y));
+    if (o1 * o2 >= 0) return;
+    const int64_t ex = q.x - p.x, ey = q.y - p.y;
+    const int o3 = Sign(Cross(ex, ey, a.x - p.x, a.y - p.y));
+    const int o4 = Sign(Cross(ex, ey, b.x - p.x, b.y - p.y));
+    if (o3 * o4 >= 0) return;
+    // a + s (b - a), s = cross(p - a, e) / cross(d, e).
+    const Int128 den = Int128{dx} * ey - Int128{dy} * ex;
+    const Int128 num = Int128{p.x - a.x} * ey - Int128{p.y - a.y} * ex;
+    hot_.Insert({a.x + RoundDiv(num * dx, den), a.y + RoundDiv(num * dy, den)});
+  }
+
+  // Appends the pass of rounded edge si through hot pixel h when the edge meets h's closed
+  // square (in doubled coordinates the square of centre h is [2h - 1, 2h + 1]).
+  void AddPass(int si, int h, std::vector<Pass>* passes) const {
+    const Seg& s = segs_[si];
+    if (h == s.a || h == s.b) return;
+    const int64_t ax = 2 * hot_[s.a].x, ay = 2 * hot_[s.a].y;
+    const int64_t bx = 2 * hot_[s.b].x, by = 2 * hot_[s.b].y;
+    const int64_t dx = bx - ax, dy = by - ay;
+    const int64_t hx = 2 * hot_[h].x, hy = 2 * hot_[h].y;
+    if (hx + 1 < std::min(ax, bx) || hx - 1 > std::max(ax, bx) || hy + 1 < std::min(ay, by) ||
+        hy - 1 > std::max(ay, by))
+      return;
+    int positive = 0, negative = 0;
+    for (int corner = 0; corner < 4; ++corner) {
+      const int64_t cx = hx + ((corner & 1) ? 1 : -1) - ax;
+      const int64_t cy = hy + ((corner & 2) ? 1 : -1) - ay;
+      const int64_t side = Cross(dx, dy, cx, cy);
+      positive += side > 0;
+      negative += side < 0;
+    }
+    if (positive == 4 || negative == 4) return;
+    passes->push_back({si, (hx - ax) * dx + (hy - ay) * dy, h});
+  }
+
+  int width_, height_;
+  double scale_, unit_, margin_;
+  HotPixels hot_;
+  int num_vertex_hot_ = 0;
+  std::vector<Seg> segs_;
+  CellLists seg_cells_;
+};
+
+}  // namespace
+
+SnapRounded SnapRoundEdges(const std::vector<Vec2>& positions,
+                           const std::vector<EdgeBuild>& edges, int width, int height,
+                           int bits) {
+  SnapRounder rounder(width, height, bits);
+  rounder.RoundVertices(positions, edges);
   SnapRounded out;
-  out.num_hot_crossings = hot.Size() - num_vertex_hot;
-
-  // 3. Every edge through the hot pixels whose closed square it meets.
-  const int num_hot = hot.Size();
-  auto hot_cover = [&](int i, auto&& box) {
-    const double x = px(hot[i].x), y = px(hot[i].y), r = 0.5 * unit + margin;
-    box(cell_of(x - r), cell_of(y - r), cell_of(x + r), cell_of(y + r));
-  };
-  const CellLists hot_cells = MakeCellLists(num_hot, width, height, hot_cover);
-  struct Pass {
-    int seg;
-    int64_t along;  // (centre - a) . (b - a), exact
-    int hot;
-    bool operator<(const Pass& o) const {
-      return seg < o.seg || (seg == o.seg && (along < o.along || (along == o.along && hot < o.hot)));
-    }
-    bool operator==(const Pass& o) const { return seg == o.seg && hot == o.hot; }
-  };
-  std::vector<Pass> passes;
-  for (int c = 0; c < num_cells; ++c) {
-    const int h0 = hot_cells.offset[c], h1 = hot_cells.offset[c + 1];
-    if (h0 == h1) continue;
-    for (int x = seg_cells.offset[c]; x < seg_cells.offset[c + 1]; ++x) {
-      const int si = seg_cells.data[x];
-      const Seg& s = segs[si];
-      // Doubled coordinates: the square of centre h is [2h - 1, 2h + 1].
-      const int64_t ax = 2 * hot[s.a].x, ay = 2 * hot[s.a].y;
-      const int64_t bx = 2 * hot[s.b].x, by = 2 * hot[s.b].y;
-      const int64_t dx = bx - ax, dy = by - ay;
-      const int64_t min_x = std::min(ax, bx), max_x = std::max(ax, bx);
-      const int64_t min_y = std::min(ay, by), max_y = std::max(ay, by);
-      for (int k = h0; k < h1; ++k) {
-        const int h = hot_cells.data[k];
-        if (h == s.a || h == s.b) continue;
-        const int64_t hx = 2 * hot[h].x, hy = 2 * hot[h].y;
-        if (hx + 1 < min_x || hx - 1 > max_x || hy + 1 < min_y || hy - 1 > max_y) continue;
-        int positive = 0, negative = 0;
-        for (int corner = 0; corner < 4; ++corner) {
-          const int64_t cx = hx + ((corner & 1) ? 1 : -1) - ax;
-          const int64_t cy = hy + ((corner & 2) ? 1 : -1) - ay;
-          const int64_t side = Cross(dx, dy, cx, cy);
-          positive += side > 0;
-          negative += side < 0;
-        }
-        if (positive == 4 || negative == 4) continue;
-        passes.push_back({si, (hx - ax) * dx + (hy - ay) * dy, h});
-      }
-    }
-  }
-  std::sort(passes.begin(), passes.end());
-  passes.erase(std::unique(passes.begin(), passes.end()), passes.end());
-
-  // 4. Fragments, each vertex pair once; vertices numbered by first use.
-  std::vector<int> vertex_of_hot(num_hot, -1);
-  auto vertex = [&](int h) {
-    if (vertex_of_hot[h] < 0) {
-      vertex_of_hot[h] = static_cast<int>(out.positions.size());
-      out.positions.emplace_back(px(hot[h].x), px(hot[h].y));
-    }
-    return vertex_of_hot[h];
-  };
-  std::unordered_map<uint64_t, int> fragment_of_pair;
-  fragment_of_pair.reserve(2 * (segs.size() + passes.size()));
-  out.edges.reserve(segs.size() + passes.size());
-  auto add_fragment = [&](int ha, int hb, const EdgeBuild& e) {
-    const int va = vertex(ha), vb = vertex(hb);
-    const uint64_t key = (static_cast<uint64_t>(std::min(va, vb)) << 32) |
-                         static_cast<uint64_t>(std::max(va, vb));
-    const auto [it, inserted] = fragment_of_pair.emplace(key, static_cast<int>(out.edges.size()));
-    if (inserted) {
-      out.edges.push_back({va, vb, e.line, e.support_fraction});
-    } else {
-      EdgeBuild& kept = out.edges[it->second];
-      kept.support_fraction = std::max(kept.support_fraction, e.support_fraction);
-    }
-  };
-  size_t k = 0;
-  for (int si = 0; si < num_segs; ++si) {
-    const Seg& s = segs[si];
-    int from = s.a;
-    for (; k < passes.size() && passes[k].seg == si; ++k) {
-      add_fragment(from, passes[k].hot, edges[s.edge]);
-      from = passes[k].hot;
-    }
-    add_fragment(from, s.b, edges[s.edge]);
-  }
+  out.num_hot_crossings = rounder.AddCrossings();
+  rounder.Fragments(edges, rounder.Passes(), &out);
   return out;
 }
 
