@@ -181,6 +181,9 @@ bool EdgeOptions::Check(std::string* error) const {
   LINESEG_OPTION_IN("edges", noise_free_sigma, 0.0, 255.0);
   LINESEG_OPTION_IN("edges", noise_low_factor, 0.0, 1000.0);
   LINESEG_OPTION_IN("edges", noise_high_factor, 0.0, 1000.0);
+  LINESEG_OPTION_IN("edges", chroma_gain, 0.0, 20.0);
+  LINESEG_OPTION_IN("edges", chroma_noise_low_factor, 0.0, 1000.0);
+  LINESEG_OPTION_IN("edges", chroma_noise_high_factor, 0.0, 1000.0);
   return true;
 }
 

@@ -77,6 +77,26 @@ struct EdgeOptions {
   // noise_free_sigma above [grey levels, >= 0]: noise up to it leaves the thresholds alone.
   double noise_free_sigma = 0.0;
 
+  // Chroma edges (issue 11; 0 = off, the default and the paper's: edges of the grey image
+  // only). With g = chroma_gain > 0 and a colour image, stages 2-4 (this Canny with the same
+  // thresholds, thinning, chains, fits) also run on the two chroma planes of YUV, each
+  // smoothed like the grey image and stretched about its neutral value,
+  // U' = 128 + g (U - 128) (8-bit saturation); their fitted pieces join the grey image's
+  // before the collinear merge of stage 5 (segmenter/lines/paper_lines.cc), which takes a
+  // boundary seen in two planes back to one segment. A boundary between two surfaces of one
+  // luma and different hue (a green wall against a grey pillar, a door's frame) has no grey
+  // step but a chroma step. BT.601's U and V span about 0.44 and 0.62 of Y's range for the
+  // same colours, so g of 2-3 puts a hue step on a par with a luma step of the same visual
+  // size. Dimensionless, [0, 20].
+  double chroma_gain = 0.0;
+  // The noise floor above for the chroma planes (in place of noise_low_factor and
+  // noise_high_factor there; sigma_n measured on each stretched, smoothed plane): the gain
+  // stretches a plane's noise with its steps, so a noisy frame's chroma planes turn their
+  // noise into edges unless the thresholds follow it. [gradient units per level], >= 0;
+  // 0 = off.
+  double chroma_noise_low_factor = 0.0;
+  double chroma_noise_high_factor = 0.0;
+
   bool Check(std::string* error) const;
 };
 

@@ -51,11 +51,14 @@ struct LineDetection {
 };
 
 // Stages 2-5 on a preprocessed CV_8UC1 grey image (PreprocessedImage::grey). Throws
-// lineseg::Error for another image type or options that fail Check().
-LineDetection DetectPaperLines(const cv::Mat& grey, const PaperLineOptions& options);
+// lineseg::Error for another image type or options that fail Check(). `yuv`
+// (PreprocessedImage::yuv, CV_8UC3 of grey's size) is read only for the chroma edges
+// (edges.chroma_gain > 0); without it they are skipped.
+LineDetection DetectPaperLines(const cv::Mat& grey, const PaperLineOptions& options,
+                               const cv::Mat& yuv = cv::Mat());
 
 // Stages 1-5 on any image lineseg::ReadImage returns (colour or grey, 8 or 16 bit):
-// Preprocess (without YUV) and then DetectPaperLines.
+// Preprocess (YUV only for the chroma edges) and then DetectPaperLines.
 LineDetection DetectPaperLinesInImage(const cv::Mat& image, const PaperLineOptions& options);
 
 }  // namespace lineseg

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/error.h"
 
 namespace lineseg {
@@ -152,6 +154,40 @@ TEST(PaperLines, CrossingLinesGiveTwoLines) {
   // Canny leaves the outermost pixel row of the image: within the named tolerances.
   ExpectSegmentsMatch(d.segments, {clipped(a1), clipped(a2)}, kMaxPerpendicularPx, kMaxAlongPx,
                       kMaxAngleDeg);
+}
+
+TEST(PaperLines, ChromaEdgesFindAHueBoundaryOfOneLuma) {
+  // A reddish rectangle on a grey background of the same luma (Y 120; U, V 100, 170 on
+  // 128, 128): no grey step, so the paper's stages find nothing; with the chroma planes
+  // (edges.chroma_gain) its four sides.
+  cv::Mat yuv(240, 320, CV_8UC3, cv::Scalar(120, 128, 128));
+  yuv(cv::Rect(61, 51, 200, 140)).setTo(cv::Scalar(120, 100, 170));
+  cv::Mat bgr;
+  cv::cvtColor(yuv, bgr, cv::COLOR_YUV2BGR);
+  EXPECT_TRUE(DetectPaperLinesInImage(bgr, Defaults()).segments.empty());
+  PaperLineOptions o = Defaults();
+  o.edges.chroma_gain = 2.0;
+  const double x0 = 60.5, x1 = 260.5, y0 = 50.5, y1 = 190.5;
+  ExpectSegmentsMatch(DetectPaperLinesInImage(bgr, o).segments,
+                      {{Vec2(x0, y0), Vec2(x1, y0)}, {Vec2(x1, y0), Vec2(x1, y1)},
+                       {Vec2(x1, y1), Vec2(x0, y1)}, {Vec2(x0, y1), Vec2(x0, y0)}},
+                      kMaxPerpendicularPx, kMaxAlongPx, kMaxAngleDeg);
+  // A boundary seen in the grey image and both chroma planes is still one segment a side.
+  yuv(cv::Rect(61, 51, 200, 140)).setTo(cv::Scalar(200, 100, 170));
+  cv::cvtColor(yuv, bgr, cv::COLOR_YUV2BGR);
+  ExpectSegmentsMatch(DetectPaperLinesInImage(bgr, o).segments,
+                      {{Vec2(x0, y0), Vec2(x1, y0)}, {Vec2(x1, y0), Vec2(x1, y1)},
+                       {Vec2(x1, y1), Vec2(x0, y1)}, {Vec2(x0, y1), Vec2(x0, y0)}},
+                      kMaxPerpendicularPx, kMaxAlongPx, kMaxAngleDeg);
+  // A grey image has no chroma: the option changes nothing there.
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(DetectPaperLinesInImage(grey, o).segments.size(),
+            DetectPaperLinesInImage(grey, Defaults()).segments.size());
+  o.edges.chroma_gain = 21;
+  std::string error;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("edges.chroma_gain"), std::string::npos) << error;
 }
 
 TEST(PaperLines, ConstantImageGivesNoLines) {

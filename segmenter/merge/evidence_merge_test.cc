@@ -157,6 +157,38 @@ TEST(EvidenceMerge, NoFaceIsLeftInNoRegion) {
   EXPECT_EQ(evidence.regions[1].pixel_count, 40 * 40);
 }
 
+// A door (140 levels, x >= 80) on a wall (100), cut by two undetected extensions, x = 79.5
+// and y = 59.5, into four faces: TL, TR (door top), BL, BR (door bottom). Below y = 60 a
+// 6 px strip of the wall next to the door (x 74-79) is lit to 137, so the door's bottom
+// edge has a step of 3 only, its top edge 40. No noise, no detrending: the steps are exact.
+TEST(EvidenceMerge, PooledBoundaryKeepsADoorWhoseFrameIsWeakInOnePlace) {
+  cv::Mat yuv(kHeight, kWidth, CV_8UC3, cv::Scalar(100, 120, 136));
+  yuv(cv::Rect(80, 0, 80, kHeight)).setTo(cv::Scalar(140, 120, 136));
+  yuv(cv::Rect(74, 60, 6, kHeight - 60)).setTo(cv::Scalar(137, 120, 136));
+  const std::vector<LineSegment> lines = {{Vec2(79.5, -0.5), Vec2(79.5, 9.5)},
+                                          {Vec2(-0.5, 59.5), Vec2(9.5, 59.5)}};
+  PolygonStagesOptions o = Evidence();
+  o.merge.step.detrend = false;
+  o.merge.min_step = 3.5;  // both weak steps (2.8 along TL|BL, 3 along BL|BR) pass
+  // Edge by edge: TR|BR (0), TL|BL (2.8), BL|BR (3) join all four faces; the door's
+  // top edge (40 > max_step) never gets a say.
+  const PolygonStagesResult edges = SegmentFromLines(lines, yuv, o);
+  ASSERT_EQ(edges.faces.size(), 4u);
+  EXPECT_EQ(edges.regions.size(), 1u);
+  // Pooled: the door (TR + BR) and the wall (TL + BL) form first; their boundary's mean
+  // step is (60 x 40 + 60 x 3) / 120 = 21.5 > max_step: door and wall stay apart.
+  o.merge.pool_boundaries = true;
+  const PolygonStagesResult pooled = SegmentFromLines(lines, yuv, o);
+  ASSERT_EQ(pooled.regions.size(), 2u);
+  EXPECT_EQ(pooled.merge.num_merges, 2);
+  EXPECT_EQ(pooled.regions[0].pixel_count + pooled.regions[1].pixel_count, kWidth * kHeight);
+  EXPECT_TRUE(pooled.regions[0].pixel_count == 80 * kHeight ||
+              pooled.regions[1].pixel_count == 80 * kHeight);
+  // With the door's top as weak as its bottom, pooling merges it like the edges do.
+  yuv(cv::Rect(74, 0, 6, 60)).setTo(cv::Scalar(137, 120, 136));
+  EXPECT_EQ(SegmentFromLines(lines, yuv, o).regions.size(), 1u);
+}
+
 TEST(EvidenceMerge, NeedsTheEdgeSteps) {
   const Arrangement a = BuildArrangement({}, kWidth, kHeight, {});
   MergeOptions o;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
+#include <unordered_map>
 #include <sstream>
 #include <tuple>
 
@@ -138,6 +140,171 @@ void MergeMainPass(const std::vector<Candidate>& main, const MergeOptions& optio
   }
 }
 
+// ---- The pooled main pass (pool_boundaries) ----
+
+// What the edges between two regions X and Y say, pooled: the samples' step sum oriented
+// X - Y (sum of m_e s_e over the edges, m_e an edge's valid samples), its sample count,
+// the sum of m_e^2 noise_sd_e^2 (for the pooled noise sd), and the same step sum and count
+// over the supported edges only. `version` tells a heap entry whether it is current.
+struct Boundary {
+  Eigen::Vector3d step_sum = Eigen::Vector3d::Zero();
+  int64_t samples = 0;
+  double noise_var_sum = 0.0;
+  Eigen::Vector3d supported_sum = Eigen::Vector3d::Zero();
+  int64_t supported_samples = 0;
+  int64_t version = 0;
+
+  void Add(const Boundary& o) {
+    step_sum += o.step_sum, samples += o.samples, noise_var_sum += o.noise_var_sum;
+    supported_sum += o.supported_sum, supported_samples += o.supported_samples;
+  }
+  Boundary Reversed() const {
+    Boundary r = *this;
+    r.step_sum = -step_sum, r.supported_sum = -supported_sum;
+    return r;
+  }
+};
+
+// w of a pooled boundary: the weighted norm of the mean step over all its samples, less
+// noise_factor times that mean's noise sd; +inf without samples.
+double PooledWeight(const Boundary& b, const MergeOptions& o) {
+  if (b.samples == 0) return std::numeric_limits<double>::infinity();
+  EdgeStep mean;
+  mean.step = b.step_sum / static_cast<double>(b.samples);
+  mean.samples = 1;
+  mean.noise_sd = std::sqrt(b.noise_var_sum) / static_cast<double>(b.samples);
+  return StepWeight(mean, o);
+}
+
+// The supported part's own mean step, weighted like w but without noise subtraction (0
+// without supported samples).
+double PooledSupportedStep(const Boundary& b, const MergeOptions& o) {
+  if (b.supported_samples == 0) return 0.0;
+  const Eigen::Vector3d s = b.supported_sum / static_cast<double>(b.supported_samples);
+  return std::sqrt(o.weight_y * s[0] * s[0] + o.weight_u * s[1] * s[1] + o.weight_v * s[2] * s[2]);
+}
+
+// Region adjacency for the pooled pass. A region is named by a "slot": the id of one of its
+// faces, which owns the region's neighbour map. When two regions merge, the smaller map
+// moves into the larger one's slot (small-to-large: O(E log E) moves over the whole pass)
+// and only the moved neighbours are re-keyed.
+class PooledRegions {
+ public:
+  PooledRegions(const Arrangement& arrangement, const std::vector<char>& in_main,
+                const std::vector<EdgeStep>& steps, GrowingRegions* g)
+      : g_(g), adjacency_(in_main.size()) {
+    const int n = static_cast<int>(in_main.size());
+    for (int e = 0; e < arrangement.NumEdges(); ++e) {
+      const HalfEdgeId h(2 * e);
+      const int fa = arrangement.Face(h).value, fb = arrangement.Face(Arrangement::Twin(h)).value;
+      if (fa < 0 || fb < 0 || fa >= n || fb >= n || fa == fb) continue;
+      if (!in_main[fa] || !in_main[fb]) continue;
+      const EdgeStep& s = steps[e];
+      Boundary b;
+      b.step_sum = s.step * s.samples;  // s.step is Face(2e)'s side minus the twin's
+      b.samples = s.samples;
+      b.noise_var_sum = (s.noise_sd * s.samples) * (s.noise_sd * s.samples);
+      if (arrangement.edge(h).supported) b.supported_sum = b.step_sum, b.supported_samples = s.samples;
+      adjacency_[fa][fb].Add(b);
+      adjacency_[fb][fa].Add(b.Reversed());
+    }
+  }
+
+  // Every current boundary, for the first heap.
+  template <typename Push>
+  void ForEachBoundary(Push push) const {
+    for (int x = 0; x < static_cast<int>(adjacency_.size()); ++x)
+      for (const auto& [y, b] : adjacency_[x])
+        if (x < y) push(x, y, b);
+  }
+
+  // The boundary between slots x and y if it is still the one of `version`.
+  const Boundary* Current(int x, int y, int64_t version) const {
+    const auto it = adjacency_[x].find(y);
+    return it != adjacency_[x].end() && it->second.version == version ? &it->second : nullptr;
+  }
+
+  int RootOfSlot(int slot) { return g_->sets.Find(slot); }
+
+  // Merges the regions of slots x and y; calls push(x', n, boundary) for every boundary
+  // whose pooled statistics changed. Returns the surviving slot.
+  template <typename Push>
+  int Merge(int x, int y, double w, Push push) {
+    const int rx = RootOfSlot(x), ry = RootOfSlot(y);
+    const double internal = std::max({g_->internal[rx], g_->internal[ry], w});
+    const int root = g_->Unite(rx, ry);
+    g_->internal[root] = internal;
+    const int big = adjacency_[x].size() >= adjacency_[y].size() ? x : y;
+    const int small = big == x ? y : x;
+    adjacency_[big].erase(small);
+    for (auto& [nb, b] : adjacency_[small]) {
+      if (nb == big) continue;
+      Boundary& merged = adjacency_[big][nb];
+      merged.Add(b);
+      merged.version = ++version_;
+      adjacency_[nb].erase(small);
+      Boundary reversed = merged.Reversed();
+      reversed.version = merged.version;
+      adjacency_[nb][big] = reversed;
+      push(big, nb, merged);
+    }
+    adjacency_[small].clear();
+    return big;
+  }
+
+ private:
+  GrowingRegions* g_;
+  std::vector<std::unordered_map<int, Boundary>> adjacency_;
+  int64_t version_ = 0;
+};
+
+// The pooled main pass: like MergeMainPass, but a merge is decided on everything the two
+// regions' shared edges say, not on one edge: repeatedly the adjacent pair whose pooled
+// boundary weight is smallest is taken (a min-heap, ties by slot ids), and merged when
+//   w(A, B) <= max(min_step, min(Int(A) + tau(A), Int(B) + tau(B))) and w(A, B) <= max_step
+//   and the supported part's pooled step <= max_supported_step (and the colour guard);
+// a rejected pair is looked at again only when its pooled boundary changes (one of the two
+// regions merged with a neighbour they share), as FH looks at each edge once.
+void MergePooledPass(const Arrangement& arrangement, const std::vector<char>& in_main,
+                     const std::vector<EdgeStep>& steps, const MergeOptions& options,
+                     GrowingRegions* g, MergeResult* result) {
+  struct Entry {
+    double w;
+    int x, y;
+    int64_t version;
+    bool operator>(const Entry& o) const {
+      return std::tie(w, x, y) > std::tie(o.w, o.x, o.y);
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  const auto push = [&](int x, int y, const Boundary& b) {
+    const double w = PooledWeight(b, options);
+    if (std::isfinite(w) && w <= options.max_step)
+      heap.push({w, std::min(x, y), std::max(x, y), b.version});
+  };
+  PooledRegions regions(arrangement, in_main, steps, g);
+  regions.ForEachBoundary(push);
+  const auto tolerance = [&](int root) {
+    return g->internal[root] + options.region_scale / std::max<int64_t>(1, g->count[root]);
+  };
+  const bool colour_guard = options.max_region_distance < 500;
+  while (!heap.empty()) {
+    const Entry top = heap.top();
+    heap.pop();
+    const Boundary* b = regions.Current(top.x, top.y, top.version);
+    if (!b) continue;  // stale: one of the regions has merged since
+    if (PooledSupportedStep(*b, options) > options.max_supported_step) continue;
+    const int ra = regions.RootOfSlot(top.x), rb = regions.RootOfSlot(top.y);
+    if (top.w > std::max(options.min_step, std::min(tolerance(ra), tolerance(rb)))) continue;
+    if (colour_guard && g->count[ra] > 0 && g->count[rb] > 0 &&
+        ColourDistance(g->Mean(ra), g->Mean(rb), options) > options.max_region_distance) {
+      continue;
+    }
+    regions.Merge(top.x, top.y, top.w, push);
+    ++result->num_merges;
+  }
+}
+
 // Attach passes: every unassigned face joins the assigned neighbour region closest to it in
 // colour (D between the face's mean and the region's; w for a face without pixels), ties by
 // edge order; repeated until no face changes (a chain of slivers attaches from its assigned
@@ -183,7 +350,11 @@ MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<Fa
   const Candidates candidates = CollectCandidates(arrangement, in_main, options, steps);
   GrowingRegions regions(stats);
   MergeResult result;
-  MergeMainPass(candidates.main, options, &regions, &result);
+  if (options.pool_boundaries) {
+    MergePooledPass(arrangement, in_main, steps, options, &regions, &result);
+  } else {
+    MergeMainPass(candidates.main, options, &regions, &result);
+  }
   std::vector<char> assigned = in_main;
   if (options.attach_small_faces)
     AttachUnassignedFaces(candidates.other, stats, options, &regions, &assigned);

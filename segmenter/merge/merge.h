@@ -34,6 +34,21 @@
 //       and w(e) <= max_step                                     (an absolute cap)
 //       and, when e is supported (a detected segment lies on it), w(e) <= max_supported_step
 //       and D(region means) <= max_region_distance (off at its default 500).
+// Pooled boundaries (pool_boundaries, issue 11; off by default): FH decides on the one
+// weakest edge between two regions, so a door or a floor leaks into the wall through the one
+// short edge of its boundary where the contrast is low (a door frame no line found). With
+// pooling the decision is on everything the two regions' shared edges say:
+//   S(A, B) = sum over the edges e between A and B of m_e s_e (oriented from A to B),
+//   M(A, B) = sum of m_e (m_e the valid samples of e),
+//   w(A, B) = max(0, |S / M| - noise_factor * sqrt(sum m_e^2 sd_e^2) / M)  (| | as in w(e)),
+// the mean step over all samples of the boundary. Repeatedly the adjacent pair with the
+// smallest w(A, B) is taken (a min-heap; ties by the ids of a face of each) and merged when
+// it passes the same tests as an edge above, with the supported edges' own pooled step
+// against max_supported_step; merging pools the two regions' boundaries with every common
+// neighbour. A rejected pair is looked at again only when its pooled boundary changes.
+// The signed sum matters: a surface boundary's step has one sign all along it, so it stays;
+// noise and texture along it average out. O(E log E) (small-to-large neighbour maps, lazy
+// heap).
 // A detected line with the same surface on both sides (grout, a seam) has w ~ 0 and is
 // merged across; an undetected surface boundary has w = its contrast and is not; shading
 // changes w by its slope over 2d, not by the difference of the faces' means.
@@ -100,6 +115,8 @@ struct MergeOptions {
   // (D, as in the paper's rule) [levels]. 500 (default) is off: a shaded wall's ends
   // differ by more than any useful value. Range [0, 500].
   double max_region_distance = 500.0;
+  // Decide on the pooled boundary of two regions instead of on single edges (above).
+  bool pool_boundaries = false;
   // Faces that fail the homogeneity test (with >= min_pixels pixels) take part in the
   // merge like kept faces (true), or are attached afterwards like small faces (false).
   bool include_failed_faces = true;

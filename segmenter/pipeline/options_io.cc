@@ -83,6 +83,12 @@ std::vector<BoundOption> EdgesFields(EdgeOptions* ed) {
              "high threshold at least this times the noise above noise_free_sigma (0: off)"),
       Number("edges", "noise_free_sigma", &ed->noise_free_sigma, 0, 255, "grey levels",
              "noise up to this leaves the thresholds alone"),
+      Number("edges", "chroma_gain", &ed->chroma_gain, 0, 20, "",
+             "also stages 2-4 on the chroma planes stretched by this (0: off)"),
+      Number("edges", "chroma_noise_low_factor", &ed->chroma_noise_low_factor, 0, 1000, "",
+             "chroma planes: low threshold at least this times their noise (0: off)"),
+      Number("edges", "chroma_noise_high_factor", &ed->chroma_noise_high_factor, 0, 1000, "",
+             "chroma planes: high threshold at least this times their noise (0: off)"),
   };
 }
 
@@ -212,6 +218,8 @@ std::vector<BoundOption> MergeFields(MergeOptions* me) {
              "evidence: no merge of regions whose means differ by more (500: off)"),
       Number("merge", "noise_factor", &me->noise_factor, 0, 20, "",
              "evidence: subtract this times the step's noise sd from it (0: off)"),
+      Bool("merge", "pool_boundaries", &me->pool_boundaries,
+           "evidence: decide on the mean step of all edges between two regions (merge.h)"),
       Bool("merge", "include_failed_faces", &me->include_failed_faces,
            "evidence: faces failing stage 8 take part in the merge (else attached after)"),
       Bool("merge", "attach_small_faces", &me->attach_small_faces,

@@ -136,7 +136,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   PreprocessedImage pre = Preprocess(image, pre_options);
   const double ms_preprocess = MsSince(t);
 
-  LineDetection detection = DetectPaperLines(pre.grey, options.lines);
+  LineDetection detection = DetectPaperLines(pre.grey, options.lines, pre.yuv);
   PolygonStagesResult* polygons_debug = debug ? &debug->polygons : nullptr;
   Segmentation s = SegmentWithLines(detection.segments, pre, options.polygons, polygons_debug);
   s.timing_ms.preprocess = ms_preprocess;
