@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <unordered_set>
+
+#include "core/flat_hash.h"
 
 namespace lineseg::arrangement_steps {
 namespace {
@@ -126,7 +127,7 @@ class Growth {
     rays_.resize(2 * static_cast<size_t>(n));
     end_lo_.resize(n);
     end_hi_.resize(n);
-    seen_.reserve(8 * static_cast<size_t>(n));
+    seen_.Reserve(8 * static_cast<size_t>(n));
   }
 
   KineticPartition Run() {
@@ -283,7 +284,7 @@ class Growth {
     if (!grid_.InCell(c, p, kCellMargin)) return;
     const int lo_id = std::min(l, m), hi_id = std::max(l, m);
     const uint64_t key = (static_cast<uint64_t>(lo_id) << 32) | static_cast<uint32_t>(hi_id);
-    if (!seen_.insert(key).second) return;
+    if (!seen_.Emplace(key, 0).second) return;
     result_.pairs.emplace_back(lo_id, hi_id);
     const double u_m = (p - b.point).dot(b.direction);
     const double t_l = Arrival(l, u_l), t_m = Arrival(m, u_m);
@@ -307,7 +308,7 @@ class Growth {
   std::vector<LineCells> cells_;
   std::vector<double> end_lo_, end_hi_;  // each line's chord on the expanded rectangle
   std::vector<Ray> rays_;
-  std::unordered_set<uint64_t> seen_;
+  FlatHashMap seen_;  // the pairs met (values unused)
   std::priority_queue<Event, std::vector<Event>, std::greater<Event>> queue_;
   KineticPartition result_;
 };

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <utility>
+
+#include "core/flat_hash.h"
+#include "core/integer_rounding.h"
 
 namespace lineseg::arrangement_steps {
 
@@ -45,14 +47,14 @@ class HotPixels {
  public:
   int Insert(const GridPoint& p) {
     const uint64_t key = Key(p);
-    const auto [it, inserted] = id_.emplace(key, static_cast<int>(points_.size()));
+    const auto [id, inserted] = id_.Emplace(key, static_cast<int>(points_.size()));
     if (inserted) points_.push_back(p);
-    return it->second;
+    return id;
   }
   int Size() const { return static_cast<int>(points_.size()); }
   const GridPoint& operator[](int i) const { return points_[i]; }
   void Reserve(size_t n) {
-    id_.reserve(n);
+    id_.Reserve(n);
     points_.reserve(n);
   }
 
@@ -61,7 +63,7 @@ class HotPixels {
     constexpr int64_t kOffset = int64_t{1} << 30;  // coordinates are within +-2^26
     return (static_cast<uint64_t>(p.x + kOffset) << 32) | static_cast<uint64_t>(p.y + kOffset);
   }
-  std::unordered_map<uint64_t, int> id_;
+  FlatHashMap id_;
   std::vector<GridPoint> points_;
 };
 
@@ -190,18 +192,17 @@ class SnapRounder {
       }
       return vertex_of_hot[h];
     };
-    std::unordered_map<uint64_t, int> fragment_of_pair;
-    fragment_of_pair.reserve(2 * (segs_.size() + passes.size()));
+    FlatHashMap fragment_of_pair(segs_.size() + passes.size());
     out->edges.reserve(segs_.size() + passes.size());
     auto add_fragment = [&](int ha, int hb, const EdgeBuild& e) {
       const int va = vertex(ha), vb = vertex(hb);
       const uint64_t key = (static_cast<uint64_t>(std::min(va, vb)) << 32) |
                            static_cast<uint64_t>(std::max(va, vb));
-      const auto [it, inserted] = fragment_of_pair.emplace(key, static_cast<int>(out->edges.size()));
+      const auto [id, inserted] = fragment_of_pair.Emplace(key, static_cast<int>(out->edges.size()));
       if (inserted) {
         out->edges.push_back({va, vb, e.line, e.support_fraction});
       } else {
-        EdgeBuild& kept = out->edges[it->second];
+        EdgeBuild& kept = out->edges[id];
         kept.support_fraction = std::max(kept.support_fraction, e.support_fraction);
       }
     };
@@ -221,7 +222,7 @@ class SnapRounder {
   double Px(int64_t g) const { return static_cast<double>(g) * unit_; }
   // Pixel coordinate -> cell index (cell c covers [4c - 0.5, 4c + 3.5)).
   static int CellOf(double px) {
-    return static_cast<int>(std::floor((px + 0.5) / CellLists::kCellPx));
+    return FloorToInt((px + 0.5) / CellLists::kCellPx);
   }
   int NumCells() const { return seg_cells_.cols * seg_cells_.rows; }
 

@@ -182,6 +182,20 @@ bool SegmentsMeet(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s) {
          (o3 == 0 && WithinBox(r, s, p)) || (o4 == 0 && WithinBox(r, s, q));
 }
 
+// The closed bounding box of a segment.
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+Box BoxOf(const Vec2& p, const Vec2& q) {
+  return {std::min(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.x(), q.x()),
+          std::max(p.y(), q.y())};
+}
+
+bool BoxesMeet(const Box& a, const Box& b) {
+  return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+}
+
 // Check 4b: no two edges without a shared vertex meet; candidates are the pairs of edges
 // sharing a cell of a SegmentGrid.
 bool CheckNoEdgesMeet(const Arrangement& a, std::string* error) {
@@ -193,14 +207,19 @@ bool CheckNoEdgesMeet(const Arrangement& a, std::string* error) {
   }
   const arrangement_steps::SegmentGrid grid =
       arrangement_steps::MakeSegmentGrid(segments, a.width(), a.height());
+  std::vector<Box> box;
+  box.reserve(num_edges);
+  for (const auto& [p, q] : segments) box.push_back(BoxOf(p, q));
   for (int c = 0; c < grid.NumCells(); ++c) {
     for (int x = grid.offset[c]; x < grid.offset[c + 1]; ++x) {
       const int e = grid.data[x];
       const VertexId ea = a.Origin(HalfEdgeId(2 * e)), eb = a.Dest(HalfEdgeId(2 * e));
       for (int y = x + 1; y < grid.offset[c + 1]; ++y) {
         const int f = grid.data[y];
+        // Closed segments meet only where their boxes do (the cheaper test first).
+        if (f == e || !BoxesMeet(box[e], box[f])) continue;
         const VertexId fa = a.Origin(HalfEdgeId(2 * f)), fb = a.Dest(HalfEdgeId(2 * f));
-        if (f == e || ea == fa || ea == fb || eb == fa || eb == fb) continue;
+        if (ea == fa || ea == fb || eb == fa || eb == fb) continue;
         if (!SegmentsMeet(segments[e].first, segments[e].second, segments[f].first,
                           segments[f].second)) {
           continue;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/integer_rounding.h"
 #include "core/noise.h"
 #include "core/option_checks.h"
 
@@ -41,15 +42,6 @@ double EffectiveSigmaScale(double sigma_n, const HomogeneityOptions& o) {
 }
 
 namespace {
-
-// static_cast<int>(std::ceil(x)) for |x| < 1e9 (pixel coordinates), without the libm call
-// that the baseline x86-64 target makes of std::ceil: truncation rounds towards zero, which is
-// the ceiling for negative x, one short of it for positive non-integers.
-inline int CeilToInt(double x) {
-  if (!(x > -1e9 && x < 1e9)) return static_cast<int>(std::ceil(std::clamp(x, -1e9, 1e9)));
-  const int i = static_cast<int>(x);
-  return i + (x > i);
-}
 
 // Calls span(face, row, i_begin, i_end) for the pixels [i_begin, i_end) of every row of
 // every bounded face. Each edge's crossing with the row y = j is computed from its
