@@ -66,16 +66,6 @@ std::vector<fs::path> FramePaths(const std::vector<std::string>& args) {
   return paths;
 }
 
-cv::Size ParseSize(const std::string& s) {
-  if (s == "native") return cv::Size();
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 8 ||
-      h < 8 || w > 8192 || h > 8192)
-    throw Error("--size " + s + ": expected WxH with 8 <= W, H <= 8192 (e.g. 384x288), or native");
-  return cv::Size(w, h);
-}
-
 TimedRun FromSegmentation(const Segmentation& s, double total_ms) {
   TimedRun run;
   run.total_ms = total_ms;
@@ -195,7 +185,7 @@ void RunGrowth(const std::string& size_text, const std::string& growth_counts, i
                int runs, int growth_max_full, const std::string& out_file) {
   const cv::Size growth_size = size_text == "384x288" || size_text == "native"
                                    ? cv::Size(640, 480)
-                                   : ParseSize(size_text);
+                                   : ParseSizeFlag(size_text);
   std::vector<int> counts;
   for (const std::string& c : SplitCommas(growth_counts)) {
     char* end = nullptr;
@@ -271,7 +261,7 @@ int RunBench(int argc, char** argv) {
   }
   if (inputs.empty()) throw Error("no frames (lineseg bench FRAMES... or --growth)");
 
-  const cv::Size size = ParseSize(size_text);
+  const cv::Size size = ParseSizeFlag(size_text);
   // The line table's options: the paper's with --params and the unprefixed --set (and
   // those prefixed paper:).
   const std::vector<std::string> method_names = SplitCommas(methods_text);

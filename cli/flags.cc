@@ -1,6 +1,7 @@
 #include "cli/flags.h"
 
 #include <charconv>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -18,6 +19,16 @@ std::vector<std::string> SplitCommas(const std::string& list) {
     start = comma + 1;
   }
   return out;
+}
+
+cv::Size ParseSizeFlag(const std::string& s) {
+  if (s == "native") return cv::Size();
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 8 ||
+      h < 8 || w > 8192 || h > 8192)
+    throw Error("--size " + s + ": expected WxH with 8 <= W, H <= 8192 (e.g. 384x288), or native");
+  return cv::Size(w, h);
 }
 
 uint64_t ParseSeed(const std::string& flag, const std::string& text) {

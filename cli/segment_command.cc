@@ -2,7 +2,7 @@
 //                 [--overlay] [--labels] [--format json|geojson|json,geojson]
 //                 [--stages] [--method lineseg|paper|issa|felzenszwalb|meanshift|lines:SRC]
 //                 [--lines paper|issa|lsd|edlines|fld|houghp] [--lines-only]
-//                 [--jobs N] [--max-side N] [--camera fx,fy,cx,cy] [--quiet]
+//                 [--jobs N] [--max-side N | --size WxH] [--camera fx,fy,cx,cy] [--quiet]
 // PATH: image files, folders (recursive) and @list files (cli/image_inputs.h, which also
 // names the outputs: NAME is the input's path relative to the inputs' common root, without
 // extension). Runs the method on each image and writes DIR/NAME.json
@@ -57,6 +57,7 @@ struct SegmentArgs {
   std::string method = "lineseg", lines;
   int jobs = 1;      // images processed at once
   int max_side = 0;  // longer side limit [px] before segmenting (0: none)
+  std::string size;  // --size WxH: the size segmented (empty or native: the input's)
   std::string camera;  // "fx,fy,cx,cy" or empty
 };
 
@@ -105,6 +106,11 @@ void AddSegmentFlags(CLI::App* app, SegmentArgs* args) {
                   "segmenting; output in input coordinates (0: no limit but "
                   "pipeline.max_megapixels)")
       ->check(CLI::Range(0, 100000));
+  app->add_option("--size", args->size,
+                  "resize every image to WxH (cv::INTER_AREA down, cv::INTER_LINEAR up; each "
+                  "axis by its own factor) before segmenting; output in input coordinates "
+                  "(native: no resize)")
+      ->excludes("--max-side");
 }
 
 // --camera fx,fy,cx,cy into the Manhattan options. Throws Error naming the flag and the bad
@@ -184,6 +190,36 @@ std::string Format(const char* format, auto... values) {
   return buffer;
 }
 
+// The image the method sees: `input` resized by --size or --max-side (said on stderr), or
+// `input` itself.
+cv::Mat ImageToSegment(const cv::Mat& input, const std::string& image_path,
+                       const SegmentArgs& args, ImageMessages* messages) {
+  const cv::Size size = ParseSizeFlag(args.size.empty() ? "native" : args.size);
+  if (!size.empty()) {
+    if (size == input.size()) return input;
+    const bool down = size.width <= input.cols && size.height <= input.rows;
+    cv::Mat image;
+    cv::resize(input, image, size, 0, 0, down ? cv::INTER_AREA : cv::INTER_LINEAR);
+    messages->err += Format(
+        "lineseg segment: %s is %dx%d, resized to %dx%d (--size); output in input "
+        "coordinates\n",
+        image_path.c_str(), input.cols, input.rows, image.cols, image.rows);
+    return image;
+  }
+  if (args.max_side <= 0 || std::max(input.cols, input.rows) <= args.max_side) return input;
+  const double scale = static_cast<double>(args.max_side) / std::max(input.cols, input.rows);
+  cv::Mat image;
+  cv::resize(input, image,
+             cv::Size(std::max(1, static_cast<int>(std::lround(input.cols * scale))),
+                      std::max(1, static_cast<int>(std::lround(input.rows * scale)))),
+             0, 0, cv::INTER_AREA);
+  messages->err += Format(
+      "lineseg segment: %s is %dx%d, downscaled to %dx%d (--max-side %d); output in input "
+      "coordinates\n",
+      image_path.c_str(), input.cols, input.rows, image.cols, image.rows, args.max_side);
+  return image;
+}
+
 void SegmentOneImage(const ImageInput& image_input, const SegmentArgs& args,
                      const MethodOptions& method_options, bool paper_stages,
                      ImageMessages* messages) {
@@ -194,21 +230,7 @@ void SegmentOneImage(const ImageInput& image_input, const SegmentArgs& args,
   if (input.empty() || input.cols == 0 || input.rows == 0) {
     throw Error(image_path + ": empty image");
   }
-  // --max-side: the image the method sees, and the factor back to the input.
-  cv::Mat image = input;
-  double side_scale = 1.0;
-  if (args.max_side > 0 && std::max(input.cols, input.rows) > args.max_side) {
-    side_scale = static_cast<double>(args.max_side) / std::max(input.cols, input.rows);
-    cv::resize(input, image,
-               cv::Size(std::max(1, static_cast<int>(std::lround(input.cols * side_scale))),
-                        std::max(1, static_cast<int>(std::lround(input.rows * side_scale)))),
-               0, 0, cv::INTER_AREA);
-    side_scale = static_cast<double>(image.cols) / input.cols;
-    messages->err += Format(
-        "lineseg segment: %s is %dx%d, downscaled to %dx%d (--max-side %d); output in input "
-        "coordinates\n",
-        image_path.c_str(), input.cols, input.rows, image.cols, image.rows, args.max_side);
-  }
+  const cv::Mat image = ImageToSegment(input, image_path, args, messages);
   const double megapixels = image.cols * static_cast<double>(image.rows) / 1e6;
   if (megapixels > options.max_megapixels) {
     messages->err += Format(
@@ -219,7 +241,7 @@ void SegmentOneImage(const ImageInput& image_input, const SegmentArgs& args,
   SegmentationDebug debug;
   Segmentation s = paper_stages ? SegmentImage(image, options, args.stages ? &debug : nullptr)
                                 : SegmentImageWithMethod(image, method_options);
-  if (side_scale != 1.0) ScaleToInput(image.size(), input.cols, input.rows, &s);
+  if (image.size() != input.size()) ScaleToInput(image.size(), input.cols, input.rows, &s);
   s.method = method_options.Entry()->name;
   s.image = fs::path(image_path).filename().string();
   // DIR/NAME.*: the views first, the JSON last (its presence means the image is complete).
@@ -274,6 +296,7 @@ int RunSegment(int argc, char** argv) {
   }
 
   ParseFormat(&args);
+  if (!args.size.empty()) ParseSizeFlag(args.size);  // a bad --size fails before any image
   const MethodOptions method_options = ResolveMethodOptions(args);
   // The paper's stages 1-10 (the paper method and its improved preset): SegmentImage, which
   // can also return the intermediates the Fig. 6 panels draw.

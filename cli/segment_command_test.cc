@@ -187,6 +187,45 @@ TEST(SegmentCommand, MaxSideSegmentsSmallerWithOutputInInputCoordinates) {
   EXPECT_NE(err.find("max-side"), std::string::npos) << err;
 }
 
+TEST(SegmentCommand, SizeSegmentsAtTheGivenSizeWithOutputInInputCoordinates) {
+  const fs::path dir = TempDir("size");
+  cv::Mat big;
+  cv::resize(DoorImage(), big, cv::Size(320, 240), 0, 0, cv::INTER_NEAREST);
+  WriteImage(dir / "big.png", big);
+  const std::string image = (dir / "big.png").string();
+  std::string err;
+  ASSERT_EQ(RunLineseg(image + " --out " + (dir / "out").string() + " --size 160x120", dir, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("resized to 160x120 (--size)"), std::string::npos) << err;
+  const Segmentation s = ReadSegmentation(dir / "out" / "big.json");
+  EXPECT_EQ(s.width, 320);
+  EXPECT_EQ(s.height, 240);
+  double area = 0;
+  for (const Region& r : s.regions) area += r.area;
+  EXPECT_GT(area, 0.5 * 320 * 240);
+  EXPECT_LE(area, 320 * 240 * (1 + 1e-9));
+  // The same segmentation as --max-side 160 (the same 160x120 image, INTER_AREA).
+  ASSERT_EQ(RunLineseg(image + " --out " + (dir / "side").string() + " --max-side 160", dir, &err),
+            0)
+      << err;
+  EXPECT_EQ(WithoutTiming(dir / "out" / "big.json"), WithoutTiming(dir / "side" / "big.json"));
+  // native and the input's own size: no resize, no message.
+  ASSERT_EQ(RunLineseg(image + " --out " + (dir / "own").string() + " --size 320x240", dir, &err),
+            0)
+      << err;
+  EXPECT_EQ(err.find("resized"), std::string::npos) << err;
+  // Refused by name: a bad size, and --size with --max-side.
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "bad").string() + " --size 160by120", dir, &err),
+            0);
+  EXPECT_NE(err.find("--size 160by120"), std::string::npos) << err;
+  EXPECT_NE(RunLineseg(image + " --out " + (dir / "both").string() +
+                           " --size 160x120 --max-side 160",
+                       dir, &err),
+            0);
+  EXPECT_NE(err.find("excludes"), std::string::npos) << err;
+}
+
 TEST(SegmentCommand, CameraFlagSetsTheManhattanIntrinsicsAndRefusesBadOnesByName) {
   const fs::path dir = TempDir("camera");
   WriteImage(dir / "good.png", DoorImage());
