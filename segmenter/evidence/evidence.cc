@@ -1,9 +1,11 @@
 #include "segmenter/evidence/evidence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/integer_rounding.h"
 #include "core/option_checks.h"
 
 namespace lineseg {
@@ -39,12 +41,22 @@ std::vector<EdgeStep> MeasureEdgeSteps(const Arrangement& a, const cv::Mat& yuv,
     const int m = std::max(1, static_cast<int>(std::lround(length / options.spacing_px)));
     int64_t sum[3] = {0, 0, 0};
     int valid = 0;
+    // Every sample point lies in the hull of the ends moved by +-reach * offset; when that
+    // hull is inside the image by a margin far above the rounding of the sample points, no
+    // sample point can leave it, and the bounds test is skipped (the same pixels either way).
+    const double reach = options.detrend ? 3.0 : 1.0;
+    const double ox = std::abs(reach * offset.x()), oy = std::abs(reach * offset.y());
+    constexpr double kMargin = 1e-6;  // px
+    const bool inside = std::min(p.x(), q.x()) - ox > -0.5 + kMargin &&
+                        std::max(p.x(), q.x()) + ox < width - 0.5 - kMargin &&
+                        std::min(p.y(), q.y()) - oy > -0.5 + kMargin &&
+                        std::max(p.y(), q.y()) + oy < height - 0.5 - kMargin;
     // The pixel whose square holds c + k * offset; false outside the image.
     // Pixel (x, y) covers [x - 0.5, x + 0.5) x [y - 0.5, y + 0.5) (core/geometry.h).
     const auto pixel = [&](const Vec2& c, double k, const uint8_t** out) {
-      const int x = static_cast<int>(std::floor(c.x() + k * offset.x() + 0.5));
-      const int y = static_cast<int>(std::floor(c.y() + k * offset.y() + 0.5));
-      if (x < 0 || y < 0 || x >= width || y >= height) return false;
+      const int x = FloorToInt(c.x() + k * offset.x() + 0.5);
+      const int y = FloorToInt(c.y() + k * offset.y() + 0.5);
+      if (!inside && (x < 0 || y < 0 || x >= width || y >= height)) return false;
       *out = yuv.ptr<uint8_t>(y) + 3 * x;
       return true;
     };
