@@ -3,7 +3,7 @@
 //   lineseg report --out DIR [--suite scenes/] [--random N --seed S]
 //                  [--methods lineseg,paper,issa,felzenszwalb,meanshift] [--quick]
 //                  [--sweep-scenes K] [--gallery N] [--quiet] [--jobs N] [--resume]
-//                  [--keep-frames] [--york DIR [--york-gallery N]]
+//                  [--keep-frames] [--york DIR [--york-gallery N]] [--growth FILE]
 //                  [--params FILE] [--set [method:]section.option=value]...
 //                  [--scene-set key=value]...   (method options: cli/option_grammar.h)
 #include <CLI/CLI.hpp>
@@ -56,6 +56,9 @@ int RunReport(int argc, char** argv) {
   app.add_option("--york", args.york_dir,
                  "York Urban style folder (NAME.jpg + NAME.lines): add the real-photograph "
                  "section, its line table and a gallery of segmented photographs");
+  app.add_option("--growth", args.growth_file,
+                 "lineseg.growth/1 file of `lineseg bench --growth --out FILE`: adds the plot "
+                 "of partition time against the number of segments");
   app.add_option("--york-gallery", args.york_gallery,
                  "photographs in the real-photograph gallery (1..12)")
       ->capture_default_str()

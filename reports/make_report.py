@@ -4,7 +4,7 @@
     /usr/bin/python3 reports/make_report.py --results EVAL_DIR --out REPORT_DIR
         [--panels PANEL_DIR | --panels EDGES THINNED LINES INTERSECTIONS FACES OBJECTS]
         [--panels-title TEXT] [--gallery N] [--frames-root DIR] [--methods a,b,...]
-        [--title TEXT] [--york YORK_DIR] [--quiet]
+        [--title TEXT] [--york YORK_DIR] [--growth GROWTH.json] [--quiet]
 
 Reads only EVAL_DIR/results.csv and EVAL_DIR/results.json (schema lineseg.results/1, see
 eval/RESULTS_SCHEMA.md) and, for the Fig. 6 sheet and the gallery, the stage panels and
@@ -72,6 +72,9 @@ def parse_args(argv):
     parser.add_argument("--methods", metavar="A,B",
                         help="methods to show, in this order (default: results.json order)")
     parser.add_argument("--title", default="lineseg report", help="page title")
+    parser.add_argument("--growth", metavar="FILE",
+                        help="lineseg.growth/1 of `lineseg bench --growth --out FILE`: adds the "
+                             "plot of partition time against the number of segments")
     parser.add_argument("--york", metavar="DIR",
                         help="the real-photograph section written by `lineseg report --york`: "
                              "DIR/york.json and the overlays it names (default: the section "
@@ -122,6 +125,7 @@ class Inputs:
         if args.gallery > 0:
             self._load_gallery(args)
         self.york = load_york(args.york) if args.york else None
+        self.growth = load_growth(args.growth) if args.growth else None
 
     def _load_gallery(self, args):
         base = args.frames_root or args.results
@@ -142,6 +146,23 @@ class Inputs:
                 entries.append((row, sheets_inputs.load_gallery_frame(base, frames[key],
                                                                       method)))
             self.gallery[method] = entries
+
+
+def load_growth(path):
+    """lineseg.growth/1 of `lineseg bench --growth`; raises SchemaError naming the file when
+    it is missing, of another schema or without points."""
+    try:
+        with open(path, encoding="utf-8") as handle:
+            growth = json.load(handle)
+    except (OSError, ValueError) as error:
+        raise SchemaError(f"{path}: cannot read the growth measurement: {error}")
+    if growth.get("schema") != "lineseg.growth/1":
+        raise SchemaError(f"{path}: schema {growth.get('schema')!r}, expected "
+                          f"'lineseg.growth/1'")
+    keys = ("segments", "full_ms", "kinetic_ms")
+    if not growth.get("points") or any(k not in p for p in growth["points"] for k in keys):
+        raise SchemaError(f"{path}: no points with {', '.join(keys)}")
+    return growth
 
 
 def load_york(york_dir):
@@ -295,6 +316,13 @@ def make_plots(inputs, args, plot_dir):
                  "Median time of each pipeline stage over every frame, next to the paper's "
                  "Table I (384×288, 2.6 GHz). Methods without these stages show their "
                  "total only."))
+    if inputs.growth:
+        plots.growth(inputs.growth, out("partition_growth.png"))
+        made.append(("speed", "partition_growth.png", "Partition time against segments",
+                     "Stage 6 (the partition) and the faces of stage 7 on random segments of "
+                     "10-60 px (`lineseg bench --growth`), median of the runs, log-log; the "
+                     "exponents in the legend are least-squares slopes of log time against "
+                     "log n (2: quadratic, 1: linear)."))
     if inputs.panels:
         title = args.panels_title or ("Fig. 6 stages: " + os.path.basename(
             os.path.normpath(os.path.dirname(inputs.panels["edges"]))))

@@ -34,6 +34,7 @@ import summary  # noqa: E402
 SCRIPT = os.path.join(HERE, "make_report.py")
 TESTDATA = os.path.join(HERE, "testdata")
 PANELS = os.path.join(TESTDATA, "panels")
+GROWTH = os.path.join(TESTDATA, "growth.json")
 
 # What the fixtures must produce: every sweep axis of lineseg.results/3 is in them, three
 # methods, gallery of 4 frames. Sizes are the design sizes of style.py, written out here
@@ -43,6 +44,7 @@ EXPECTED_PNGS = dict(
     [(f"iou_{axis}.png", (1200, 860)) for axis in lineseg_results.SWEEPS] +
     [("iou_overview.png", (1600, 820)), ("line_recall.png", (1600, 820)), ("fps.png", (1000, 620)),
      ("timing_stages.png", (1200, 760)), ("fig6_panels.png", (1200, 700)),
+     ("partition_growth.png", (1000, 620)),
      ("oracle_stages.png", (1200, 860)), ("loss_parts.png", (1200, 760)),
      ("class_iou_sweeps.png", (1600, 820)), ("class_confusion.png", (3 * 420, 400 + 60))] +
     [(f"gallery_{m}.png", (840, 90 + 330 * GALLERY_ROWS))
@@ -123,7 +125,7 @@ class ReportOutputTest(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix="lineseg_report_test_")
         cls.out = os.path.join(cls.tmp, "a")
         cls.first = run_report(TESTDATA, cls.out, "--panels", PANELS, "--gallery",
-                             str(GALLERY_ROWS))
+                             str(GALLERY_ROWS), "--growth", GROWTH)
 
     @classmethod
     def tearDownClass(cls):
@@ -177,7 +179,7 @@ class ReportOutputTest(unittest.TestCase):
     def test_same_data_give_identical_bytes(self):
         out_b = os.path.join(self.tmp, "b")
         second = run_report(TESTDATA, out_b, "--panels", PANELS, "--gallery",
-                            str(GALLERY_ROWS), drop_mplconfig=True)
+                            str(GALLERY_ROWS), "--growth", GROWTH, drop_mplconfig=True)
         self.assertEqual(second.returncode, 0, second.stderr)
         for name in sorted(EXPECTED_PNGS) + ["../index.html"]:
             with self.subTest(file=name):
@@ -291,6 +293,21 @@ class BadInputTest(unittest.TestCase):
     def test_json_of_another_schema(self):
         path = self.set_json_schema("lineseg.results/0")
         self.assert_refused(path, '"lineseg.results/0"', '"lineseg.results/3"')
+
+    def test_growth_of_another_schema_or_without_points(self):
+        for name, body, needle in (("g9.json", {"schema": "lineseg.growth/9", "points": []},
+                                    "'lineseg.growth/9'"),
+                                   ("g1.json", {"schema": "lineseg.growth/1", "points": []},
+                                    "no points")):
+            with self.subTest(file=name):
+                path = os.path.join(self.tmp, name)
+                with open(path, "w", encoding="utf-8") as handle:
+                    json.dump(body, handle)
+                run = run_report(self.results, self.out, "--gallery", "0", "--growth", path)
+                self.assertEqual(run.returncode, 2, run.stderr)
+                self.assertIn(name, run.stderr)
+                self.assertIn(needle, run.stderr)
+                self.assertFalse(os.path.exists(self.out), "a refused run must write nothing")
 
     def test_missing_results_folder(self):
         shutil.rmtree(self.results)

@@ -425,3 +425,29 @@ def confusion(matrices, methods, path):
     fig.suptitle("Confusion of region classes (share of each ground-truth class's pixels)")
     fig.tight_layout(rect=(0, 0, 1, 0.94))
     style.save_png(fig, path)
+
+
+def growth(result, path):
+    """Stage 6 + faces against the number of random segments, both partitions, log-log, with
+    the fitted exponents (`lineseg bench --growth`, lineseg.growth/1)."""
+    fig = style.figure(style.SIZE_GROWTH)
+    ax = fig.subplots()
+    points = result["points"]
+    for key, label, exponent, color in (
+            ("full", "full arrangement (every line across the image)", result["full_exponent"],
+             "#c0392b"),
+            ("kinetic", f"kinetic partition, K = {result['kinetic_hits']}",
+             result["kinetic_exponent"], "#2471a3")):
+        xs = [p["segments"] for p in points if p[f"{key}_ms"] > 0]
+        ys = [p[f"{key}_ms"] for p in points if p[f"{key}_ms"] > 0]
+        if xs:
+            ax.plot(xs, ys, marker="o", color=color, linewidth=2,
+                    label=f"{label}: time ~ n^{exponent:.2f}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("random segments n (10-60 px)")
+    ax.set_ylabel("stage 6 + faces, median ms")
+    ax.legend(loc="upper left", frameon=False)
+    ax.set_title(f"Partition time against the number of segments  "
+                 f"({result['width']}×{result['height']}, one thread)", fontsize=12)
+    style.save_png(fig, path)

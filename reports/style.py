@@ -20,6 +20,7 @@ DPI = 100  # pixels per inch of every saved figure
 SIZE_SWEEP_IOU = (1200, 860)
 SIZE_AXIS_GRID = (1600, 820)     # one metric against every axis, 2x4
 SIZE_FPS = (1000, 620)
+SIZE_GROWTH = (1000, 620)
 SIZE_TIMING = (1200, 760)
 SIZE_PANELS = (1200, 700)
 SIZE_ORACLE = (1200, 860)        # where the IoU is lost, stage by stage, 2x2 classes

@@ -172,6 +172,7 @@ bool ReportOptions::Check(std::string* error) const {
   else if (python.empty() || report_script.empty()) e = "no interpreter or report script given";
   else if (york_gallery < 1 || york_gallery > 12) e = "--york-gallery must be in 1..12, got " + std::to_string(york_gallery);
   else if (!york_dir.empty() && !std::filesystem::is_directory(york_dir)) e = "--york " + york_dir.string() + ": not a folder";
+  else if (!growth_file.empty() && !std::filesystem::is_regular_file(growth_file)) e = "--growth " + growth_file.string() + ": not a file";
   if (e.empty()) return true;
   if (error) *error = e;
   return false;
@@ -357,6 +358,10 @@ int WritePlotsAndPage(const ReportOptions& args, const ReportEval& result, const
   if (!args.york_dir.empty()) {
     argv.push_back("--york");
     argv.push_back((out / "york").string());
+  }
+  if (!args.growth_file.empty()) {
+    argv.push_back("--growth");
+    argv.push_back(fs::absolute(args.growth_file).string());
   }
   argv.push_back("--panels");
   for (const fs::path& p : panels) argv.push_back(p.string());

@@ -44,6 +44,9 @@ struct ReportOptions {
   // table and a gallery of york_gallery segmented photographs); empty: the section says it
   // was not run.
   std::filesystem::path york_dir;
+  // lineseg.growth/1 of `lineseg bench --growth --out FILE`: the partition growth plot of the
+  // speed section (empty: none).
+  std::filesystem::path growth_file;
   int york_gallery = 4;
   int sweep_scenes = -1;  // K: each axis sweeps the first K scenes it changes; -1: all
   int gallery = 4;        // worst frames per method in the gallery, 0..12

@@ -30,6 +30,10 @@ TEST(ReportOptions, BadValuesAreRefusedByName) {
   o.out_dir.clear();
   EXPECT_FALSE(o.Check(&error));
   EXPECT_NE(error.find("--out"), std::string::npos) << error;
+  o = Valid();
+  o.growth_file = "no_such_growth.json";
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("--growth no_such_growth.json"), std::string::npos) << error;
 }
 
 // Options are checked before any frame is rendered or any folder is made.

@@ -495,9 +495,27 @@ def make_panels(out):
     write_png(os.path.join(folder, "stage6_objects.png"), img)
 
 
+def make_growth(out):
+    """growth.json: lineseg.growth/1 as `lineseg bench --growth --out` writes it, with the
+    full arrangement quadratic and the kinetic partition linear in the segments (the full
+    one left out past 1000 segments, as the bench does)."""
+    points = []
+    for n in (10, 20, 50, 100, 200, 500, 1000, 2000):
+        full = 0.0 if n > 1000 else round(0.002 * n * n, 4)
+        points.append({"full_faces": 0 if n > 1000 else n * n // 4, "full_ms": full,
+                       "kinetic_faces": 5 * n, "kinetic_ms": round(0.05 * n, 4),
+                       "segments": n})
+    growth = {"full_exponent": 2.0, "height": 480, "kinetic_exponent": 1.0, "kinetic_hits": 2,
+              "points": points, "schema": "lineseg.growth/1", "width": 640}
+    with open(os.path.join(out, "growth.json"), "w", encoding="utf-8") as handle:
+        json.dump(growth, handle, indent=4, sort_keys=True)
+        handle.write("\n")
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     make_results(out)
+    make_growth(out)
     make_frames(out)
     make_panels(out)
 
