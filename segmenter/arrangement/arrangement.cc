@@ -23,6 +23,7 @@ bool ArrangementOptions::Check(std::string* error) const {
   LINESEG_OPTION_GE("arrangement", min_segment_length_px, 0.0);
   LINESEG_OPTION_IN("arrangement", kinetic_hits, 1, kMaxKineticHits);
   LINESEG_OPTION_GE("arrangement", full_max_segments, 0);
+  LINESEG_OPTION_IN("arrangement", max_segments_per_megapixel, 0.0, 1e7);
   return true;
 }
 
@@ -319,8 +320,20 @@ std::vector<LineCandidate> BorderLines(const ImageRect& rect) {
 }
 
 // The line of each usable segment with its chord, longest support first (stable).
+// The most segments the partition takes (0: no cap), ArrangementOptions::
+// max_segments_per_megapixel.
+int SegmentCap(const ArrangementOptions& options, const ImageRect& rect) {
+  if (options.max_segments_per_megapixel <= 0) return 0;
+  const double megapixels = (rect.x1 - rect.x0) * (rect.y1 - rect.y0) / 1e6;
+  const double cap = std::ceil(options.max_segments_per_megapixel * megapixels);
+  return std::max(kMinSegmentCap, static_cast<int>(std::min(cap, 1e9)));
+}
+
+// The line of each usable segment with its chord, longest support first (stable), at most
+// SegmentCap of them (*left_out: how many more there were).
 std::vector<LineCandidate> SegmentLines(const std::vector<LineSegment>& segments,
-                                        const ImageRect& rect, const ArrangementOptions& options) {
+                                        const ImageRect& rect, const ArrangementOptions& options,
+                                        int* left_out) {
   std::vector<LineCandidate> candidates;
   for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
     const LineSegment& s = segments[i];
@@ -344,6 +357,11 @@ std::vector<LineCandidate> SegmentLines(const std::vector<LineSegment>& segments
                    [](const LineCandidate& a, const LineCandidate& b) {
                      return a.support_length > b.support_length;
                    });
+  const int cap = SegmentCap(options, rect);
+  if (cap > 0 && static_cast<int>(candidates.size()) > cap) {
+    if (left_out != nullptr) *left_out = static_cast<int>(candidates.size()) - cap;
+    candidates.resize(cap);
+  }
   return candidates;
 }
 
@@ -372,9 +390,10 @@ void TransferSupport(const LineCandidate& c, LineCandidate* into) {
 
 std::vector<LineCandidate> CollectLines(const std::vector<LineSegment>& segments,
                                         const ImageRect& rect,
-                                        const ArrangementOptions& options) {
+                                        const ArrangementOptions& options, int* left_out) {
+  if (left_out != nullptr) *left_out = 0;
   std::vector<LineCandidate> kept = BorderLines(rect);
-  for (LineCandidate& c : SegmentLines(segments, rect, options)) {
+  for (LineCandidate& c : SegmentLines(segments, rect, options, left_out)) {
     LineCandidate* same = nullptr;
     for (LineCandidate& k : kept) {
       if (SameLine(c, k, options.merge_distance_px)) {
@@ -801,7 +820,8 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
   const ImageRect rect = ImageRect::Of(width, height);
   const double snap = options.snap_distance_px;
 
-  const std::vector<LineCandidate> lines = CollectLines(segments, rect, options);
+  int left_out = 0;
+  const std::vector<LineCandidate> lines = CollectLines(segments, rect, options, &left_out);
   const bool fallback = options.partition == PartitionKind::kFull &&
                         options.full_max_segments > 0 &&
                         static_cast<int64_t>(segments.size()) > options.full_max_segments;
@@ -820,6 +840,8 @@ Arrangement BuildArrangement(const std::vector<LineSegment>& segments, int width
     report->fell_back = fallback;
     report->kinetic_hits = fallback ? kFallbackKineticHits : options.kinetic_hits;
     report->num_lines = static_cast<int>(lines.size()) - kNumBorders;
+    report->segments_left_out = left_out;
+    report->segment_cap = SegmentCap(options, rect);
     report->num_crossings = static_cast<int64_t>(crossings.size());
   }
   VertexBuilds vertices = SnapCrossings(crossings, rect, snap);

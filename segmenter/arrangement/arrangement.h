@@ -68,6 +68,8 @@ enum class PartitionKind {
 inline constexpr int kMaxKineticHits = 1000000;
 // K of the bounded partition that a full arrangement falls back to (full_max_segments).
 inline constexpr int kFallbackKineticHits = 2;
+// The least segment cap of ArrangementOptions::max_segments_per_megapixel (small images).
+inline constexpr int kMinSegmentCap = 2000;
 
 struct ArrangementOptions {
   // Two lines are the same line when both endpoints of each one's chord across the image
@@ -108,6 +110,15 @@ struct ArrangementOptions {
   // (ArrangementReport::fell_back). 0: never falls back. Default 1500 (York Urban at 640x480
   // has at most 809 segments a photo; a rendered corridor ~100).
   int full_max_segments = 1500;
+  // No unbounded frame (issue 13): at most max(kMinSegmentCap, max_segments_per_megapixel
+  // x W x H / 1e6) segments enter the partition, the longest (ties in input order); the
+  // others are left out of stages 6-10 (they stay in the output's lines) and
+  // ArrangementReport::segments_left_out says how many. So the partition's input, and with
+  // it the crossings and faces, is bounded by a stated function of the image size whatever
+  // the image (noise, textures: thousands of short segments). 0: no cap (the paper's
+  // method). The lineseg preset: 5000 (York Urban at 640x480: at most 809 segments of a
+  // cap of 2000; a 12 MP photograph: 60 000).
+  double max_segments_per_megapixel = 0.0;
 
   bool Check(std::string* error) const;
 };
@@ -118,6 +129,8 @@ struct ArrangementReport {
   bool fell_back = false;  // full asked, kinetic built (full_max_segments exceeded)
   int kinetic_hits = 0;    // K used when kinetic
   int num_lines = 0;       // detected lines after merging (borders not counted)
+  int segments_left_out = 0;  // usable segments past the cap (max_segments_per_megapixel)
+  int segment_cap = 0;        // that cap (0: none)
   int64_t num_crossings = 0;
 };
 

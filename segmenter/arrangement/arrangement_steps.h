@@ -68,9 +68,12 @@ struct LineCandidate {
 // a border joins it), longest segment first, whose geometry the group keeps; the others'
 // support is projected onto it. Segments shorter than min_segment_length_px, degenerate or
 // non-finite ones and lines whose chord is shorter than merge_distance_px are dropped.
-// Support intervals come back sorted and disjoint, segment lists sorted.
+// Support intervals come back sorted and disjoint, segment lists sorted. Past the cap of
+// max_segments_per_megapixel only the longest usable segments take part (*left_out: how
+// many did not).
 std::vector<LineCandidate> CollectLines(const std::vector<LineSegment>& segments,
-                                        const ImageRect& rect, const ArrangementOptions& options);
+                                        const ImageRect& rect, const ArrangementOptions& options,
+                                        int* left_out = nullptr);
 
 // The part [lo[l], hi[l]] of each line l that the bounded partition keeps (kinetic.h); the
 // full arrangement keeps every chord whole.

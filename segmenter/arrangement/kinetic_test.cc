@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -187,6 +188,55 @@ TEST(Kinetic, FullArrangementFallsBackPastTheSegmentCount) {
   BuildArrangement(s, kWidth, kHeight, o, &report);
   EXPECT_FALSE(report.fell_back);
   EXPECT_EQ(report.partition, PartitionKind::kFull);
+}
+
+TEST(Kinetic, PastTheSegmentCapOnlyTheLongestEnterThePartition) {
+  // 2100 segments of 10-60 px in a 640 x 480 image (0.31 MP): the cap of 5000 per megapixel
+  // is max(2000, 1536) = 2000, so the 100 shortest are left out and said so.
+  constexpr int kW = 640, kH = 480, kN = 2100;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0, kW - 1), y(0, kH - 1), len(10, 60),
+      angle(0, 3.14159265358979);
+  std::vector<LineSegment> s;
+  for (int i = 0; i < kN; ++i) {
+    const Vec2 c(x(rng), y(rng));
+    const double a = angle(rng), l = len(rng) / 2;
+    const Vec2 d(std::cos(a) * l, std::sin(a) * l);
+    s.push_back({c - d, c + d});
+  }
+  ArrangementOptions o = Kinetic(2);
+  o.max_segments_per_megapixel = 5000;
+  ArrangementReport report;
+  Arrangement a = BuildArrangement(s, kW, kH, o, &report);
+  EXPECT_EQ(report.segment_cap, kMinSegmentCap);
+  EXPECT_EQ(report.segments_left_out, kN - kMinSegmentCap);
+  BuildFaces(&a);
+  std::string error;
+  EXPECT_TRUE(Validate(a, &error)) << error;
+  // The segments the lines hold are the 2000 longest (ties in input order).
+  std::vector<int> order(kN);
+  for (int i = 0; i < kN; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int i, int j) { return s[i].Length() > s[j].Length(); });
+  std::vector<char> longest(kN, 0);
+  for (int k = 0; k < kMinSegmentCap; ++k) longest[order[k]] = 1;
+  int used = 0;
+  for (int l = 0; l < a.NumLines(); ++l) {
+    for (int i : a.line(LineId(l)).segments) {
+      EXPECT_TRUE(longest[i]) << "segment " << i << " is not among the longest";
+      ++used;
+    }
+  }
+  EXPECT_EQ(used, kMinSegmentCap);
+  // A larger cap (10000 per megapixel: 3072) takes all; 0 is no cap.
+  o.max_segments_per_megapixel = 10000;
+  BuildArrangement(s, kW, kH, o, &report);
+  EXPECT_EQ(report.segment_cap, 3072);
+  EXPECT_EQ(report.segments_left_out, 0);
+  o.max_segments_per_megapixel = 0;
+  BuildArrangement(s, kW, kH, o, &report);
+  EXPECT_EQ(report.segment_cap, 0);
+  EXPECT_EQ(report.segments_left_out, 0);
 }
 
 TEST(Kinetic, GrowthStopsAtTheKthHit) {

@@ -160,6 +160,10 @@ std::vector<BoundOption> ArrangementFields(ArrangementOptions* ar) {
       Number("arrangement", "full_max_segments", &ar->full_max_segments, 0, kInf, "segments",
              "full: past this many segments build the kinetic partition instead, K = 2 "
              "(0: never)"),
+      Number("arrangement", "max_segments_per_megapixel", &ar->max_segments_per_megapixel, 0,
+             1e7, "segments/MP",
+             "at most max(2000, this x megapixels) segments, the longest, enter the partition "
+             "(0: no cap)"),
   };
 }
 

@@ -79,6 +79,16 @@ Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
                           "): built the kinetic partition, K = " +
                           std::to_string(r.arrangement_report.kinetic_hits);
   }
+  if (r.arrangement_report.segments_left_out > 0) {
+    if (!s.partition_warning.empty()) s.partition_warning += "; ";
+    s.partition_warning +=
+        "the partition took the " + std::to_string(r.arrangement_report.segment_cap) +
+        " longest usable segments of " + std::to_string(lines.size()) + ", " +
+        std::to_string(r.arrangement_report.segments_left_out) +
+        " more left out (at most max(2000, arrangement.max_segments_per_megapixel = " +
+        std::to_string(static_cast<int64_t>(options.arrangement.max_segments_per_megapixel)) +
+        " per megapixel))";
+  }
   if (debug) *debug = std::move(r);
   return s;
 }

@@ -26,6 +26,10 @@ PaperSegmenterOptions ImprovedSegmenterOptions() {
   ArrangementOptions& arrangement = o.polygons.arrangement;
   arrangement.partition = PartitionKind::kKinetic;
   arrangement.kinetic_hits = 6;
+  // No unbounded frame (issue 13): at most max(2000, 5000 per megapixel) segments, the
+  // longest, enter the partition; no York photo (at most 809 at 640x480) nor rendered
+  // corridor reaches it, so their outputs are those without the cap.
+  arrangement.max_segments_per_megapixel = 5000.0;
   return o;
 }
 
