@@ -33,6 +33,26 @@ void ScaleRing(const Vec2& s, Ring* ring) {
   for (Vec2& p : *ring) p = ScalePoint(p, s);
 }
 
+// The frame of a processed image in input coordinates: with A the pixel map of ScalePoint
+// (x_in = s x + (s - 1) / 2 per axis), p_in = A p for image points, K_in = A K (the
+// directions in the camera frame are unchanged), and a line l (l . p = 0) becomes A^-T l,
+// renormalised so that a^2 + b^2 = 1.
+void ScaleFrameToInput(const Vec2& s, ManhattanFrame* frame) {
+  Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
+  a(0, 0) = s.x(), a(1, 1) = s.y();
+  a(0, 2) = 0.5 * (s.x() - 1.0), a(1, 2) = 0.5 * (s.y() - 1.0);
+  frame->K = a * frame->K;
+  for (std::optional<Vec2>& p : frame->image_points) {
+    if (p) *p = ScalePoint(*p, s);
+  }
+  if (frame->horizon) {
+    const Eigen::Vector3d& h = *frame->horizon;  // A^-T h, A^-1 = [1/s, -t/s] per axis
+    const Eigen::Vector3d l(h[0] / s.x(), h[1] / s.y(),
+                            h[2] - h[0] * a(0, 2) / s.x() - h[1] * a(1, 2) / s.y());
+    *frame->horizon = l / l.head<2>().norm();
+  }
+}
+
 }  // namespace
 
 void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
@@ -127,7 +147,7 @@ void ScaleToInput(const cv::Size& processed, int input_width, int input_height, 
       for (Ring& h : p.holes) ScaleRing(inv, &h);
     }
     r.area *= inv.x() * inv.y();
-  }
+  }  if (s->manhattan) ScaleFrameToInput(inv, &*s->manhattan);
 }
 
 Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& options,

@@ -119,6 +119,40 @@ TEST(Pipeline, DownscaledOutputReachesEveryBorderOfTheInput) {
   EXPECT_NEAR(total, 333.0 * 250.0, 1e-6);
 }
 
+TEST(Pipeline, ScaleToInputMapsTheManhattanFrameLikeTheLines) {
+  // A frame found on a 100 x 80 processed image, mapped to the 200 x 160 input
+  // (`segment --max-side`): K, the vanishing points and the horizon must move with the
+  // pixels (x_in = 2 x + 0.5), so that K_in d projects where the mapped point lies.
+  Segmentation s;
+  s.width = 100, s.height = 80;
+  ManhattanFrame frame;
+  frame.K << 100, 0, 50, 0, 100, 40, 0, 0, 1;
+  frame.directions = {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0),
+                      Eigen::Vector3d(0.6, 0, 0.8)};
+  frame.image_points = {std::nullopt, std::nullopt, Vec2(125, 40)};  // K d2 = (125, 40)
+  frame.horizon = Eigen::Vector3d(0, 1, -40);
+  s.manhattan = frame;
+  s.lines = {{Vec2(10, 20), Vec2(30, 20)}};
+  ScaleToInput(cv::Size(100, 80), 200, 160, &s);
+  ASSERT_TRUE(s.manhattan.has_value());
+  const ManhattanFrame& f = *s.manhattan;
+  EXPECT_NEAR(f.K(0, 0), 200, 1e-12);
+  EXPECT_NEAR(f.K(1, 1), 200, 1e-12);
+  EXPECT_NEAR(f.K(0, 2), 100.5, 1e-12);
+  EXPECT_NEAR(f.K(1, 2), 80.5, 1e-12);
+  ASSERT_TRUE(f.image_points[2].has_value());
+  EXPECT_NEAR(f.image_points[2]->x(), 250.5, 1e-12);
+  EXPECT_NEAR(f.image_points[2]->y(), 80.5, 1e-12);
+  const Eigen::Vector3d v = f.K * f.directions[2];
+  EXPECT_NEAR(v.x() / v.z(), f.image_points[2]->x(), 1e-9);
+  EXPECT_NEAR(v.y() / v.z(), f.image_points[2]->y(), 1e-9);
+  ASSERT_TRUE(f.horizon.has_value());  // y = 40 becomes y = 80.5
+  EXPECT_NEAR((*f.horizon)[0], 0, 1e-12);
+  EXPECT_NEAR((*f.horizon)[1], 1, 1e-12);
+  EXPECT_NEAR((*f.horizon)[2], -80.5, 1e-12);
+  EXPECT_NEAR(s.lines[0].p0.y(), 40.5, 1e-12);  // the line on it moved the same way
+}
+
 TEST(OptionsIo, RoundTripsAndNamesBadOptions) {
   PaperSegmenterOptions o;
   o.polygons.merge.max_colour_distance = 7.5;
