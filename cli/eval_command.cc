@@ -258,6 +258,9 @@ void AddSuiteFlags(CLI::App* app_ptr, SuiteArgs* suite_ptr) {
   app.add_flag("--oracle", suite.options.oracle,
                "add where the IoU is lost: the ceilings of the method's faces and the loss "
                "decomposition of its regions (eval/README.md, \"Oracle\")");
+  app.add_flag("!--estimate-camera", suite.options.ground_truth_camera,
+               "estimate the focal length for the Manhattan frame as on an uncalibrated "
+               "photograph (default: each rendered frame's K from gt.json)");
   app.add_flag("--no-segmentations", suite.no_segmentations,
                "do not write the segmentation files (the default; overrides --keep-segmentations)");
   app.add_flag("--keep-segmentations", suite.keep_segmentations,

@@ -324,7 +324,7 @@ ReportEval EvaluateReportFrames(const ReportOptions& args, const ReportFrames& p
     f.gt = fs::relative(fs::absolute(frame.dir / "gt.json"), fs::absolute(eval_dir)).string();
     if (index == 0) result.first_image = frame.dir / "image.png";
     for (const std::string& m : methods) {
-      Segmentation s = RunMethod(m, frame.image, options.params);
+      Segmentation s = RunMethodOnFrame(m, frame.image, frame.gt, options);
       s.image = fs::absolute(frame.dir / "image.png").string();
       const fs::path file = SegmentationFile(eval_dir, frame.spec, m);
       fs::create_directories(file.parent_path());

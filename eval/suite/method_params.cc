@@ -64,8 +64,17 @@ MethodOptions MethodOptionsOf(const std::string& method, const MethodParams& par
   return OptionsOf(method, params);
 }
 
-Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params) {
-  return SegmentImageWithMethod(bgr, OptionsOf(method, params));
+Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params,
+                       const std::optional<CameraIntrinsics>& camera) {
+  MethodOptions options = OptionsOf(method, params);
+  ManhattanOptions& manhattan = options.paper.manhattan;
+  if (camera && !(manhattan.fx > 0 && manhattan.fy > 0)) {
+    manhattan.fx = camera->fx;
+    manhattan.fy = camera->fy;
+    manhattan.cx = camera->cx;
+    manhattan.cy = camera->cy;
+  }
+  return SegmentImageWithMethod(bgr, options);
 }
 
 }  // namespace lineseg::eval

@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,12 @@ nlohmann::json MethodParamsJson(const std::string& method, const MethodParams& p
 // Throws Error like MethodParamsJson.
 MethodOptions MethodOptionsOf(const std::string& method, const MethodParams& params);
 
-// Runs `method` on a BGR frame. Throws Error on an unknown method or bad parameters.
-Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params);
+// Runs `method` on a BGR frame. With `camera` (a rendered frame's gt.json K), the Manhattan
+// frame that classes the regions uses those intrinsics, as `lineseg segment --camera` does,
+// unless the method's parameters give their own (manhattan.fx, fy > 0); the parameters in
+// effect (MethodParamsJson) are not changed by it. Regions never depend on the intrinsics.
+// Throws Error on an unknown method or bad parameters.
+Segmentation RunMethod(const std::string& method, const cv::Mat& bgr, const MethodParams& params,
+                       const std::optional<CameraIntrinsics>& camera = std::nullopt);
 
 }  // namespace lineseg::eval

@@ -381,7 +381,8 @@ RunInfo MakeRunInfo(const std::string& suite, const std::vector<FrameSpec>& fram
   run.scoring = {{"min_object_area_px2", options.regions.min_object_area_px2},
                  {"recall_min_iou", options.regions.recall_min_iou},
                  {"line_max_distance_px", options.lines.max_distance_px},
-                 {"line_max_angle_deg", options.lines.max_angle_deg}};
+                 {"line_max_angle_deg", options.lines.max_angle_deg},
+                 {"camera", options.ground_truth_camera ? "ground_truth" : "estimated"}};
   run.oracle = options.oracle;
   run.oracle_sweeps = options.oracle_sweeps;
   run.repeats = options.repeats;

@@ -75,6 +75,17 @@ bool EvalOptions::Check(std::string* error) const {
   return true;
 }
 
+CameraIntrinsics FrameCamera(const scenegen::GroundTruth& gt) {
+  return {gt.K(0, 0), gt.K(1, 1), gt.K(0, 2), gt.K(1, 2)};
+}
+
+Segmentation RunMethodOnFrame(const std::string& method, const cv::Mat& bgr,
+                              const scenegen::GroundTruth& gt, const EvalOptions& options) {
+  std::optional<CameraIntrinsics> camera;
+  if (options.ground_truth_camera) camera = FrameCamera(gt);
+  return RunMethod(method, bgr, options.params, camera);
+}
+
 MethodFrameResult ScoreSegmentation(const scenegen::GroundTruth& gt, const Segmentation& s,
                                     bool has_lines, const EvalOptions& options) {
   MethodFrameResult out;
@@ -143,7 +154,7 @@ FrameResult EvaluateFrame(FramePreparer& preparer, const FrameSpec& spec,
     Segmentation s;
     for (int r = 0; r < options.repeats; ++r) {
       const double cpu0 = ThreadCpuMs();
-      s = RunMethod(m, frame.image, options.params);
+      s = RunMethodOnFrame(m, frame.image, frame.gt, options);
       runs.push_back(TimingMap(s.timing_ms));
       runs.back()["cpu_total"] = ThreadCpuMs() - cpu0;
     }

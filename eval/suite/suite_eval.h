@@ -49,8 +49,18 @@ struct EvalOptions {
   // also on the frames of a sweep (else only on sweep "none").
   bool oracle = false;
   bool oracle_sweeps = true;
+  // The Manhattan frame that classes the regions uses the frame's own intrinsics (gt.json's
+  // K, FrameCamera), as `lineseg segment --camera` would; false: the methods estimate the
+  // focal length as on a photograph without calibration (`lineseg eval --estimate-camera`).
+  bool ground_truth_camera = true;
   bool Check(std::string* error) const;
 };
+
+// The intrinsics of a rendered frame: fx, fy, cx, cy of gt.json's K.
+CameraIntrinsics FrameCamera(const scenegen::GroundTruth& gt);
+// RunMethod on a prepared frame, with FrameCamera(gt) when options.ground_truth_camera.
+Segmentation RunMethodOnFrame(const std::string& method, const cv::Mat& bgr,
+                              const scenegen::GroundTruth& gt, const EvalOptions& options);
 
 struct MethodFrameResult {
   RegionScores regions;
