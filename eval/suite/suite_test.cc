@@ -179,6 +179,29 @@ TEST(Frames, RenderedOnceThenReusedByTheRule) {
   }
 }
 
+TEST(RunMethodOnFrame, TheManhattanFrameUsesTheRenderedCameraUnlessTheMethodSetsOne) {
+  const PreparedFrame frame = FramePreparer("").Prepare(OneRandomFrame()[0]);
+  const CameraIntrinsics k = FrameCamera(frame.gt);
+  EXPECT_GT(k.fx, 0.0);
+  EXPECT_DOUBLE_EQ(k.cx, frame.gt.K(0, 2));
+  EvalOptions options;
+  Segmentation s = RunMethodOnFrame("lineseg", frame.image, frame.gt, options);
+  ASSERT_TRUE(s.manhattan.has_value());
+  EXPECT_EQ(s.manhattan->focal_source, "given");
+  EXPECT_DOUBLE_EQ(s.manhattan->K(0, 0), k.fx);
+  EXPECT_DOUBLE_EQ(s.manhattan->K(1, 2), k.cy);
+  // The method's own intrinsics win; --estimate-camera leaves the focal length unknown.
+  options.params.file = {{"manhattan", {{"fx", 300.0}, {"fy", 300.0}}}};
+  s = RunMethodOnFrame("lineseg", frame.image, frame.gt, options);
+  ASSERT_TRUE(s.manhattan.has_value());
+  EXPECT_DOUBLE_EQ(s.manhattan->K(0, 0), 300.0);
+  options = EvalOptions{};
+  options.ground_truth_camera = false;
+  s = RunMethodOnFrame("lineseg", frame.image, frame.gt, options);
+  ASSERT_TRUE(s.manhattan.has_value());
+  EXPECT_NE(s.manhattan->focal_source, "given");
+}
+
 // The cell of a results CSV in the row of (method, class) and column `name` ("" when
 // empty).
 std::string CsvCell(const std::string& csv, const std::string& method, const std::string& cls,
