@@ -263,8 +263,8 @@ Segmentation SegmentImageWithMethod(const cv::Mat& input, const MethodOptions& o
   // Classes for every method's regions; the pixel methods have no lines, so no frame, and
   // are classed by position alone, their outlines (pixel staircases) straightened first.
   if (options.paper.manhattan.enabled && !options.lines_only) {
-    SemanticsOptions semantics;
-    if (!entry.HasLines()) semantics.outline_tolerance_px = kPixelOutlineTolerancePx;
+    SemanticsOptions semantics = options.paper.semantics;
+    if (!entry.HasLines()) semantics.outline_tolerance_px = semantics.pixel_outline_tolerance_px;
     ClassifySegmentedRegions(semantics, &s);
   }
   s.params = MethodOptionsToJson(options);

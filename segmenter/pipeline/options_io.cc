@@ -265,6 +265,33 @@ std::vector<BoundOption> ManhattanFields(ManhattanOptions* mh) {
   };
 }
 
+// The "semantics" section: a class per region from the Manhattan frame (segmenter/semantics).
+std::vector<BoundOption> SemanticsFields(SemanticsOptions* se) {
+  return {
+      Number("semantics", "edge_angle_deg", &se->edge_angle_deg, 0, 30, "deg",
+             "an outline edge within this angle of the line to a vanishing point points at it",
+             kOpenBelow),
+      Number("semantics", "plane_tolerance", &se->plane_tolerance, 0, 0.5, "",
+             "floor/ceiling: at most this fraction of the area across the horizon"),
+      Number("semantics", "outline_tolerance_px", &se->outline_tolerance_px, 0, 10, "px",
+             "line methods' outlines are straightened at this distance first (0: as they are)"),
+      Number("semantics", "pixel_outline_tolerance_px", &se->pixel_outline_tolerance_px, 0, 10,
+             "px", "the same for the pixel methods' staircase outlines"),
+      Number("semantics", "wall_min_vertical", &se->wall_min_vertical, 0, 1, "",
+             "a region with at least this fraction of vertical inner outline is a wall"),
+      Number("semantics", "door_min_vertical", &se->door_min_vertical, 0, 1, "",
+             "door: vertical fraction of the inner outline at least this"),
+      Number("semantics", "door_min_aspect", &se->door_min_aspect, 0, kInf, "",
+             "door: bounding-box height / width at least this", kOpenBelow),
+      Number("semantics", "door_max_aspect", &se->door_max_aspect, 0, kInf, "",
+             "door: bounding-box height / width at most this (>= door_min_aspect)", kOpenBelow),
+      Number("semantics", "door_min_fill", &se->door_min_fill, 0, 1, "",
+             "door: area / bounding-box area at least this"),
+      Number("semantics", "door_max_area_fraction", &se->door_max_area_fraction, 0, 1, "",
+             "door: area at most this fraction of the image"),
+  };
+}
+
 // The "pipeline" section: options of the whole pipeline.
 std::vector<BoundOption> PipelineFields(PaperSegmenterOptions* o) {
   return {
@@ -292,6 +319,7 @@ std::vector<BoundOption> BindSegmenterOptions(PaperSegmenterOptions* o) {
   append(MergeFields(&o->polygons.merge));
   append(ObjectsFields(&o->polygons.objects));
   append(ManhattanFields(&o->manhattan));
+  append(SemanticsFields(&o->semantics));
   append(PipelineFields(o));
   return fields;
 }

@@ -17,6 +17,7 @@ bool PaperSegmenterOptions::Check(std::string* error) const {
   LINESEG_OPTION_NESTED(polygons);
   LINESEG_OPTION_IN("pipeline", max_megapixels, 0.01, 100.0);
   LINESEG_OPTION_NESTED(manhattan);
+  LINESEG_OPTION_NESTED(semantics);
   return true;
 }
 
@@ -145,7 +146,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
 
   ScaleToInput(image.size(), input.cols, input.rows, &s);
   AddManhattanFrame(options.manhattan, &s);
-  if (options.manhattan.enabled) ClassifySegmentedRegions(SemanticsOptions{}, &s);
+  if (options.manhattan.enabled) ClassifySegmentedRegions(options.semantics, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);

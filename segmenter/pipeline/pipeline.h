@@ -27,6 +27,7 @@ struct PaperSegmenterOptions {
   PaperLineOptions lines;         // stages 1-5: preprocess, edges, thinning, chains, fit
   PolygonStagesOptions polygons;  // stages 6-10: arrangement, homogeneity, merge, objects
   ManhattanOptions manhattan;     // after the lines: the Manhattan frame (never changes regions)
+  SemanticsOptions semantics;     // after the frame: a class per region (never changes regions)
   // Images with more pixels are downscaled (cv::INTER_AREA) to this many megapixels before
   // segmenting; all output coordinates are scaled back to the input image. The method is
   // designed for 384x288 (0.1 MP); 16 MP keeps a run under a few seconds and its memory

@@ -155,6 +155,49 @@ TEST(OptionsIo, RoundTripsAndNamesBadOptions) {
   EXPECT_THROW(ApplyOptionAssignment("nonsense", &back), Error);
 }
 
+TEST(OptionsIo, SemanticsOptionsAreBoundRecordedAndRefusedByName) {
+  PaperSegmenterOptions o;
+  ApplyOptionAssignment("semantics.door_max_aspect=12", &o);
+  EXPECT_EQ(o.semantics.door_max_aspect, 12.0);
+  ApplyOptionsJson({{"semantics", {{"door_min_fill", 0.4}}}}, "p.json", &o);
+  EXPECT_EQ(o.semantics.door_min_fill, 0.4);
+  EXPECT_EQ(OptionsToJson(o)["semantics"]["door_max_aspect"], 12.0);
+  auto refusal = [](const std::string& assignment) {
+    PaperSegmenterOptions x;
+    try {
+      ApplyOptionAssignment(assignment, &x);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("semantics.door_max_aspect=-1").find("semantics.door_max_aspect"),
+            std::string::npos);
+  EXPECT_NE(refusal("semantics.edge_angle_deg=0").find("semantics.edge_angle_deg"),
+            std::string::npos);
+  EXPECT_NE(refusal("semantics.door_min_fill=1.5").find("semantics.door_min_fill"),
+            std::string::npos);
+  // The cross-field rule, in Check(): a maximum below the minimum.
+  EXPECT_NE(refusal("semantics.door_max_aspect=1").find("door_max_aspect >= door_min_aspect"),
+            std::string::npos);
+  EXPECT_NE(refusal("semantics.door_max_aspekt=3").find("semantics.door_max_aspekt"),
+            std::string::npos);
+}
+
+TEST(Pipeline, SegmentImageClassesWithTheGivenSemanticsOptions) {
+  // No region can be a door when a door may cover none of the image; by default the door of
+  // WallScene is one (a tall filled box with two vertical sides, straddling the row H / 2).
+  PaperSegmenterOptions on, no_doors;
+  no_doors.semantics.door_max_area_fraction = 0.0;
+  auto doors = [](const Segmentation& s) {
+    int n = 0;
+    for (const Region& r : s.regions) n += r.label && r.label->region_class == RegionClass::kDoor;
+    return n;
+  };
+  EXPECT_GE(doors(SegmentImage(WallScene(), on)), 1);
+  EXPECT_EQ(doors(SegmentImage(WallScene(), no_doors)), 0);
+}
+
 // The table's ranges are the stages' Check() ranges: a value just outside a finite bound
 // (set on the struct directly, past the table) fails Check(), and the defaults pass.
 TEST(OptionsIo, TheTableRangesAreTheChecksRanges) {

@@ -31,9 +31,11 @@ bool SemanticsOptions::Check(std::string* error) const {
   LINESEG_OPTION_IN_OPEN_BELOW("semantics", edge_angle_deg, 0.0, 30.0);
   LINESEG_OPTION_IN("semantics", plane_tolerance, 0.0, 0.5);
   LINESEG_OPTION_IN("semantics", outline_tolerance_px, 0.0, 10.0);
+  LINESEG_OPTION_IN("semantics", pixel_outline_tolerance_px, 0.0, 10.0);
   LINESEG_OPTION_IN("semantics", wall_min_vertical, 0.0, 1.0);
   LINESEG_OPTION_IN("semantics", door_min_vertical, 0.0, 1.0);
   LINESEG_OPTION_GT("semantics", door_min_aspect, 0.0);
+  LINESEG_OPTION_GT("semantics", door_max_aspect, 0.0);
   LINESEG_OPTION_RULE("semantics", door_max_aspect >= door_min_aspect,
                       "door_max_aspect >= door_min_aspect");
   LINESEG_OPTION_IN("semantics", door_min_fill, 0.0, 1.0);

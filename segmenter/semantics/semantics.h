@@ -68,6 +68,9 @@ struct SemanticsOptions {
   // edge directions are measured. 0 for line methods, whose outlines are straight by
   // construction; kPixelOutlineTolerancePx for pixel methods.
   double outline_tolerance_px = 0.0;
+  // What outline_tolerance_px becomes for a pixel method's regions [px], [0, 10]
+  // (baselines/registry: the pixel methods' outlines are pixel staircases).
+  double pixel_outline_tolerance_px = kPixelOutlineTolerancePx;
   // A region with at least this fraction of vertical inner boundary is a wall (or door),
   // [0, 1]: floor and ceiling outlines run along depth and cross directions only.
   double wall_min_vertical = 0.25;
