@@ -289,6 +289,17 @@ std::vector<BoundOption> SemanticsFields(SemanticsOptions* se) {
              "door: area / bounding-box area at least this"),
       Number("semantics", "door_max_area_fraction", &se->door_max_area_fraction, 0, 1, "",
              "door: area at most this fraction of the image"),
+      Number("semantics", "door_min_plane_aspect", &se->door_min_plane_aspect, 0, kInf, "",
+             "door: height / width in its wall's plane at least this (with a frame)",
+             kOpenBelow),
+      Number("semantics", "door_max_plane_aspect", &se->door_max_plane_aspect, 0, kInf, "",
+             "door: height / width in its wall's plane at most this", kOpenBelow),
+      Number("semantics", "door_min_plane_fill", &se->door_min_plane_fill, 0, 1, "",
+             "door: area / (width x height) in its wall's plane at least this"),
+      Number("semantics", "door_min_contrast", &se->door_min_contrast, 0, 442, "levels",
+             "door: YUV distance from its wall neighbours' mean colour at least this (0: off)"),
+      Number("semantics", "door_max_below", &se->door_max_below, 0, 1, "",
+             "door: at most this fraction of its area below the horizon"),
   };
 }
 

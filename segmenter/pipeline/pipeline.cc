@@ -48,11 +48,8 @@ void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
 
 void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s) {
   const auto start = SteadyClock::now();
-  std::vector<MultiPolygon> outlines;
-  outlines.reserve(s->regions.size());
-  for (const Region& r : s->regions) outlines.push_back(r.polygons);
   const std::vector<RegionLabel> labels =
-      ClassifyRegions(outlines, s->width, s->height, s->manhattan, options);
+      ClassifyRegions(s->regions, s->width, s->height, s->manhattan, options);
   for (size_t i = 0; i < labels.size(); ++i) s->regions[i].label = labels[i];
   const double ms = MsSince(start);
   s->timing_ms.extra.emplace_back("semantics", ms);

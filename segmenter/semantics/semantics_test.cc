@@ -140,6 +140,82 @@ TEST(Semantics, WithoutAFrameByPositionAtHalfConfidence) {
   for (const RegionLabel& l : labels) EXPECT_LE(l.confidence, 0.5);
 }
 
+// The image of camera-frame point X under CorridorFrame's K (f = 300, c = centre).
+Vec2 Project(const Eigen::Vector3d& x) {
+  return Vec2(300 * x.x() / x.z() + kVp.x(), 300 * x.y() / x.z() + kVp.y());
+}
+
+// A 0.9 x 2.1 m door on the left wall x = -1 m, camera 1.5 m above the floor (y down):
+// floor at y = 1.5, door top at y = -0.6, from z = 2 m to 2.9 m. A narrow trapezoid in the
+// image (its box aspect is 3.3, its box fill below 0.75), a rectangle in its wall.
+MultiPolygon MetricDoor(double z0 = 2.0, double width_m = 0.9, double height_m = 2.1) {
+  const double top = 1.5 - height_m;
+  return Quad(Project({-1, top, z0}), Project({-1, top, z0 + width_m}),
+              Project({-1, 1.5, z0 + width_m}), Project({-1, 1.5, z0}));
+}
+
+TEST(Semantics, TheWallPlaneGivesADoorItsMetricProportions) {
+  const std::vector<RegionFeatures> f =
+      MeasureRegions({MetricDoor()}, kW, kH, CorridorFrame(), SemanticsOptions{});
+  ASSERT_TRUE(f[0].rectified);
+  EXPECT_EQ(f[0].wall_direction, 1);  // its top and bottom point at the depth vanishing point
+  // Exact up to floating point: the rectification is a projective map of exact corners.
+  EXPECT_NEAR(f[0].plane_aspect, 2.1 / 0.9, 1e-9);
+  EXPECT_NEAR(f[0].plane_fill, 1.0, 1e-9);
+  EXPECT_LT(f[0].box_fill, 0.9);  // the image box sees a trapezoid
+  EXPECT_EQ(ClassifyRegions({MetricDoor()}, kW, kH, CorridorFrame(), SemanticsOptions{})[0]
+                .region_class,
+            RegionClass::kDoor);
+}
+
+TEST(Semantics, AThinWallStripFromFloorToCeilingIsNoDoor) {
+  // 0.1 m of the left wall between the floor and a 2.8 m ceiling: tall, vertical sides,
+  // straddling the horizon, a rectangle in its plane, but 13 times as tall as wide.
+  const MultiPolygon strip = MetricDoor(2.0, 0.1, 2.8);
+  const std::vector<RegionFeatures> f =
+      MeasureRegions({strip}, kW, kH, CorridorFrame(), SemanticsOptions{});
+  ASSERT_TRUE(f[0].rectified);
+  EXPECT_NEAR(f[0].plane_aspect, 28.0, 1e-6);
+  EXPECT_EQ(ClassifyRegions({strip}, kW, kH, CorridorFrame(), SemanticsOptions{})[0]
+                .region_class,
+            RegionClass::kWall);
+  // A box mostly below the horizon (a 0.9 x 1.7 m cabinet, its top 0.2 m above the camera:
+  // 88% of it below the horizon) is no door either.
+  EXPECT_EQ(ClassifyRegions({MetricDoor(2.0, 0.9, 1.7)}, kW, kH, CorridorFrame(),
+                            SemanticsOptions{})[0]
+                .region_class,
+            RegionClass::kWall);
+}
+
+TEST(Semantics, ADoorPaintedLikeItsWallIsPartOfTheWall) {
+  const Corridor c = MakeCorridor();
+  std::vector<Region> regions(2);
+  regions[0].id = 0;
+  regions[0].polygons = c.left_wall;
+  regions[0].neighbours = {1};
+  regions[0].mean_yuv = Eigen::Vector3d(150, 128, 128);
+  regions[1].id = 1;
+  regions[1].polygons = MetricDoor();
+  regions[1].neighbours = {0};
+  regions[1].mean_yuv = Eigen::Vector3d(90, 120, 140);  // 30 levels from the wall
+  std::vector<RegionFeatures> f;
+  EXPECT_EQ(ClassifyRegions(regions, kW, kH, CorridorFrame(), SemanticsOptions{}, &f)[1]
+                .region_class,
+            RegionClass::kDoor);
+  EXPECT_NEAR(f[1].wall_contrast, std::sqrt(60 * 60 + 8 * 8 + 12 * 12), 1e-9);
+  // The same outline 4 levels from the wall: a strip of the wall, not a door.
+  regions[1].mean_yuv = Eigen::Vector3d(146, 128, 128);
+  EXPECT_EQ(ClassifyRegions(regions, kW, kH, CorridorFrame(), SemanticsOptions{})[1]
+                .region_class,
+            RegionClass::kWall);
+  // Without colours (mean_yuv all zero) the contrast is undefined and does not refuse.
+  regions[0].mean_yuv = regions[1].mean_yuv = Eigen::Vector3d::Zero();
+  EXPECT_EQ(ClassifyRegions(regions, kW, kH, CorridorFrame(), SemanticsOptions{}, &f)[1]
+                .region_class,
+            RegionClass::kDoor);
+  EXPECT_TRUE(std::isnan(f[1].wall_contrast));
+}
+
 TEST(Semantics, NamesAndOptions) {
   EXPECT_STREQ(RegionClassName(RegionClass::kDoor), "door");
   EXPECT_EQ(RegionClassFromName("ceiling", "x"), RegionClass::kCeiling);
@@ -150,6 +226,14 @@ TEST(Semantics, NamesAndOptions) {
   o.door_max_aspect = 1.0;
   EXPECT_FALSE(o.Check(&error));
   EXPECT_NE(error.find("door_max_aspect"), std::string::npos) << error;
+  o = SemanticsOptions{};
+  o.door_max_plane_aspect = 1.0;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("door_max_plane_aspect"), std::string::npos) << error;
+  o = SemanticsOptions{};
+  o.door_min_contrast = -1;
+  EXPECT_FALSE(o.Check(&error));
+  EXPECT_NE(error.find("door_min_contrast"), std::string::npos) << error;
   o = SemanticsOptions{};
   o.edge_angle_deg = 0;
   EXPECT_FALSE(o.Check(&error));
