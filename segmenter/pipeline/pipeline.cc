@@ -17,6 +17,7 @@ bool PaperSegmenterOptions::Check(std::string* error) const {
   LINESEG_OPTION_NESTED(polygons);
   LINESEG_OPTION_IN("pipeline", max_megapixels, 0.01, 100.0);
   LINESEG_OPTION_NESTED(manhattan);
+  LINESEG_OPTION_NESTED(semantics);
   return true;
 }
 
@@ -67,11 +68,8 @@ void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
 
 void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s) {
   const auto start = SteadyClock::now();
-  std::vector<MultiPolygon> outlines;
-  outlines.reserve(s->regions.size());
-  for (const Region& r : s->regions) outlines.push_back(r.polygons);
   const std::vector<RegionLabel> labels =
-      ClassifyRegions(outlines, s->width, s->height, s->manhattan, options);
+      ClassifyRegions(s->regions, s->width, s->height, s->manhattan, options);
   for (size_t i = 0; i < labels.size(); ++i) s->regions[i].label = labels[i];
   const double ms = MsSince(start);
   s->timing_ms.extra.emplace_back("semantics", ms);
@@ -175,7 +173,7 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
 
   ScaleToInput(image.size(), input.cols, input.rows, &s);
   AddManhattanFrame(options.manhattan, &s);
-  if (options.manhattan.enabled) ClassifySegmentedRegions(SemanticsOptions{}, &s);
+  if (options.manhattan.enabled) ClassifySegmentedRegions(options.semantics, &s);
   s.params = OptionsToJson(options);
   if (debug) {
     debug->preprocessed = std::move(pre);
