@@ -154,6 +154,17 @@ TEST(SegmentCommand, JobsGiveTheOutputsOfOneJob) {
   EXPECT_NE(WithoutTiming(dir / "one" / "door0.json"), WithoutTiming(dir / "one" / "door1.json"));
 }
 
+// A segmentation of a downscaled copy, mapped back: the input's size, and regions covering
+// the input image (their areas sum to width x height, not to the processed image's).
+void ExpectInInputCoordinates(const Segmentation& s, int width, int height) {
+  EXPECT_EQ(s.width, width);
+  EXPECT_EQ(s.height, height);
+  double area = 0;
+  for (const Region& r : s.regions) area += r.area;
+  EXPECT_GT(area, 0.5 * width * height);
+  EXPECT_LE(area, width * height * (1 + 1e-9));
+}
+
 TEST(SegmentCommand, MaxSideSegmentsSmallerWithOutputInInputCoordinates) {
   const fs::path dir = TempDir("max_side");
   cv::Mat big;
@@ -167,13 +178,7 @@ TEST(SegmentCommand, MaxSideSegmentsSmallerWithOutputInInputCoordinates) {
       << err;
   EXPECT_NE(err.find("downscaled to 160x120 (--max-side 160)"), std::string::npos) << err;
   const Segmentation s = ReadSegmentation(dir / "out" / "big.json");
-  EXPECT_EQ(s.width, 320);
-  EXPECT_EQ(s.height, 240);
-  // The regions cover the input image: their areas sum to 320 x 240, not 160 x 120.
-  double area = 0;
-  for (const Region& r : s.regions) area += r.area;
-  EXPECT_GT(area, 0.5 * 320 * 240);
-  EXPECT_LE(area, 320 * 240 * (1 + 1e-9));
+  ExpectInInputCoordinates(s, 320, 240);
   // The door's left edge (x = 59.5 at 160 px, 119.5 here) is among the lines, scaled.
   bool door_edge = false;
   for (const LineSegment& l : s.lines) {
@@ -199,12 +204,7 @@ TEST(SegmentCommand, SizeSegmentsAtTheGivenSizeWithOutputInInputCoordinates) {
       << err;
   EXPECT_NE(err.find("resized to 160x120 (--size)"), std::string::npos) << err;
   const Segmentation s = ReadSegmentation(dir / "out" / "big.json");
-  EXPECT_EQ(s.width, 320);
-  EXPECT_EQ(s.height, 240);
-  double area = 0;
-  for (const Region& r : s.regions) area += r.area;
-  EXPECT_GT(area, 0.5 * 320 * 240);
-  EXPECT_LE(area, 320 * 240 * (1 + 1e-9));
+  ExpectInInputCoordinates(s, 320, 240);
   // The same segmentation as --max-side 160 (the same 160x120 image, INTER_AREA).
   ASSERT_EQ(RunLineseg(image + " --out " + (dir / "side").string() + " --max-side 160", dir, &err),
             0)

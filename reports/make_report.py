@@ -148,17 +148,24 @@ class Inputs:
             self.gallery[method] = entries
 
 
+def load_json_of_schema(path, schema, what):
+    """The JSON object in `path`; raises SchemaError naming the file and `what` it should
+    hold when it cannot be read or its "schema" is not `schema`."""
+    try:
+        with open(path, encoding="utf-8") as handle:
+            value = json.load(handle)
+    except (OSError, ValueError) as error:
+        raise SchemaError(f"{path}: cannot read {what}: {error}")
+    if not isinstance(value, dict) or value.get("schema") != schema:
+        found = value.get("schema") if isinstance(value, dict) else None
+        raise SchemaError(f"{path}: schema {found!r}, expected {schema!r}")
+    return value
+
+
 def load_growth(path):
     """lineseg.growth/1 of `lineseg bench --growth`; raises SchemaError naming the file when
     it is missing, of another schema or without points."""
-    try:
-        with open(path, encoding="utf-8") as handle:
-            growth = json.load(handle)
-    except (OSError, ValueError) as error:
-        raise SchemaError(f"{path}: cannot read the growth measurement: {error}")
-    if growth.get("schema") != "lineseg.growth/1":
-        raise SchemaError(f"{path}: schema {growth.get('schema')!r}, expected "
-                          f"'lineseg.growth/1'")
+    growth = load_json_of_schema(path, "lineseg.growth/1", "the growth measurement")
     keys = ("segments", "full_ms", "kinetic_ms")
     if not growth.get("points") or any(k not in p for p in growth["points"] for k in keys):
         raise SchemaError(f"{path}: no points with {', '.join(keys)}")
@@ -169,14 +176,7 @@ def load_york(york_dir):
     """york.json of `lineseg report --york` with each gallery entry's overlay as a data URI;
     raises SchemaError naming the file when it is missing or of another schema."""
     path = os.path.join(york_dir, "york.json")
-    try:
-        with open(path, encoding="utf-8") as handle:
-            york = json.load(handle)
-    except (OSError, ValueError) as error:
-        raise SchemaError(f"{path}: cannot read the real-photograph section: {error}")
-    if york.get("schema") != "lineseg.report_york/1":
-        raise SchemaError(f"{path}: schema {york.get('schema')!r}, expected "
-                          f"'lineseg.report_york/1'")
+    york = load_json_of_schema(path, "lineseg.report_york/1", "the real-photograph section")
     for entry in york.get("gallery", []):
         image = os.path.join(york_dir, entry["file"])
         if not os.path.isfile(image):
