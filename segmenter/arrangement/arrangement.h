@@ -90,13 +90,12 @@ struct ArrangementOptions {
   double min_support_fraction = 0.5;
   // Lines whose detected segment is shorter than this are ignored [px] (0 keeps all).
   double min_segment_length_px = 0.0;
-  // Split edges that cross without a shared vertex at their crossing. Snapped vertices sit
-  // up to snap_distance_px off their lines, so in knots of nearly concurrent lines two short
-  // edges can cross between their vertices; without the split the graph is not planar
-  // there (V - E + F < 2 in 73 of 102 York Urban runs; faces overlap by a few pixels).
-  // true: a planar subdivision always. Default false, by measurement: lineseg bench on the 51
-  // York photos at 384x288, stage 6 median 7.4 -> 10.8 ms (45 rendered corridors: 0.49 ->
-  // 0.94 ms), while the suites' accuracy is unchanged to 3 decimals.
+  // No longer read (issue 16): both partitions are snap rounded to an integer grid
+  // (snap_round.h), so edges that would cross between their vertices meet at a vertex and the
+  // subdivision is planar by construction on every input; the validator checks it on every
+  // run. The option was the earlier repair (split edges at such crossings; V - E + F < 2 in
+  // 73 of 102 York Urban runs without it). It stays in the option table so that parameter
+  // files and outputs that name it still load; its value changes nothing.
   bool split_crossings = false;
   // The partition: the paper's full arrangement (default) or the bounded kinetic one.
   PartitionKind partition = PartitionKind::kFull;
