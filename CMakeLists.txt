@@ -146,7 +146,13 @@ if(LINESEG_FUZZ)
 endif()
 
 # install(): the segmenter library, its public headers, CMake package and pkg-config file.
-include(cmake/LinesegInstall.cmake)
+# Not in a sanitizer build (the asan and fuzz presets): it is for tests only, and every one
+# of its targets links the sanitizer runtime and the suppressions object
+# (lineseg_sanitizer_defaults), which no installed package may require (CMake refuses to
+# export a target that links it).
+if(NOT LINESEG_SANITIZE)
+  include(cmake/LinesegInstall.cmake)
+endif()
 if(LINESEG_BUILD_TESTS)
   add_subdirectory(examples)
 endif()

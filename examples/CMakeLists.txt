@@ -7,10 +7,13 @@
 #   readme_test.py README's Python snippet, run as written on a frame of reports/testdata
 #   segment_photo.py  the Python module on a photograph, drawn with matplotlib
 #                  (python/CMakeLists.txt adds its test)
+# The tests that install this build tree need its install rules, which a sanitizer build has
+# not (CMakeLists.txt): they are left out there.
 # A rendered corridor frame kept in the repository (CI has no photographs).
 set(_image ${PROJECT_SOURCE_DIR}/reports/testdata/frames/plain_corridor/image.png)
 set(_regex_cmake "image.png: 384x288, [1-9][0-9]* lines, [1-9][0-9]* regions")
 set(_regex_pkg-config "^[1-9][0-9]* regions, [1-9][0-9]* lines\n$")
+if(NOT LINESEG_SANITIZE)
 foreach(mode cmake pkg-config)
   add_test(NAME examples/consumer_${mode}
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -36,6 +39,7 @@ if(LINESEG_BUILD_EVAL)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake)
   set_tests_properties(examples/consumer_components PROPERTIES LABELS unit TIMEOUT 300)
 endif()
+endif()  # NOT LINESEG_SANITIZE
 
 # The segmenter alone configures with OpenCV, Eigen and nlohmann-json: every other package
 # is hidden from find_package (configure only; building it is what consumer_* test).
@@ -52,7 +56,7 @@ set_tests_properties(examples/segmenter_only_configure PROPERTIES LABELS unit TI
 
 # The whole install tree, moved after installing: no compiled-in paths, the CLI finds its
 # data beside itself, the Python module imports (examples/InstalledTreeTest.cmake).
-if(LINESEG_BUILD_EVAL AND TARGET lineseg_python)
+if(LINESEG_BUILD_EVAL AND TARGET lineseg_python AND NOT LINESEG_SANITIZE)
   add_test(NAME examples/installed_tree_relocatable
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
             -DWORK=${PROJECT_BINARY_DIR}/test_tmp/installed_tree -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
