@@ -138,7 +138,10 @@ endif()
 if(LINESEG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-if(LINESEG_BUILD_PYTHON AND pybind11_FOUND)
+# Not in a sanitizer build: an instrumented module cannot be loaded by the uninstrumented
+# Python interpreter (the ASan runtime must come first), and its libraries are built without
+# -fPIC there (the install rules, which set it, are left out below).
+if(LINESEG_BUILD_PYTHON AND pybind11_FOUND AND NOT LINESEG_SANITIZE)
   add_subdirectory(python)
 endif()
 if(LINESEG_FUZZ)
