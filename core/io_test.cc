@@ -140,6 +140,17 @@ TEST(JsonIo, ExcerptsAreShortWhateverTheValue) {
   EXPECT_EQ(e.substr(e.size() - 3), "...");
   EXPECT_EQ(JsonExcerpt(nlohmann::json::parse(R"({"a":[1,2],"b":"c"})")), R"({"a":[1,2],"b":"c"})");
   EXPECT_LE(JsonExcerpt(std::string(10000, 'x')).size(), 70u);
+  // Bytes that are not UTF-8 (found by fuzz/options: a --set value of raw bytes) and a long
+  // string cut inside a two-byte character: replaced by U+FFFD, never json's type_error.
+  const std::string raw = JsonExcerpt(std::string("a\xCB\xF5" "b"));
+  EXPECT_EQ(raw.substr(0, 2), "\"a");
+  EXPECT_EQ(raw.substr(raw.size() - 2), "b\"");
+  EXPECT_NE(raw.find("\xEF\xBF\xBD"), std::string::npos) << raw;  // U+FFFD
+  EXPECT_EQ(raw.find('\xCB'), std::string::npos) << raw;
+  std::string accents;
+  for (int i = 0; i < 5000; ++i) accents += "\xC3\xA9";  // U+00E9, two bytes each
+  EXPECT_NO_THROW(JsonExcerpt(accents));
+  EXPECT_NO_THROW(JsonExcerpt(nlohmann::json{{std::string("k\xFF"), 1}}));
 }
 
 TEST(JsonIo, CoordinatesOutsideTheLimitAreRefused) {

@@ -217,6 +217,12 @@ bool ParseLimited(const std::string& text, const std::string& source, nlohmann::
   return false;
 }
 
+// v.dump() for a message: bytes that are not UTF-8 (a hostile or binary input, or a string
+// cut inside a multi-byte character) become U+FFFD instead of throwing json's type_error.
+std::string DumpForMessage(const nlohmann::json& v) {
+  return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 void AppendExcerpt(const nlohmann::json& v, size_t max_chars, std::string* out) {
   if (out->size() > max_chars) return;
   if (v.is_array() || v.is_object()) {
@@ -225,17 +231,17 @@ void AppendExcerpt(const nlohmann::json& v, size_t max_chars, std::string* out) 
     for (auto it = v.begin(); it != v.end() && out->size() <= max_chars; ++it) {
       if (!first) *out += ",";
       first = false;
-      if (v.is_object()) *out += nlohmann::json(it.key()).dump() + ":";
+      if (v.is_object()) *out += DumpForMessage(nlohmann::json(it.key())) + ":";
       AppendExcerpt(*it, max_chars, out);
     }
     *out += v.is_array() ? "]" : "}";
     return;
   }
   if (v.is_string() && v.get_ref<const std::string&>().size() > max_chars) {
-    *out += nlohmann::json(v.get_ref<const std::string&>().substr(0, max_chars)).dump();
+    *out += DumpForMessage(nlohmann::json(v.get_ref<const std::string&>().substr(0, max_chars)));
     return;
   }
-  *out += v.dump();
+  *out += DumpForMessage(v);
 }
 
 }  // namespace
