@@ -63,6 +63,13 @@ if(CGAL_FOUND)
   lineseg_add_test(segmenter/arrangement SUFFIX cgal
     SOURCES arrangement/cgal_oracle_test.cc DEPS lineseg_segmenter_polygons CGAL::CGAL
     TIMEOUT 600)
+  if(LINESEG_SANITIZE)
+    # CGAL 5.5's arrangement iterators static_cast a list node to its derived face type
+    # (Arrangement_2_iterators.h:293), which UBSan's vptr check reports as a downcast of an
+    # object of another type; it is CGAL's header code, not ours, and the build aborts on the
+    # first report, so that check is off for this one test (our arrangement code keeps it).
+    target_compile_options(test_segmenter_arrangement_cgal PRIVATE -fno-sanitize=vptr)
+  endif()
 else()
   message(STATUS "CGAL not found (libcgal-dev): the arrangement's CGAL oracle test is not built")
 endif()
