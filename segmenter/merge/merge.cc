@@ -180,8 +180,8 @@ double PooledWeight(const Boundary& b, const MergeOptions& o) {
 // without supported samples).
 double PooledSupportedStep(const Boundary& b, const MergeOptions& o) {
   if (b.supported_samples == 0) return 0.0;
-  const Eigen::Vector3d s = b.supported_sum / static_cast<double>(b.supported_samples);
-  return std::sqrt(o.weight_y * s[0] * s[0] + o.weight_u * s[1] * s[1] + o.weight_v * s[2] * s[2]);
+  return ColourDistance(b.supported_sum / static_cast<double>(b.supported_samples),
+                        Eigen::Vector3d::Zero(), o);
 }
 
 // Region adjacency for the pooled pass. A region is named by a "slot": the id of one of its
