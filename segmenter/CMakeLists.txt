@@ -63,7 +63,7 @@ if(CGAL_FOUND)
   lineseg_add_test(segmenter/arrangement SUFFIX cgal
     SOURCES arrangement/cgal_oracle_test.cc DEPS lineseg_segmenter_polygons CGAL::CGAL
     TIMEOUT 600)
-  if(LINESEG_SANITIZE)
+  if(LINESEG_SANITIZE AND TARGET test_segmenter_arrangement_cgal)
     # CGAL 5.5's arrangement iterators static_cast a list node to its derived face type
     # (Arrangement_2_iterators.h:293), which UBSan's vptr check reports as a downcast of an
     # object of another type; it is CGAL's header code, not ours, and the build aborts on the

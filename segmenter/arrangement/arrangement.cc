@@ -574,7 +574,12 @@ void WalkShallowCrossings(const std::vector<LineCandidate>& lines, const LineInc
     const auto& on_m = inc.on_line[m];
     for (int k = 0; k < static_cast<int>(on_m.size()); ++k) {
       auto walk = [&](int l) {
-        if (l == m) return;
+        // Never onto a border: ProjectOntoBorders already put every vertex within `snap` of
+        // a border exactly on it, so a vertex found here is one that test left inside (at
+        // `snap` to rounding); on the border's list it would cut the outer face into the
+        // image (set pixel_centres #45034 of the planarity test: the border's edge bent
+        // through (2, 0), 0.5 px inside a 7 x 5 image, outer area -34.81 for -35).
+        if (l == m || l < kNumBorders) return;
         const ArrangementLine& line_l = lines[l].line;
         for (int dir : {-1, 1}) {
           for (int q = k + dir; q >= 0 && q < static_cast<int>(on_m.size()); q += dir) {

@@ -14,6 +14,7 @@
 
 #include "segmenter/arrangement/arrangement.h"
 #include "segmenter/arrangement/line_bytes.h"
+#include "segmenter/arrangement/line_sets_for_test.h"
 #include "segmenter/arrangement/validate.h"
 #include "segmenter/polygons/polygons.h"
 
@@ -47,6 +48,34 @@ TEST(FuzzFindings, EveryArrangementFindingValidates) {
     }
   }
   EXPECT_EQ(files, 3);
+}
+
+// Two sets of the 100000-set planarity run (planarity_property_test.cc): lines through the
+// pixel centres of a 7 x 5 image, where a crossing 0.5 px (= snap_distance_px) inside the top
+// border was put on the border's own vertex list by step 4's walk, so the outer face ran
+// through (2, 0) and had area -34.81 (-34.31 .. -34.67 for K = 1, 2), not -35. The validator
+// checks the outer face's area against -W H, and the bounded faces must sum to W H.
+TEST(FuzzFindings, CrossingsHalfAPixelInsideTheBorderStayOffIt) {
+  for (const int index : {45034, 96574}) {
+    const test_sets::LineSet set = test_sets::MakeSet(test_sets::Kind::kPixelCentres, index);
+    ASSERT_EQ(set.width * set.height, 35) << set.name;
+    for (const int hits : {0, 1, 2}) {  // 0: the full arrangement
+      ArrangementOptions options;
+      if (hits > 0) {
+        options.partition = PartitionKind::kKinetic;
+        options.kinetic_hits = hits;
+      }
+      Arrangement a = BuildArrangement(set.segments, set.width, set.height, options);
+      const std::vector<ConvexPolygon> faces = BuildFaces(&a);
+      ValidateOptions v;
+      v.convexity_tolerance_px = 2.0 * options.snap_distance_px;  // as the pipeline
+      std::string error;
+      EXPECT_TRUE(Validate(a, &error, v)) << set.name << ", K = " << hits << ": " << error;
+      double sum = 0.0;
+      for (const ConvexPolygon& f : faces) sum += f.area;
+      EXPECT_NEAR(sum, 35.0, 1e-9) << set.name << ", K = " << hits;
+    }
+  }
 }
 
 }  // namespace
