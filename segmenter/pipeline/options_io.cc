@@ -291,6 +291,9 @@ std::vector<BoundOption> SemanticsFields(SemanticsOptions* se) {
              "px", "the same for the pixel methods' staircase outlines"),
       Number("semantics", "wall_min_vertical", &se->wall_min_vertical, 0, 1, "",
              "a region with at least this fraction of vertical inner outline is a wall"),
+      Number("semantics", "front_floor_max_vertical", &se->front_floor_max_vertical, 0, 1, "",
+             "a region on the floor side reaching the bottom row is floor up to this vertical "
+             "fraction (at most wall_min_vertical: off)"),
       Number("semantics", "door_min_vertical", &se->door_min_vertical, 0, 1, "",
              "door: vertical fraction of the inner outline at least this"),
       Number("semantics", "door_min_aspect", &se->door_min_aspect, 0, kInf, "",

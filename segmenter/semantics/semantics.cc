@@ -37,6 +37,7 @@ bool SemanticsOptions::Check(std::string* error) const {
   LINESEG_OPTION_IN("semantics", outline_tolerance_px, 0.0, 10.0);
   LINESEG_OPTION_IN("semantics", pixel_outline_tolerance_px, 0.0, 10.0);
   LINESEG_OPTION_IN("semantics", wall_min_vertical, 0.0, 1.0);
+  LINESEG_OPTION_IN("semantics", front_floor_max_vertical, 0.0, 1.0);
   LINESEG_OPTION_IN("semantics", door_min_vertical, 0.0, 1.0);
   LINESEG_OPTION_GT("semantics", door_min_aspect, 0.0);
   LINESEG_OPTION_GT("semantics", door_max_aspect, 0.0);
@@ -299,7 +300,9 @@ RegionLabel PlaneLabel(const RegionFeatures& f, double scale, const SemanticsOpt
   const double flatness =
       o.wall_min_vertical > 0 ? Clamp01(1 - f.vertical / o.wall_min_vertical) : 0;
   const bool one_side = f.below >= 1 - o.plane_tolerance || f.below <= o.plane_tolerance;
-  if (f.vertical <= o.wall_min_vertical && one_side) {
+  const bool floor_in_front = f.touches_bottom && f.below >= 1 - o.plane_tolerance &&
+                              f.vertical <= o.front_floor_max_vertical;
+  if ((f.vertical <= o.wall_min_vertical && one_side) || floor_in_front) {
     label.region_class = f.below >= 0.5 ? RegionClass::kFloor : RegionClass::kCeiling;
     label.confidence = scale * (0.5 + 0.5 * std::abs(2 * f.below - 1) * flatness);
     return label;

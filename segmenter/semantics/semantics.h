@@ -36,7 +36,8 @@
 //    wall-labelled neighbours| (a door is painted unlike its wall; a strip cut off a wall
 //    by a shadow or a lamp's reflection has the wall's colour).
 //  * Rules, two passes:
-//    1. floor   below(R) >= 1 - plane_tolerance and vertical(R) <= wall_min_vertical;
+//    1. floor   below(R) >= 1 - plane_tolerance and vertical(R) <= wall_min_vertical, or
+//               <= front_floor_max_vertical when R reaches the image's bottom row;
 //       ceiling below(R) <= plane_tolerance and vertical(R) <= wall_min_vertical;
 //       wall    otherwise, if R has inner edges; other when it has none (a region bounded
 //               by the image border alone: no evidence).
@@ -100,6 +101,17 @@ struct SemanticsOptions {
   // A region with at least this fraction of vertical inner boundary is a wall (or door),
   // [0, 1]: floor and ceiling outlines run along depth and cross directions only.
   double wall_min_vertical = 0.25;
+  // A region on the floor side of the horizon (below >= 1 - plane_tolerance) that reaches the
+  // image's bottom row is floor up to this vertical fraction instead of wall_min_vertical,
+  // [0, 1] (at most wall_min_vertical: off). The floor in front of the camera keeps the
+  // vertical edges of the door jambs, pillar feet and wall corners it touches; a box on a
+  // wall reaching the bottom row (a cabinet: two tall sides, ~0.75) stays a wall. Measured
+  // on training seeds 17 (lineseg regions on the floor side reaching the bottom row):
+  // vertical(R) in (0.25, 0.6] held 113k floor pixels against 0.1k wall pixels (19% of all
+  // floor pixels had been classed wall), above 0.6 0.7k floor pixels. Class IoU, floor /
+  // wall: training 0.715 / 0.625 -> 0.801 / 0.653, default suite 0.785 / 0.842 -> 0.894 /
+  // 0.889, validation seeds 1001 0.751 / 0.669 -> 0.825 / 0.693.
+  double front_floor_max_vertical = 0.6;
   // Door: vertical fraction, image-box aspect h / w and fill (used without a wall plane),
   // largest area fraction.
   double door_min_vertical = 0.45;   // [0, 1]: two vertical sides of a tall box are >= 0.6

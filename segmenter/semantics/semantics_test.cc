@@ -88,9 +88,10 @@ TEST(Semantics, APixelOutlineIsClassedLikeTheStraightOne) {
   EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), pixel)[0].region_class,
             RegionClass::kFloor);
   // Measured on the steps themselves (the default, for line methods), half the inner
-  // boundary is vertical: a wall.
-  EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), SemanticsOptions{})[0]
-                .region_class,
+  // boundary is vertical: a wall, were it not for the floor-in-front rule.
+  SemanticsOptions steps;
+  steps.front_floor_max_vertical = steps.wall_min_vertical;
+  EXPECT_EQ(ClassifyRegions({floor}, kW, kH, CorridorFrame(), steps)[0].region_class,
             RegionClass::kWall);
 }
 
@@ -112,6 +113,35 @@ TEST(Semantics, ClassesOfACorridorFromItsFrame) {
   // Floor and ceiling are entirely on their side with no vertical edge: full confidence.
   EXPECT_NEAR(labels[0].confidence, 1.0, 1e-9);
   EXPECT_NEAR(labels[1].confidence, 1.0, 1e-9);
+}
+
+TEST(Semantics, TheFloorInFrontKeepsItsJambsVerticalEdges) {
+  // The floor in front of the camera between two door jambs: its outline runs up each jamb
+  // (two vertical edges of 80 px, 0.29 of the inner outline, above wall_min_vertical) to
+  // y = top, and it reaches the bottom row. With top = 100 the same shape rises across the
+  // horizon (y = 143.5), a quarter of it above: no longer on the floor side, a wall.
+  auto between_jambs = [](double top) {
+    const Ring r{{-0.5, kH - 0.5}, {kW - 0.5, kH - 0.5}, {kW - 0.5, 280}, {330, 280},
+                 {330, top}, {50, top}, {50, 280}, {-0.5, 280}};
+    Region region;
+    region.polygons = MultiPolygon{Polygon{r, {}}};
+    return region;
+  };
+  const std::vector<Region> regions = {between_jambs(200), between_jambs(100)};
+  SemanticsOptions on, off;
+  off.front_floor_max_vertical = off.wall_min_vertical;
+  std::vector<RegionFeatures> features;
+  const auto labels = ClassifyRegions(regions, kW, kH, CorridorFrame(), on, &features);
+  ASSERT_EQ(features.size(), 2u);
+  EXPECT_GT(features[0].vertical, on.wall_min_vertical);  // the jambs count as vertical
+  EXPECT_GE(features[0].below, 1.0 - on.plane_tolerance);
+  EXPECT_TRUE(features[0].touches_bottom);
+  EXPECT_LT(features[1].below, 1.0 - on.plane_tolerance);
+  EXPECT_EQ(labels[0].region_class, RegionClass::kFloor);
+  EXPECT_EQ(labels[1].region_class, RegionClass::kWall);
+  const auto labels_off = ClassifyRegions(regions, kW, kH, CorridorFrame(), off);
+  EXPECT_EQ(labels_off[0].region_class, RegionClass::kWall);  // the rule before
+  EXPECT_EQ(labels_off[1].region_class, RegionClass::kWall);
 }
 
 TEST(Semantics, TheHorizonDecidesFloorFromCeilingNotTheImageCentre) {
