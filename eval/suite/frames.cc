@@ -117,15 +117,26 @@ std::vector<FrameSpec> SuiteFrames(const SuiteSpec& suite) {
       frames.push_back(std::move(frame));
     }
   }
+  // Random frames keep their recipe, not their scene (made and checked here once, then
+  // made again when needed): memory stays flat in the number of frames.
+  const auto overrides = std::make_shared<const std::vector<std::string>>(suite.overrides);
   for (int i = 0; i < suite.random_count; ++i) {
     FrameSpec frame;
     frame.scene = "random_" + std::to_string(suite.random_seed) + "_" + std::to_string(i);
-    const Json normalized =
-        scenegen::NormalizeSceneJson(scenegen::RandomSceneJson(suite.random_seed, i), frame.scene);
-    frame.scene_json = WithOverrides(normalized, suite.overrides, frame.scene, frame.scene);
+    frame.random = RandomSceneRecipe{suite.random_seed, i, overrides};
+    frame.SceneJson();  // throws on a bad override
     frames.push_back(std::move(frame));
   }
   return frames;
+}
+
+Json FrameSpec::SceneJson() const {
+  if (!scene_json.is_null()) return scene_json;
+  if (!random) throw Error("frame " + scene + " has no scene");
+  const Json normalized =
+      scenegen::NormalizeSceneJson(scenegen::RandomSceneJson(random->seed, random->index), scene);
+  static const std::vector<std::string> kNone;
+  return WithOverrides(normalized, random->overrides ? *random->overrides : kNone, scene, scene);
 }
 
 std::string FrameDirName(const FrameSpec& frame) {
@@ -199,8 +210,9 @@ std::vector<FrameSpec> ExpandSweep(const std::vector<FrameSpec>& base, const Swe
       f.sweep_value = v;
       const std::string where =
           b.scene + " (sweep " + SweepAxisName(sweep.axis) + "=" + FormatValue(v) + ")";
-      f.scene_json = WithOverrides(b.scene_json, SweepOverrides(sweep.axis, v, b.scene_json),
-                                   b.scene, where);
+      const Json base_scene = b.SceneJson();
+      f.scene_json = WithOverrides(base_scene, SweepOverrides(sweep.axis, v, base_scene), b.scene,
+                                   where);
       out.push_back(std::move(f));
     }
   }
@@ -225,7 +237,7 @@ std::vector<FrameSpec> SweepBaseFrames(SweepAxis axis,
     if (frame.sweep != SweepAxis::kNone)
       throw Error("SweepBaseFrames: frame " + frame.scene + " is already swept (" +
                   SweepAxisName(frame.sweep) + ")");
-    if (SweepActsOn(axis, frame.scene_json)) base.push_back(frame);
+    if (SweepActsOn(axis, frame.SceneJson())) base.push_back(frame);
   }
   return base;
 }
@@ -240,6 +252,7 @@ std::string FramePreparer::GlRenderer() const {
 PreparedFrame ReadFrameFolder(const FrameSpec& frame, const fs::path& dir) {
   PreparedFrame p;
   p.spec = frame;
+  p.spec.scene_json = frame.SceneJson();
   p.dir = dir;
   const fs::path image = dir / "image.png";
   if (!fs::exists(image)) throw Error(image.string() + ": missing (delete the folder to re-render)");
@@ -253,7 +266,10 @@ PreparedFrame ReadFrameFolder(const FrameSpec& frame, const fs::path& dir) {
   return p;
 }
 
-PreparedFrame FramePreparer::Prepare(const FrameSpec& frame) {
+PreparedFrame FramePreparer::Prepare(const FrameSpec& spec) {
+  // The scene once, held by the prepared frame (its spec) while the frame is evaluated.
+  FrameSpec frame = spec;
+  frame.scene_json = spec.SceneJson();
   const bool store = !frames_dir_.empty();
   const fs::path dir = store ? frames_dir_ / FrameDirName(frame) : fs::path();
   const fs::path scene_file = dir / "scene.json";

@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -55,11 +56,25 @@ SweepAxis ParseSweepAxis(const std::string& name);
 // Every axis but kNone, in the order above.
 const std::vector<SweepAxis>& SweepAxes();
 
+// A random corridor's recipe: RandomSceneJson(seed, index), normalized, the overrides
+// applied in order (shared by every frame of a suite).
+struct RandomSceneRecipe {
+  uint64_t seed = 1;
+  int index = 0;
+  std::shared_ptr<const std::vector<std::string>> overrides;
+};
+
 struct FrameSpec {
   std::string scene;                     // scene name (file stem or random_<seed>_<index>)
   SweepAxis sweep = SweepAxis::kNone;    // the frame's sweep axis
   double sweep_value = 0.0;              // the axis value (0 for kNone)
-  nlohmann::json scene_json;    // normalized, overrides applied
+  // Normalized, overrides applied; null for a plain random frame, whose scene is made again
+  // from `random` when asked for (a scene's JSON takes some 26 kB of memory: 10 000 frames
+  // held 260 MB, issue 15). Set it to override the recipe.
+  nlohmann::json scene_json;
+  std::optional<RandomSceneRecipe> random;
+  // scene_json when set, else the recipe's scene (Error when there is neither).
+  nlohmann::json SceneJson() const;
 };
 
 struct SuiteSpec {

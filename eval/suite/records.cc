@@ -281,7 +281,7 @@ Json MakeRecord(const FrameResult& f, size_t index, const std::string& method) {
   Json r = {{"schema", kRecordSchema},
             {"index", index},
             {"frame", FrameDirName(f.spec)},
-            {"scene_hash", SceneHash(f.spec.scene_json)},
+            {"scene_hash", SceneHash(f.spec.SceneJson())},
             {"scene", f.spec.scene},
             {"sweep", SweepAxisName(f.spec.sweep)},
             {"sweep_value", f.spec.sweep_value},
@@ -374,7 +374,7 @@ RunInfo MakeRunInfo(const std::string& suite, const std::vector<FrameSpec>& fram
   run.suite = suite;
   for (const FrameSpec& f : frames) {
     run.frames.push_back(FrameDirName(f));
-    run.scene_hashes.push_back(SceneHash(f.scene_json));
+    run.scene_hashes.push_back(SceneHash(f.SceneJson()));
   }
   run.methods = options.methods;
   for (const std::string& m : options.methods) run.params[m] = MethodParamsJson(m, options.params);

@@ -207,6 +207,7 @@ TEST(StreamedRun, JobsTwoShardsAndResumeGiveThePlainRunsResults) {
 
   // Resuming another run (another scene) is refused by name.
   std::vector<FrameSpec> other = frames;
+  other[2].scene_json = other[2].SceneJson();
   other[2].scene_json["lighting"]["exposure"] = 2.0;
   try {
     RunEval(other, dir / "resumed", 1, 0, 1, true);

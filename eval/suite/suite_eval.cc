@@ -44,7 +44,7 @@ std::string RelativeTo(const fs::path& p, const fs::path& base) {
 // scenegen/scene/scene_facts.h), the floor's gloss and the sensor noise.
 Json FrameLighting(const PreparedFrame& frame) {
   Json l = frame.gt.lighting;
-  const Json& s = frame.spec.scene_json;
+  const Json s = frame.spec.SceneJson();
   const scenegen::Scene scene = scenegen::SceneFromJson(s, frame.spec.scene, frame.spec.scene);
   l["lamp_count"] = static_cast<int>(scenegen::LampCentres(scene).size());
   // gt.json omits the sun's values when it is off; the rows carry the scene's setting.

@@ -11,11 +11,13 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "scenegen/scene/scene.h"
 
 namespace lineseg::eval {
 namespace {
 
 namespace fs = std::filesystem;
+using Json = nlohmann::json;
 using ::testing::HasSubstr;
 
 Ring Rect(double x0, double y0, double x1, double y1) {
@@ -150,6 +152,34 @@ std::vector<FrameSpec> OneRandomFrame() {
   return SuiteFrames(suite);
 }
 
+// A random frame holds its recipe, not its scene (memory flat in the number of frames,
+// issue 15), and makes the same scene each time: the generator's, normalized, with the
+// suite's overrides in order.
+TEST(Frames, RandomFramesKeepARecipeAndMakeTheirSceneAgain) {
+  const std::vector<FrameSpec> frames = OneRandomFrame();
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_TRUE(frames[0].scene_json.is_null());
+  ASSERT_TRUE(frames[0].random.has_value());
+  const Json made = frames[0].SceneJson();
+  EXPECT_EQ(made, frames[0].SceneJson());
+  EXPECT_EQ(made["camera"]["width"].get<int>(), 160);
+  EXPECT_EQ(made["camera"]["height"].get<int>(), 120);
+  Json expected = scenegen::NormalizeSceneJson(scenegen::RandomSceneJson(11, 0), "x");
+  expected["camera"]["width"] = 160;
+  expected["camera"]["height"] = 120;
+  EXPECT_EQ(made, scenegen::NormalizeSceneJson(expected, "x"));
+  // A held scene wins over the recipe.
+  FrameSpec held = frames[0];
+  held.scene_json = made;
+  held.scene_json["lighting"]["exposure"] = 2.0;
+  EXPECT_EQ(held.SceneJson()["lighting"]["exposure"].get<double>(), 2.0);
+  // A bad override fails when the suite is made, naming the field.
+  SuiteSpec bad;
+  bad.random_count = 2;
+  bad.overrides = {"camera.width=-3"};
+  EXPECT_THROW(SuiteFrames(bad), Error);
+}
+
 TEST(Frames, RenderedOnceThenReusedByTheRule) {
   const fs::path dir = TempDir("reuse");
   const std::vector<FrameSpec> frames = OneRandomFrame();
@@ -165,6 +195,7 @@ TEST(Frames, RenderedOnceThenReusedByTheRule) {
   }
   // Another value of one field: rendered again.
   FrameSpec brighter = frames[0];
+  brighter.scene_json = brighter.SceneJson();
   brighter.scene_json["lighting"]["exposure"] = 2.0;
   EXPECT_FALSE(FramePreparer(dir).Prepare(brighter).reused);
   // Back to the original: its folder now holds the brighter frame, so it renders again.
