@@ -2,7 +2,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -28,6 +27,7 @@ int RunRender(int argc, char** argv) {
   uint64_t seed = 1;
   std::string out;
   bool list_fields = false, quiet = false;
+  int jobs = 0;
   app.add_option("scenes", files, "scene JSON files (scenes/*.json)");
   app.add_option("--random", random_count, "also draw N procedural corridors")
       ->check(CLI::Range(0, 100000));
@@ -37,6 +37,10 @@ int RunRender(int argc, char** argv) {
   app.add_option("--out", out, "output folder");
   app.add_flag("--list-fields", list_fields, "print every scene field (Markdown table) and exit");
   app.add_flag("--quiet", quiet, "no progress output");
+  app.add_option("--jobs", jobs,
+                 "scenes rendered in parallel, one GL context each (0: one per core; the "
+                 "files do not depend on it)")
+      ->check(CLI::Range(0, 64));
   CLI11_PARSE(app, argc, argv);
 
   if (list_fields) {
@@ -64,27 +68,18 @@ int RunRender(int argc, char** argv) {
 
   // Progress only for a person watching: stderr is a terminal and not under CI.
   const bool progress = !quiet && isatty(STDERR_FILENO) && std::getenv("CI") == nullptr;
-  Renderer renderer;
-  double compute_s = 0;
-  const auto t_start = std::chrono::steady_clock::now();
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const SceneView view = RenderSceneView(renderer, scenes[i].scene);
-    compute_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    WriteSceneView(out_dir / scenes[i].scene.name, view, scenes[i].json);
-    if (progress) {
-      std::fprintf(stderr, "\r[%zu/%zu] %-40s", i + 1, scenes.size(), scenes[i].scene.name.c_str());
-      std::fflush(stderr);
-    }
-  }
+  const RenderRunStats stats = RenderScenesToFolder(scenes, out_dir, jobs, [&](size_t done) {
+    if (!progress) return;
+    std::fprintf(stderr, "\r[%zu/%zu]", done, scenes.size());
+    std::fflush(stderr);
+  });
   if (progress) std::fprintf(stderr, "\n");
-  const double total_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  std::printf("rendered %zu scene(s) into %s in %.2f s; render + ground truth %.1f fps "
-              "(%.1f ms per view, %dx%d first view), %s\n",
-              scenes.size(), out_dir.string().c_str(), total_s, scenes.size() / compute_s,
-              1000 * compute_s / scenes.size(), scenes[0].scene.camera.width,
-              scenes[0].scene.camera.height, renderer.GlRenderer().c_str());
+  std::printf("rendered %zu scene(s) into %s in %.2f s (%.1f frames/s with files, %d worker%s); "
+              "render + ground truth %.1f fps (%.1f ms per view, %dx%d first view), %s\n",
+              scenes.size(), out_dir.string().c_str(), stats.wall_s, scenes.size() / stats.wall_s,
+              stats.workers, stats.workers == 1 ? "" : "s", scenes.size() / stats.compute_s,
+              1000 * stats.compute_s / scenes.size(), scenes[0].scene.camera.width,
+              scenes[0].scene.camera.height, stats.gl_renderer.c_str());
   return 0;
 }
 

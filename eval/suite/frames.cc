@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <numbers>
 
 #include "core/error.h"
@@ -286,9 +285,7 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& spec) {
   }
   if (!renderer_) {
     // One OSMesa context per preparer, made in the thread that renders with it (each
-    // Render makes it current there); contexts are created one at a time.
-    static std::mutex create_mutex;
-    std::lock_guard<std::mutex> lock(create_mutex);
+    // Render makes it current there); Renderer creates contexts one at a time.
     renderer_ = std::make_unique<scenegen::Renderer>();
   }
   const scenegen::Scene scene =

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <vector>
@@ -282,6 +283,13 @@ void SetMatrix(GLuint program, const char* name, const glm::dmat4& m) {
 
 void SetVec3(GLuint program, const char* name, const glm::dvec3& v) {
   glUniform3f(glGetUniformLocation(program, name), float(v.x), float(v.y), float(v.z));
+}
+
+// Contexts are created and destroyed one at a time, in whichever threads (eval's and
+// render's workers make one each): OSMesa's context creation shares Mesa's global state.
+std::mutex& ContextLifetimeMutex() {
+  static std::mutex mutex;
+  return mutex;
 }
 
 }  // namespace
@@ -583,11 +591,13 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   impl_->options = options;
+  std::lock_guard<std::mutex> lock(ContextLifetimeMutex());
   impl_->CreateContext();
   impl_->CreatePipeline();
 }
 
 Renderer::~Renderer() {
+  std::lock_guard<std::mutex> lock(ContextLifetimeMutex());
   if (impl_ && impl_->context) OSMesaDestroyContext(impl_->context);
 }
 

@@ -48,7 +48,8 @@ struct RendererOptions {
 };
 
 // One OSMesa GL 4.5 core context, created once and reused for every Render call. Not
-// thread-safe: use one Renderer per thread.
+// thread-safe: use one Renderer per thread (Renderers may be made and destroyed in any
+// threads at once: their contexts are created one at a time).
 // Fails with lineseg::Error (clear message) when GALLIUM_DRIVER names a driver other than
 // llvmpipe/softpipe (checked BEFORE calling OSMesa), or when no GL 4.5 core context can be
 // made (the shaders are GLSL 4.50).

@@ -1,5 +1,12 @@
 #include "scenegen/views/views.h"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
@@ -52,6 +59,56 @@ void WriteSceneView(const std::filesystem::path& dir, const SceneView& view,
   WriteImage(dir / "ids.png", view.rendered.ids);
   WriteGroundTruth(dir / "gt.json", view.gt);
   WriteJsonFile(dir / "scene.json", scene_json);
+}
+
+RenderRunStats RenderScenesToFolder(const std::vector<LoadedScene>& scenes,
+                                    const std::filesystem::path& out_dir, int jobs,
+                                    const std::function<void(size_t)>& progress) {
+  using Clock = std::chrono::steady_clock;
+  RenderRunStats stats;
+  if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  stats.workers = std::max(1, std::min<int>(jobs, static_cast<int>(scenes.size())));
+  const auto t_start = Clock::now();
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::exception_ptr error;
+  size_t done = 0;
+  auto worker = [&] {
+    try {
+      Renderer renderer;  // this thread's context
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (stats.gl_renderer.empty()) stats.gl_renderer = renderer.GlRenderer();
+      }
+      while (!stop) {
+        const size_t i = next++;
+        if (i >= scenes.size()) break;
+        const auto t0 = Clock::now();
+        const SceneView view = RenderSceneView(renderer, scenes[i].scene);
+        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        WriteSceneView(out_dir / scenes[i].scene.name, view, scenes[i].json);
+        std::lock_guard<std::mutex> lock(mutex);
+        stats.compute_s += s;
+        ++done;
+        if (progress) progress(done);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  if (stats.workers == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < stats.workers; ++k) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return stats;
 }
 
 }  // namespace lineseg::scenegen

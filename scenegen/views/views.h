@@ -8,6 +8,7 @@
 //   DIR/<scene>/scene.json  the scene with every default filled in (re-renders the view)
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -41,5 +42,23 @@ SceneView RenderSceneView(Renderer& renderer, const Scene& scene);
 // Writes the four files into `dir` (created), each atomically.
 void WriteSceneView(const std::filesystem::path& dir, const SceneView& view,
                     const nlohmann::json& scene_json);
+
+// What RenderScenesToFolder did.
+struct RenderRunStats {
+  int workers = 1;
+  double wall_s = 0;     // the whole call, files included
+  double compute_s = 0;  // RenderSceneView summed over the views (per-view wall times)
+  std::string gl_renderer;
+};
+
+// Renders every scene into out_dir/<scene name>/ (WriteSceneView) on `jobs` worker threads
+// (0: one per core; never more than the scenes), each with its own Renderer made in its own
+// thread, each taking the next scene when done with one; the files do not depend on `jobs`
+// (each view is rendered by one context, and llvmpipe is deterministic). `progress(done)`
+// is called after each scene, under a lock. The first error stops the workers and is
+// rethrown.
+RenderRunStats RenderScenesToFolder(const std::vector<LoadedScene>& scenes,
+                                    const std::filesystem::path& out_dir, int jobs,
+                                    const std::function<void(size_t)>& progress = {});
 
 }  // namespace lineseg::scenegen

@@ -240,6 +240,32 @@ TEST(RenderCommand, BadInputIsExplainedAndWritesNothing) {
   }
 }
 
+// `--jobs` renders scenes in parallel, one context per worker: the files are byte for byte
+// those of one worker (scenes with a sun, lamps, noise and plain random corridors).
+TEST(RenderCommand, WorkersWriteTheFilesOfOneWorker) {
+  const fs::path d = TestDir("jobs");
+  const std::string scenes = std::string(LINESEG_SOURCE_DIR) + "/scenes/sunlight.json " +
+                             LINESEG_SOURCE_DIR + "/scenes/plain.json --random 5 --seed 8 ";
+  const CliRun one = RunLineseg(scenes + "--jobs 1 --out " + (d / "one").string());
+  ASSERT_EQ(one.status, 0) << one.output;
+  EXPECT_THAT(one.output, ::testing::HasSubstr("1 worker)"));
+  const CliRun three = RunLineseg(scenes + "--jobs 3 --out " + (d / "three").string());
+  ASSERT_EQ(three.status, 0) << three.output;
+  EXPECT_THAT(three.output, ::testing::HasSubstr("3 workers)"));
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(d / "one")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path other = d / "three" / fs::relative(e.path(), d / "one");
+    ASSERT_TRUE(fs::exists(other)) << other;
+    EXPECT_EQ(ReadFile(e.path()), ReadFile(other)) << other;
+    ++files;
+  }
+  EXPECT_EQ(files, 7 * 4);
+  int files_three = 0;
+  for (const auto& e : fs::recursive_directory_iterator(d / "three")) files_three += e.is_regular_file();
+  EXPECT_EQ(files_three, files);
+}
+
 TEST(RenderCommand, ListFieldsPrintsTheRegistry) {
   const CliRun r = RunLineseg("--list-fields");
   EXPECT_EQ(r.status, 0);
