@@ -15,8 +15,13 @@ target_include_directories(lineseg_core_base PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 if(LINESEG_BUILD_HARNESS_CORE)
-  lineseg_add_library(core_image_io SOURCES image_io.cc
+  # libdeflate encodes the PNGs (core/png_encode.h); Debian's 1.14 has no CMake package.
+  find_library(LINESEG_LIBDEFLATE NAMES deflate REQUIRED)
+  find_path(LINESEG_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
+  lineseg_add_library(core_image_io SOURCES image_io.cc png_encode.cc
     DEPS lineseg_core_base opencv_imgproc OpenImageIO::OpenImageIO)
+  target_link_libraries(lineseg_core_image_io PRIVATE ${LINESEG_LIBDEFLATE})
+  target_include_directories(lineseg_core_image_io PRIVATE ${LINESEG_LIBDEFLATE_INCLUDE})
   lineseg_add_library(core_polygon_ops SOURCES polygon_ops.cc
     DEPS lineseg_core_base opencv_imgproc polyclipping::polyclipping)
   add_library(lineseg_core INTERFACE)

@@ -3,6 +3,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgproc.hpp>
@@ -10,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/png_encode.h"
 
 namespace lineseg {
 
@@ -130,6 +132,14 @@ void WriteImage(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
     throw Error("WriteImage: only 8 and 16 bit images are written (" + path.string() + ")");
   }
   EnsureWritableDirectory(path.parent_path());
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png" && image.channels() != 2) {
+    // PNG through libdeflate (core/png_encode.h): the same samples as OIIO's encoder wrote,
+    // a fraction of the time (issue 15, bench/render_parts_bench "files").
+    WriteFileAtomic(path, EncodePng(image.isContinuous() ? image : image.clone()));
+    return;
+  }
   cv::Mat rgb;
   switch (image.channels()) {
     case 1: rgb = image; break;
@@ -143,10 +153,6 @@ void WriteImage(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
   OIIO::ImageSpec spec(rgb.cols, rgb.rows, rgb.channels(), type);
   spec.attribute("CompressionQuality", jpeg_quality);
   spec.attribute("Software", "lineseg");
-  // PNG at zlib level 1 (OIIO's default is 6): lossless either way, the same pixels read
-  // back; level 1 encodes a 384x288 frame and its 16-bit ids several times faster
-  // (issue 15, bench/render_parts_bench "files") for files about 1.3x larger.
-  spec.attribute("png:compressionLevel", 1);
   // Colours as given (unassociated alpha), as ReadImage reads them back.
   spec.attribute("oiio:UnassociatedAlpha", 1);
   // Encoded into memory, then written by WriteFileAtomic (temporary name, every write

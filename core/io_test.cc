@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/png_encode.h"
 
 namespace lineseg {
 namespace {
@@ -171,6 +173,32 @@ TEST(ImageIo, SixteenBitPngRoundTrips) {
   const cv::Mat back = ReadImage(d / "ids.png");
   ASSERT_EQ(back.type(), CV_16U);
   EXPECT_EQ(cv::norm(ids, back, cv::NORM_INF), 0.0);
+}
+
+// The libdeflate PNG encoder (core/png_encode.h) is lossless for every type it writes,
+// with the Up filter's wrap-around (a sample below the one above it), odd sizes, a
+// non-continuous view; and OpenCV's own decoder (libpng) reads the same samples.
+TEST(ImageIo, PngEncoderRoundTripsEveryTypeExactly) {
+  const TempDir d("png");
+  cv::RNG rng(7);
+  for (const int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4}) {
+    cv::Mat big(13, 18, type);
+    rng.fill(big, cv::RNG::UNIFORM, 0, CV_MAT_DEPTH(type) == CV_16U ? 65536 : 256);
+    const cv::Mat image = big(cv::Rect(1, 2, 11, 9));  // not continuous
+    const fs::path file = d / ("t" + std::to_string(type) + ".png");
+    WriteImage(file, image);
+    const cv::Mat back = ReadImage(file);
+    ASSERT_EQ(back.type(), type) << type;
+    EXPECT_EQ(cv::norm(image, back, cv::NORM_INF), 0.0) << type;
+    const std::string bytes = ReadFile(file);
+    const std::vector<uchar> buffer(bytes.begin(), bytes.end());
+    const cv::Mat by_libpng = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(by_libpng.type(), type) << type;
+    EXPECT_EQ(cv::norm(image, by_libpng, cv::NORM_INF), 0.0) << type;
+  }
+  EXPECT_THROW(EncodePng(cv::Mat(2, 2, CV_32F)), Error);
+  EXPECT_THROW(EncodePng(cv::Mat(2, 2, CV_8UC2)), Error);
+  EXPECT_THROW(EncodePng(cv::Mat()), Error);
 }
 
 TEST(ImageIo, ColourChannelOrderIsBgrInMemory) {
