@@ -30,6 +30,7 @@
 #include "eval/suite/stream_eval.h"
 #include "eval/suite/suite_eval.h"
 #include "eval/vp_eval/vp_eval.h"
+#include "scenegen/render/renderer.h"
 #include "segmenter/pipeline/options_io.h"
 #include "segmenter/pipeline/segmentation_io.h"
 
@@ -149,6 +150,7 @@ int RunEvalSuite(SuiteArgs args) {
   run.out_dir = args.out_dir;
   run.frames_dir = frames_dir;
   run.jobs = args.jobs;
+  scenegen::PreferOneRasterThreadPerContext(run.jobs);
   run.resume = args.resume;
   if (!run.Check(&error)) throw Error(error);
   EnsureWritableDirectory(args.out_dir);

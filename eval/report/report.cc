@@ -300,6 +300,7 @@ ReportEval EvaluateReportFrames(const ReportOptions& args, const ReportFrames& p
   run.frames_dir = args.keep_frames ? out / "frames" : fs::path();
   run.suite = plan.suite_name;
   run.jobs = args.jobs;
+  scenegen::PreferOneRasterThreadPerContext(run.jobs);
   run.resume = args.resume;
   Progress frame_progress("frame", static_cast<int>(plan.frames.size()), progress);
   run.progress = [&](int done, int) { frame_progress.Set(done); };

@@ -10,9 +10,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 #include "core/error.h"
@@ -655,6 +657,15 @@ struct Entry {
   uint16_t source;
   uint64_t offset;
   uint64_t length;
+  uint32_t key;  // the record's CsvKey in IndexRecords' `keys`
+};
+
+// A record's place in results.csv's row order.
+struct CsvKey {
+  std::string sweep;
+  double sweep_value;
+  std::string scene, method;
+  size_t entry;
 };
 
 // The header of results.json (everything but "frames").
@@ -717,8 +728,11 @@ namespace {
 
 // Where every record of `sources` lies, checked against the run: its frame index, name and
 // scene hash, its method, and the share; sorted by (frame, method). Notes a torn last line.
+// `keys` gets each record's CSV key, in the order of the sorted entries (their `entry`).
 std::vector<Entry> IndexRecords(const RunInfo& run, const std::vector<size_t>& indices,
-                                const std::vector<RecordSource>& sources) {
+                                const std::vector<RecordSource>& sources,
+                                std::vector<CsvKey>* keys) {
+  std::vector<CsvKey> file_order;
   const size_t n = run.frames.size();
   std::vector<char> wanted(n, 0);
   for (size_t i : indices) wanted.at(i) = 1;
@@ -739,7 +753,10 @@ std::vector<Entry> IndexRecords(const RunInfo& run, const std::vector<size_t>& i
       const auto mp = method_pos.find(method);
       if (mp == method_pos.end()) throw Error(where + ": method not in this run's methods");
       if (!wanted[index]) throw Error(where + ": frame not in this run's share (--shard)");
-      entries.push_back({static_cast<uint32_t>(index), mp->second, static_cast<uint16_t>(s), off, len});
+      entries.push_back({static_cast<uint32_t>(index), mp->second, static_cast<uint16_t>(s), off, len,
+                         static_cast<uint32_t>(file_order.size())});
+      file_order.push_back({r.at("sweep").get<std::string>(), r.at("sweep_value").get<double>(),
+                            r.at("scene").get<std::string>(), method, 0});
     });
     if (report.torn_tail)
       std::fprintf(stderr, "lineseg eval: note: %s: ignoring a torn last record (a run was killed while writing it)\n",
@@ -748,6 +765,12 @@ std::vector<Entry> IndexRecords(const RunInfo& run, const std::vector<size_t>& i
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return std::tie(a.index, a.method) < std::tie(b.index, b.method);
   });
+  keys->clear();
+  keys->reserve(entries.size());
+  for (size_t k = 0; k < entries.size(); ++k) {
+    keys->push_back(std::move(file_order[entries[k].key]));
+    keys->back().entry = k;
+  }
   return entries;
 }
 
@@ -819,22 +842,12 @@ class RecordReader {
   std::vector<std::ifstream> files_;
 };
 
-// A record's place in results.csv's row order.
-struct CsvKey {
-  std::string sweep;
-  double sweep_value;
-  std::string scene, method;
-  size_t entry;
-};
-
 // Writes out_dir/results.json, frames in run order, summing the summary in the same pass
 // (in run order, so its floating-point sums do not depend on the order the records were
-// written in); appends each record's CSV key to `keys`.
+// written in).
 SummaryReducer WriteResultsJson(const RunInfo& run, const std::vector<Entry>& entries,
-                                RecordReader* reader, const fs::path& out_dir,
-                                std::vector<CsvKey>* keys) {
+                                RecordReader* reader, const fs::path& out_dir) {
   SummaryReducer reducer(run.methods);
-  keys->reserve(entries.size());
   StreamedResultsJson json(out_dir / "results.json");
   for (size_t k = 0; k < entries.size();) {
     std::vector<Json> records;
@@ -843,8 +856,6 @@ SummaryReducer WriteResultsJson(const RunInfo& run, const std::vector<Entry>& en
       records.push_back(reader->Read(entries[j]));
       const Json& r = records.back();
       reducer.Add(r);
-      keys->push_back({r["sweep"].get<std::string>(), r["sweep_value"].get<double>(),
-                       r["scene"].get<std::string>(), r["method"].get<std::string>(), j});
     }
     json.AddFrame(FrameJson(records));
     k = j;
@@ -883,12 +894,31 @@ SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<siz
                                        const std::vector<RecordSource>& sources,
                                        const fs::path& out_dir,
                                        const std::map<size_t, FrameFiles>& extra_files) {
-  const std::vector<Entry> entries = IndexRecords(run, indices, sources);
-  RequireEveryPairOnce(run, indices, sources, entries);
-  RecordReader reader(sources, out_dir, extra_files);
   std::vector<CsvKey> keys;
-  SummaryReducer reducer = WriteResultsJson(run, entries, &reader, out_dir, &keys);
-  WriteResultsCsv(std::move(keys), entries, &reader, out_dir);
+  const std::vector<Entry> entries = IndexRecords(run, indices, sources, &keys);
+  RequireEveryPairOnce(run, indices, sources, entries);
+  // results.csv on a second thread while this one writes results.json: each pass reads and
+  // parses every record, so on two cores the results take about half the wall time (the
+  // part of a run that --jobs does not spread, issue 15). Each pass has its own reader.
+  std::exception_ptr csv_error;
+  std::thread csv([&] {
+    try {
+      RecordReader reader(sources, out_dir, extra_files);
+      WriteResultsCsv(std::move(keys), entries, &reader, out_dir);
+    } catch (...) {
+      csv_error = std::current_exception();
+    }
+  });
+  SummaryReducer reducer(run.methods);
+  try {
+    RecordReader reader(sources, out_dir, extra_files);
+    reducer = WriteResultsJson(run, entries, &reader, out_dir);
+  } catch (...) {
+    csv.join();
+    throw;
+  }
+  csv.join();
+  if (csv_error) std::rethrow_exception(csv_error);
   return reducer;
 }
 

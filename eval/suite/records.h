@@ -151,8 +151,9 @@ struct RecordSource {
 // `sources`, frames in run order, methods in run.methods order, and returns the summary.
 // Exactly the frames `indices` must have a record of every method (else Error naming how
 // many are missing and the first one); a record of another frame, a duplicate or a record
-// whose scene hash differs from the run's is an Error. Memory: an index of 32 bytes per
-// record; each record is read twice from its file (results.json pass, CSV pass).
+// whose scene hash differs from the run's is an Error. Memory: an index of 32 bytes and a
+// CSV sort key per record; each record is read three times from its file (the index, then
+// the results.json and CSV passes, those two at once on two threads).
 SummaryReducer WriteResultsFromRecords(const RunInfo& run, const std::vector<size_t>& indices,
                                        const std::vector<RecordSource>& sources,
                                        const std::filesystem::path& out_dir,

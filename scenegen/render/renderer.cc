@@ -305,6 +305,11 @@ void CheckGalliumDriver(const char* gallium_driver) {
               "value crashes inside Mesa's context creation)");
 }
 
+bool PreferOneRasterThreadPerContext(int contexts) {
+  if (contexts <= 1 || std::getenv("LP_NUM_THREADS") != nullptr) return false;
+  return setenv("LP_NUM_THREADS", "0", /*overwrite=*/0) == 0;
+}
+
 bool RendererOptions::Check(std::string* error) const {
   LINESEG_OPTION_IN("renderer", shadow_map_size, 16, 8192);
   return true;

@@ -37,6 +37,14 @@ struct RenderedView {
 // "llvmpipe" nor "softpipe". Renderer() calls it with getenv("GALLIUM_DRIVER").
 void CheckGalliumDriver(const char* gallium_driver);
 
+// With `contexts` > 1 Renderers drawing at once (one per worker thread), and LP_NUM_THREADS
+// unset, sets LP_NUM_THREADS=0: llvmpipe then rasterizes in the calling thread instead of
+// handing the tiles to its own threads (by default one per core, per context), which on
+// this 2-core machine took 8% more CPU with 2 workers (issue 15, render --random 200).
+// Pixels do not depend on it. Takes effect only before the process's first Renderer
+// (llvmpipe reads it once); call it first thing in a command. Returns whether it set it.
+bool PreferOneRasterThreadPerContext(int contexts);
+
 // Options of the renderer that are not part of the world or the camera.
 struct RendererOptions {
   // Edge length of the sun's square shadow map, texels. The map is fitted to the
