@@ -14,6 +14,7 @@
 #include "core/json_io.h"
 #include "eval/suite/frames.h"
 #include "scenegen/scene/scene.h"
+#include "scenegen/scene/scene_facts.h"
 
 namespace lineseg::eval {
 namespace {
@@ -157,6 +158,29 @@ TEST(SweepBaseFrames, NoSceneTheAxisActsOnGivesNoBaseAndSweptFramesAreRefused) {
   EXPECT_EQ(SweepBaseFrames(ParseSweepAxis("exposure"), plain, -1).size(), 3u);
   const std::vector<FrameSpec> swept = ExpandSweep({plain[0]}, QuickSweep("exposure"));
   EXPECT_THROW(SweepBaseFrames(ParseSweepAxis("exposure"), swept, -1), Error);
+}
+
+// Every axis of the full sweeps can be applied to every scene of the default suite, as
+// `lineseg report` without --sweep-scenes does (issue 15). Until the lamp spacing's range
+// reached the longest corridor, lamps=1 on sunlit_right (22 m) asked for a 22 m spacing,
+// above the old 20 m limit, and the whole run stopped.
+TEST(ExpandSweep, EveryAxisAppliesToEveryDefaultScene) {
+  SuiteSpec suite;
+  suite.scenes_dir = fs::path(LINESEG_SOURCE_DIR) / "scenes";
+  const std::vector<FrameSpec> plain = SuiteFrames(suite);
+  for (const Sweep& sweep : DefaultSweeps(/*quick=*/false)) {
+    const std::vector<FrameSpec> base = SweepBaseFrames(sweep.axis, plain, -1);
+    std::vector<FrameSpec> frames;
+    EXPECT_NO_THROW(frames = ExpandSweep(base, sweep)) << SweepAxisName(sweep.axis);
+    EXPECT_EQ(frames.size(), base.size() * sweep.values.size()) << SweepAxisName(sweep.axis);
+  }
+  FrameSpec one_lamp;
+  for (const FrameSpec& f : plain)
+    if (f.scene == "sunlit_right") one_lamp = f;
+  ASSERT_EQ(one_lamp.scene, "sunlit_right");
+  const std::vector<FrameSpec> lamps = ExpandSweep({one_lamp}, Sweep{SweepAxis::kLamps, {1}});
+  const scenegen::Scene scene = scenegen::SceneFromJson(lamps[0].SceneJson(), "x", "x");
+  EXPECT_EQ(scenegen::LampCentres(scene).size(), 1u);
 }
 
 // The default suite, as `lineseg report --quick` sees it: its first two scenes have no

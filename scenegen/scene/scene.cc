@@ -120,7 +120,7 @@ void AddFixtureFields(Registry& r) {
   r.Num("geometry.baseboard.depth_m", 0.015, 0.005, 0.05, "m", "how far it stands off the wall");
 
   r.Bool("geometry.lamps.enabled", true, "ceiling lamp panels (and their point lights)");
-  r.Num("geometry.lamps.spacing_m", 3.0, 0.5, 20.0, "m",
+  r.Num("geometry.lamps.spacing_m", 3.0, 0.5, 100.0, "m",
         "distance between lamp centres (at most 64 lamps: about length_m / spacing_m)");
   r.Num("geometry.lamps.first_m", 1.5, 0.0, 100.0, "m", "x of the first lamp centre");
   r.Num("geometry.lamps.length_m", 0.6, 0.1, 3.0, "m", "panel size along the corridor");
