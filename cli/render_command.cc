@@ -79,10 +79,13 @@ int RunRender(int argc, char** argv) {
     std::fflush(stderr);
   });
   if (progress) std::fprintf(stderr, "\n");
+  // Render + ground truth: the views' own wall times, over the workers that ran at once.
   std::printf("rendered %zu scene(s) into %s in %.2f s (%.1f frames/s with files, %d worker%s); "
-              "render + ground truth %.1f fps (%.1f ms per view, %dx%d first view), %s\n",
+              "render + ground truth %.1f fps (%.1f ms per view in each worker, %dx%d first "
+              "view), %s\n",
               scenes.size(), out_dir.string().c_str(), stats.wall_s, scenes.size() / stats.wall_s,
-              stats.workers, stats.workers == 1 ? "" : "s", scenes.size() / stats.compute_s,
+              stats.workers, stats.workers == 1 ? "" : "s",
+              stats.workers * scenes.size() / stats.compute_s,
               1000 * stats.compute_s / scenes.size(), scenes[0].scene.camera.width,
               scenes[0].scene.camera.height, stats.gl_renderer.c_str());
   return 0;
