@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <vector>
@@ -284,6 +285,13 @@ void SetVec3(GLuint program, const char* name, const glm::dvec3& v) {
   glUniform3f(glGetUniformLocation(program, name), float(v.x), float(v.y), float(v.z));
 }
 
+// Contexts are created and destroyed one at a time, in whichever threads (eval's and
+// render's workers make one each): OSMesa's context creation shares Mesa's global state.
+std::mutex& ContextLifetimeMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 }  // namespace
 
 void CheckGalliumDriver(const char* gallium_driver) {
@@ -295,6 +303,11 @@ void CheckGalliumDriver(const char* gallium_driver) {
               "\" is not supported: the OSMesa renderer runs on Mesa's software drivers "
               "only; set GALLIUM_DRIVER to llvmpipe or softpipe, or unset it (any other "
               "value crashes inside Mesa's context creation)");
+}
+
+bool PreferOneRasterThreadPerContext(int contexts) {
+  if (contexts <= 1 || std::getenv("LP_NUM_THREADS") != nullptr) return false;
+  return setenv("LP_NUM_THREADS", "0", /*overwrite=*/0) == 0;
 }
 
 bool RendererOptions::Check(std::string* error) const {
@@ -583,11 +596,13 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   impl_->options = options;
+  std::lock_guard<std::mutex> lock(ContextLifetimeMutex());
   impl_->CreateContext();
   impl_->CreatePipeline();
 }
 
 Renderer::~Renderer() {
+  std::lock_guard<std::mutex> lock(ContextLifetimeMutex());
   if (impl_ && impl_->context) OSMesaDestroyContext(impl_->context);
 }
 
