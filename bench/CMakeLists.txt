@@ -42,3 +42,7 @@ add_executable(manhattan_bench manhattan_bench.cc)
 target_link_libraries(manhattan_bench PRIVATE lineseg_segmenter_lines lineseg_segmenter_manhattan
   benchmark::benchmark)
 target_compile_definitions(manhattan_bench PRIVATE LINESEG_YORK_DIR="${LINESEG_YORK_DIR}")
+
+# SegmentImage on one photo (cv::imread, no OpenImageIO), for valgrind --tool=callgrind.
+add_executable(segment_once segment_once.cc)
+target_link_libraries(segment_once PRIVATE lineseg_segmenter_pipeline)

@@ -1,7 +1,9 @@
 #include "core/noise.h"
 
+#include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -15,18 +17,37 @@ double EstimateNoiseSigma(const cv::Mat& channel) {
   }
   const int width = channel.cols, height = channel.rows, cn = channel.channels();
   if (width < 3 || height < 3) return 0.0;
-  // |I * N| <= 16 * 255 = 4080: a histogram gives the exact median in one pass.
-  std::vector<int64_t> histogram(16 * 255 + 1, 0);
-  for (int y = 1; y + 1 < height; ++y) {
-    const uint8_t* r0 = channel.ptr<uint8_t>(y - 1);
-    const uint8_t* r1 = channel.ptr<uint8_t>(y);
-    const uint8_t* r2 = channel.ptr<uint8_t>(y + 1);
-    for (int x = 1; x + 1 < width; ++x) {
-      const int a = (x - 1) * cn, b = x * cn, c = (x + 1) * cn;
-      const int v = (r0[a] + r0[c] + r2[a] + r2[c]) - 2 * (r0[b] + r1[a] + r1[c] + r2[b]) +
-                    4 * r1[b];
-      ++histogram[std::abs(v)];
+  // N is the outer product of [1 -2 1] with itself, so I * N is the row filter
+  // h = I(x-1) - 2 I(x) + I(x+1) of three rows combined as h(y-1) - 2 h(y) + h(y+1); the
+  // rows of h roll through three buffers (int16: |h| <= 510, |I * N| <= 16 * 255 = 4080),
+  // each computed once, in loops without branches. The same integers as the 3x3 sum.
+  const int inner = width - 2;
+  std::vector<uint8_t> gathered(cn == 1 ? 0 : static_cast<size_t>(width));
+  std::vector<int16_t> rows(3 * static_cast<size_t>(inner));
+  auto filter_row = [&](int y, int16_t* h) {
+    const uint8_t* r = channel.ptr<uint8_t>(y);
+    if (cn != 1) {
+      for (int x = 0; x < width; ++x) gathered[x] = r[x * cn];
+      r = gathered.data();
     }
+    for (int x = 0; x < inner; ++x) h[x] = static_cast<int16_t>(r[x] + r[x + 2] - 2 * r[x + 1]);
+  };
+  int16_t* h[3] = {rows.data(), rows.data() + inner, rows.data() + 2 * inner};
+  filter_row(0, h[0]);
+  filter_row(1, h[1]);
+  // A histogram of |I * N| gives the exact median in one pass.
+  std::vector<int64_t> histogram(16 * 255 + 1, 0);
+  std::vector<uint16_t> response(static_cast<size_t>(inner));
+  for (int y = 1; y + 1 < height; ++y) {
+    filter_row(y + 1, h[2]);
+    const int16_t *above = h[0], *here = h[1], *below = h[2];
+    for (int x = 0; x < inner; ++x) {
+      const int v = above[x] + below[x] - 2 * here[x];
+      response[x] = static_cast<uint16_t>(v < 0 ? -v : v);
+    }
+    for (int x = 0; x < inner; ++x) ++histogram[response[x]];
+    std::swap(h[0], h[1]);
+    std::swap(h[1], h[2]);
   }
   const int64_t n = static_cast<int64_t>(width - 2) * (height - 2);
   // Median of the absolute responses: the smallest value with at least half of them below

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
 #include "core/error.h"
 
 namespace lineseg {
@@ -50,6 +54,41 @@ TEST(Noise, UsesTheFirstChannelAndRefusesOtherTypes) {
   cv::merge(planes, 3, yuv);
   EXPECT_EQ(EstimateNoiseSigma(yuv), EstimateNoiseSigma(grey));
   EXPECT_THROW(EstimateNoiseSigma(cv::Mat(10, 10, CV_32FC1)), Error);
+}
+
+// The estimate from the 3x3 operator summed directly (the definition in noise.h).
+double DirectSigma(const cv::Mat& plane) {
+  std::vector<int> responses;
+  for (int y = 1; y + 1 < plane.rows; ++y) {
+    for (int x = 1; x + 1 < plane.cols; ++x) {
+      int v = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int weight = (dx == 0 ? -2 : 1) * (dy == 0 ? -2 : 1);
+          v += weight * plane.at<uint8_t>(y + dy, x + dx);
+        }
+      }
+      responses.push_back(std::abs(v));
+    }
+  }
+  std::sort(responses.begin(), responses.end());
+  // The smallest value with at least half of the responses at or below it.
+  return responses[(responses.size() + 1) / 2 - 1] / (6.0 * 0.6745);
+}
+
+TEST(Noise, IsTheDirectSumOfTheOperator) {
+  // Extreme contrasts too (|I * N| up to 16 * 255): a random mix of 0, 255 and noise.
+  cv::RNG rng(kSeed);
+  for (const cv::Size size : {cv::Size(3, 3), cv::Size(4, 7), cv::Size(61, 37), cv::Size(200, 9)}) {
+    for (const double sigma : {2.0, 30.0, 200.0}) {
+      cv::Mat plane = NoisyPlane(128, sigma, size.width, size.height);
+      for (int i = 0; i < plane.rows * plane.cols / 5; ++i) {
+        plane.at<uint8_t>(rng.uniform(0, plane.rows), rng.uniform(0, plane.cols)) =
+            rng.uniform(0, 2) * 255;
+      }
+      EXPECT_EQ(EstimateNoiseSigma(plane), DirectSigma(plane)) << size << " sigma " << sigma;
+    }
+  }
 }
 
 }  // namespace
