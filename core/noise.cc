@@ -35,8 +35,15 @@ double EstimateNoiseSigma(const cv::Mat& channel) {
   int16_t* h[3] = {rows.data(), rows.data() + inner, rows.data() + 2 * inner};
   filter_row(0, h[0]);
   filter_row(1, h[1]);
-  // A histogram of |I * N| gives the exact median in one pass.
-  std::vector<int64_t> histogram(16 * 255 + 1, 0);
+  // A histogram of |I * N| gives the exact median in one pass. Four interleaved ones, summed
+  // at the end: most responses of a clean image are 0, and increments of one counter in a
+  // row wait for each other (a store-to-load chain); four counters per value break it.
+  constexpr int kBins = 16 * 255 + 1;
+  std::vector<uint32_t> partial(4 * static_cast<size_t>(kBins), 0);
+  uint32_t* const h0 = partial.data();
+  uint32_t* const h1 = h0 + kBins;
+  uint32_t* const h2 = h1 + kBins;
+  uint32_t* const h3 = h2 + kBins;
   std::vector<uint16_t> response(static_cast<size_t>(inner));
   for (int y = 1; y + 1 < height; ++y) {
     filter_row(y + 1, h[2]);
@@ -45,7 +52,14 @@ double EstimateNoiseSigma(const cv::Mat& channel) {
       const int v = above[x] + below[x] - 2 * here[x];
       response[x] = static_cast<uint16_t>(v < 0 ? -v : v);
     }
-    for (int x = 0; x < inner; ++x) ++histogram[response[x]];
+    int x = 0;
+    for (; x + 4 <= inner; x += 4) {
+      ++h0[response[x]];
+      ++h1[response[x + 1]];
+      ++h2[response[x + 2]];
+      ++h3[response[x + 3]];
+    }
+    for (; x < inner; ++x) ++h0[response[x]];
     std::swap(h[0], h[1]);
     std::swap(h[1], h[2]);
   }
@@ -54,8 +68,8 @@ double EstimateNoiseSigma(const cv::Mat& channel) {
   // or at it.
   int64_t seen = 0;
   int median = 0;
-  for (int v = 0; v < static_cast<int>(histogram.size()); ++v) {
-    seen += histogram[v];
+  for (int v = 0; v < kBins; ++v) {
+    seen += int64_t{h0[v]} + h1[v] + h2[v] + h3[v];
     if (2 * seen >= n) {
       median = v;
       break;
