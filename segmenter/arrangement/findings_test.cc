@@ -23,6 +23,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The full arrangement for hits = 0, else the kinetic partition with K = hits.
+ArrangementOptions PartitionOptions(int hits) {
+  ArrangementOptions options;
+  if (hits > 0) {
+    options.partition = PartitionKind::kKinetic;
+    options.kinetic_hits = hits;
+  }
+  return options;
+}
+
 TEST(FuzzFindings, EveryArrangementFindingValidates) {
   const fs::path dir = fs::path(LINESEG_SOURCE_DIR) / "fuzz" / "regressions" / "arrangement";
   int files = 0;
@@ -34,11 +44,7 @@ TEST(FuzzFindings, EveryArrangementFindingValidates) {
     ASSERT_TRUE(DecodeLineBytes(bytes.data(), bytes.size(), &set)) << entry.path();
     ++files;
     for (const int hits : {0, 1, 2}) {  // 0: the full arrangement
-      ArrangementOptions options;
-      if (hits > 0) {
-        options.partition = PartitionKind::kKinetic;
-        options.kinetic_hits = hits;
-      }
+      const ArrangementOptions options = PartitionOptions(hits);
       Arrangement a = BuildArrangement(set.segments, set.width, set.height, options);
       BuildFaces(&a);
       std::string error;
@@ -60,11 +66,7 @@ TEST(FuzzFindings, CrossingsHalfAPixelInsideTheBorderStayOffIt) {
     const test_sets::LineSet set = test_sets::MakeSet(test_sets::Kind::kPixelCentres, index);
     ASSERT_EQ(set.width * set.height, 35) << set.name;
     for (const int hits : {0, 1, 2}) {  // 0: the full arrangement
-      ArrangementOptions options;
-      if (hits > 0) {
-        options.partition = PartitionKind::kKinetic;
-        options.kinetic_hits = hits;
-      }
+      const ArrangementOptions options = PartitionOptions(hits);
       Arrangement a = BuildArrangement(set.segments, set.width, set.height, options);
       const std::vector<ConvexPolygon> faces = BuildFaces(&a);
       ValidateOptions v;
