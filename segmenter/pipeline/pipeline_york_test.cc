@@ -2,9 +2,8 @@
 // the arrangement of the paper's lines on every York training photo, at the paper's
 // 384x288 and at the photos' 640x480, as the full arrangement and as the lineseg preset's
 // kinetic partition (K = 6), and the improved preset's lines (chroma lines too) in its own
-// partition, must pass every check of Validate, planarity included, with V - E + F = 2
-// (the per-frame pipeline leaves the planarity check to this test and the arrangement's
-// planarity property test). (Before stage 6 snap rounded its edges, 73 of the 102 full arrangements
+// partition, must pass every check of Validate, planarity included, with V - E + F = 2.
+// (Before stage 6 snap rounded its edges, 73 of the 102 full arrangements
 // had V - E + F != 2.)
 
 #include <gtest/gtest.h>
@@ -35,8 +34,7 @@ TEST(PipelineYork, ArrangementsValidate) {
       if (paper_size) cv::resize(bgr, bgr, cv::Size(384, 288), 0, 0, cv::INTER_AREA);
       const PreprocessedImage pre = Preprocess(bgr, paper.lines.preprocess);
       // The paper's lines in the full arrangement and in the kinetic one (K = 6), and the
-      // improved preset's own lines (chroma lines too) in its partition: the per-frame
-      // pipeline leaves the planarity check to this test (polygon_stages.cc).
+      // improved preset's own lines (chroma lines too) in its partition.
       const std::vector<LineSegment> paper_lines =
           DetectPaperLines(pre.grey, paper.lines).segments;
       ArrangementOptions kinetic = paper.polygons.arrangement;

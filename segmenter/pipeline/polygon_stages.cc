@@ -36,12 +36,10 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
   if (options.validate) {
     ValidateOptions v;
     v.convexity_tolerance_px = 2.0 * options.arrangement.snap_distance_px;
-    // Not check 4 (planarity) on every frame: stage 6 snap rounds every partition, so no two
-    // edges meet without a shared vertex by construction; the tests run it (arrangement
-    // planarity property test on random and degenerate lines, pipeline_york_test on every
-    // York photo's lines of both methods). It was 21 of 434 million instructions on the
-    // worst York photo (segmenter/MEASUREMENTS.md, "Issue 11/13: the improved method's cost").
-    v.check_planarity = false;
+    // Every check, planarity included, on every frame (issue 16): stage 6 snap rounds every
+    // partition, so no two edges should meet without a shared vertex, and this is what says
+    // so on the user's own images. It costs 21 of 434 million instructions on the worst York
+    // photo (segmenter/MEASUREMENTS.md, "Issue 11/13: the improved method's cost").
     // A partition that fails is never passed on as a result: the image fails by name.
     if (!Validate(r.arrangement, &error, v)) {
       throw Error("stage 6: the partition of the " + std::to_string(yuv.cols) + "x" +

@@ -24,9 +24,8 @@ struct PolygonStagesOptions {
   HomogeneityOptions homogeneity;
   MergeOptions merge;
   ObjectsOptions objects;
-  // Run Validate() on the arrangement after the faces are built (O(half-edges)), all its
-  // checks but the planarity check (4), which snap rounding makes true by construction and
-  // the tests run. A failure is reported in PolygonStagesResult::validation_error;
+  // Run Validate() on the arrangement after the faces are built (O(half-edges)), every
+  // check, planarity included. A failure is reported in PolygonStagesResult::validation_error;
   // the later stages still run (they only need each face's cycle).
   bool validate = true;
 
