@@ -4,9 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <set>
-#include <thread>
 
 #include "cli/commands.h"
 #include "cli/flags.h"
@@ -70,9 +68,6 @@ int RunRender(int argc, char** argv) {
 
   // Progress only for a person watching: stderr is a terminal and not under CI.
   const bool progress = !quiet && isatty(STDERR_FILENO) && std::getenv("CI") == nullptr;
-  if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  jobs = std::min<int>(jobs, static_cast<int>(scenes.size()));
-  PreferOneRasterThreadPerContext(jobs);
   const RenderRunStats stats = RenderScenesToFolder(scenes, out_dir, jobs, [&](size_t done) {
     if (!progress) return;
     std::fprintf(stderr, "\r[%zu/%zu]", done, scenes.size());

@@ -68,6 +68,7 @@ RenderRunStats RenderScenesToFolder(const std::vector<LoadedScene>& scenes,
   RenderRunStats stats;
   if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   stats.workers = std::max(1, std::min<int>(jobs, static_cast<int>(scenes.size())));
+  PreferOneRasterThreadPerContext(stats.workers);  // before any context is made
   const auto t_start = Clock::now();
   std::atomic<size_t> next{0};
   std::atomic<bool> stop{false};

@@ -53,7 +53,8 @@ struct RenderRunStats {
 
 // Renders every scene into out_dir/<scene name>/ (WriteSceneView) on `jobs` worker threads
 // (0: one per core; never more than the scenes), each with its own Renderer made in its own
-// thread, each taking the next scene when done with one; the files do not depend on `jobs`
+// thread (PreferOneRasterThreadPerContext for more than one), each taking the next scene
+// when done with one; the files do not depend on `jobs`
 // (each view is rendered by one context, and llvmpipe is deterministic). `progress(done)`
 // is called after each scene, under a lock. The first error stops the workers and is
 // rethrown.
