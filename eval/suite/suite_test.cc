@@ -193,6 +193,13 @@ TEST(Frames, RenderedOnceThenReusedByTheRule) {
     EXPECT_TRUE(second.reused);
     EXPECT_EQ(cv::norm(first.image, second.image, cv::NORM_INF), 0.0);
   }
+  // Drawn by another version of the renderer (render_version.h), or by one too old to
+  // say: rendered again, and then reused.
+  WriteFileAtomic(dir / frames[0].scene / "render_version.txt", "an older renderer");
+  EXPECT_FALSE(FramePreparer(dir).Prepare(frames[0]).reused);
+  EXPECT_TRUE(FramePreparer(dir).Prepare(frames[0]).reused);
+  fs::remove(dir / frames[0].scene / "render_version.txt");
+  EXPECT_FALSE(FramePreparer(dir).Prepare(frames[0]).reused);
   // Another value of one field: rendered again.
   FrameSpec brighter = frames[0];
   brighter.scene_json = brighter.SceneJson();
@@ -327,14 +334,18 @@ TEST(EvaluateFrames, OracleGivesCeilingsToFaceMethodsAndTheLossToEvery) {
   EXPECT_FALSE(methods.at("felzenszwalb").oracle->ceilings.has_value());
   for (const auto& [m, mr] : methods) {
     ASSERT_TRUE(mr.oracle.has_value()) << m;
-    // One loss per scored object, in the objects' order; its parts sum to 1 - IoU
-    // (Clipper's 1/1024 px rounding: 1e-5 on objects of at least 200 px^2).
+    // One loss per scored object, in the objects' order; its parts sum to 1 - IoU up to
+    // Clipper's rounding: each operation rounds the vertices it makes to 1/1024 px, which
+    // moves an area by up to about (length of the cut edges) / 2048 px^2, e.g. 1 px^2, or 5e-5
+    // of the union, on a 20 000 px^2 wall cut along 2 000 px of region edges (1.1e-5 seen).
+    // A part missing or counted twice is far more: 1 px^2 of the smallest scored object
+    // (200 px^2) is 5e-3.
     size_t k = 0;
     for (const ObjectScore& o : mr.regions.objects) {
       if (!o.excluded.empty()) continue;
       ASSERT_LT(k, mr.oracle->loss.size()) << m;
       EXPECT_EQ(mr.oracle->loss[k].id, o.id);
-      EXPECT_NEAR(mr.oracle->loss[k].shares.Sum(), 1.0 - o.matched_iou, 1e-5) << m;
+      EXPECT_NEAR(mr.oracle->loss[k].shares.Sum(), 1.0 - o.matched_iou, 1e-4) << m;
       ++k;
     }
     EXPECT_EQ(k, mr.oracle->loss.size()) << m;

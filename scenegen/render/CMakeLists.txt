@@ -2,6 +2,9 @@
 lineseg_add_library(scenegen_render
   SOURCES renderer.cc shaders.cc projection.cc camera_effects.cc
   DEPS lineseg_core lineseg_scenegen_world glm::glm PkgConfig::OSMESA ${OpenCV_LIBS})
+# The camera noise's sqrt vectorizes only when it need not set errno (its argument is never
+# negative there, and nothing in the file reads errno).
+set_source_files_properties(camera_effects.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 lineseg_add_test(scenegen/render SOURCES projection_test.cc camera_effects_test.cc
                  DEPS lineseg_scenegen_render LABELS unit)

@@ -9,6 +9,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 
@@ -58,36 +59,107 @@ class GammaQuantizer {
   std::array<uint8_t, kBins> bin_level_;
 };
 
-}  // namespace
+// The ziggurat's layers (camera_effects.h): x_0 .. x_128 and f(x_i), in double.
+constexpr int kLayers = 128;
+constexpr double kTailStart = 3.442619855899;       // r = x_1
+constexpr double kLayerArea = 9.91256303526217e-3;  // v
 
-GaussianSource::GaussianSource(uint64_t seed) : rng_(seed) {}
+struct Ziggurat {
+  double x[kLayers + 1], f[kLayers + 1];
+  float scale[kLayers], inner[kLayers];
+  Ziggurat() {
+    auto density = [](double t) { return std::exp(-0.5 * t * t); };
+    x[0] = kLayerArea / density(kTailStart);
+    x[1] = kTailStart;
+    for (int i = 1; i < kLayers - 1; ++i) {
+      x[i + 1] = std::sqrt(-2.0 * std::log(kLayerArea / x[i] + density(x[i])));
+    }
+    x[kLayers] = 0.0;
+    for (int i = 0; i <= kLayers; ++i) f[i] = density(x[i]);
+    for (int i = 0; i < kLayers; ++i) {
+      scale[i] = static_cast<float>(x[i] / 16777216.0);
+      // Rounded down, so that the fast test never accepts a z beyond the exact x_{i+1}.
+      inner[i] = std::nextafter(static_cast<float>(x[i + 1]), 0.0f);
+    }
+  }
+};
 
-uint64_t NoiseRowSeed(uint64_t noise_seed, int row) {
-  // SplitMix64's finalizer over seed + (row + 1) * golden ratio: nearby seeds and rows give
-  // unrelated Mersenne Twister states.
-  uint64_t z = noise_seed + (static_cast<uint64_t>(row) + 1) * 0x9e3779b97f4a7c15ull;
+const Ziggurat& Layers() {
+  static const Ziggurat z;
+  return z;
+}
+
+uint64_t SplitMix64(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
 }
 
-float GaussianSource::Next() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
+double Uniform01Open(uint64_t& state) {  // in (0, 1), 53 bits
+  return (static_cast<double>(SplitMix64(state) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+}
+
+// The rare paths of a draw whose fast test failed: the tail (layer 0) or the wedge test,
+// then fresh draws until one is accepted. The state goes in and out by value, so the
+// caller's stays in a register.
+struct RareDraw {
+  float value;
+  uint64_t state;
+};
+RareDraw DrawRare(uint32_t bits, uint64_t state) {
+  const Ziggurat& t = Layers();
+  for (;;) {
+    const int i = bits & 127;
+    const double sign = (bits & 128) ? -1.0 : 1.0;
+    const double z = static_cast<double>(bits >> 8) * (t.x[i] / 16777216.0);
+    if (z < t.x[i + 1]) return {static_cast<float>(sign * z), state};
+    if (i == 0) {  // the tail beyond r
+      double a, b;
+      do {
+        a = -std::log(Uniform01Open(state)) / kTailStart;
+        b = -std::log(Uniform01Open(state));
+      } while (b + b < a * a);
+      return {static_cast<float>(sign * (kTailStart + a)), state};
+    }
+    // The wedge between the inner rectangle and the curve.
+    if (t.f[i] + Uniform01Open(state) * (t.f[i + 1] - t.f[i]) < std::exp(-0.5 * z * z)) {
+      return {static_cast<float>(sign * z), state};
+    }
+    bits = static_cast<uint32_t>(SplitMix64(state));
   }
-  // Box-Muller in float (a third of the double cost; a camera's noise needs no more): 24
-  // random bits each, u1 in (0, 1] so log(u1) is finite (the largest |n| is then
-  // sqrt(-2 ln 2^-24) = 5.8), u2 in [0, 1).
-  constexpr float kTwoPowMinus24 = 1.0f / 16777216.0f;
-  const uint64_t bits = rng_();
-  const float u1 = (static_cast<float>(bits >> 40) + 1.0f) * kTwoPowMinus24;
-  const float u2 = static_cast<float>((bits >> 16) & 0xffffff) * kTwoPowMinus24;
-  const float r = std::sqrt(-2.0f * std::log(u1));
-  const float phi = 2.0f * static_cast<float>(M_PI) * u2;
-  spare_ = r * std::sin(phi);
-  has_spare_ = true;
-  return r * std::cos(phi);
+}
+
+}  // namespace
+
+void GaussianSource::Fill(float* out, int n) {
+  const Ziggurat& t = Layers();
+  uint64_t state = state_;
+  for (int k = 0; k < n; k += 2) {
+    const uint64_t both = SplitMix64(state);
+    for (int half = 0; half < 2 && k + half < n; ++half) {
+      const uint32_t bits = static_cast<uint32_t>(both >> (32 * half));
+      const int layer = bits & 127;
+      const float z = static_cast<float>(bits >> 8) * t.scale[layer];
+      if (z < t.inner[layer]) {
+        out[k + half] = (bits & 128) ? -z : z;
+      } else {
+        const RareDraw r = DrawRare(bits, state);
+        out[k + half] = r.value;
+        state = r.state;
+      }
+    }
+  }
+  state_ = state;
+}
+
+uint64_t NoiseRowSeed(uint64_t noise_seed, int row) {
+  // SplitMix64's finalizer over seed + (row + 1) * golden ratio: nearby seeds and rows give
+  // unrelated streams.
+  uint64_t z = noise_seed + (static_cast<uint64_t>(row) + 1) * 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
 }
 
 bool CheckCameraEffects(const CameraEffects& e, std::string* error) {
@@ -113,28 +185,20 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
   // scheduled.
   const double cu = 0.5 * (w - 1), cv_ = 0.5 * (h - 1);
   const double r2_corner = std::max(cu * cu + cv_ * cv_, 1e-12);
-  // 1 + 2: exposure and vignetting.
-  cv::Mat x(h, w, CV_32FC3);
-  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
-    for (int j = rows.start; j < rows.end; ++j) {
-      const cv::Vec3f* in = radiance_bgr32f.ptr<cv::Vec3f>(j);
-      cv::Vec3f* out = x.ptr<cv::Vec3f>(j);
-      for (int i = 0; i < w; ++i) {
-        const double r2 = (i - cu) * (i - cu) + (j - cv_) * (j - cv_);
-        const float gain =
-            static_cast<float>(effects.exposure * (1.0 - effects.vignetting * r2 / r2_corner));
-        out[i] = in[i] * gain;
-      }
+  // 1 + 2: exposure and vignetting of row j into out (3 w floats).
+  auto scale_row = [&](int j, float* out) {
+    const float* in = radiance_bgr32f.ptr<float>(j);
+    const double dy2 = (j - cv_) * (j - cv_);
+    for (int i = 0; i < w; ++i) {
+      const double r2 = (i - cu) * (i - cu) + dy2;
+      const float gain =
+          static_cast<float>(effects.exposure * (1.0 - effects.vignetting * r2 / r2_corner));
+      for (int c = 0; c < 3; ++c) out[3 * i + c] = in[3 * i + c] * gain;
     }
-  });
+  };
 
-  // 3: blur.
-  if (effects.blur_sigma_px > 0.0f) {
-    cv::GaussianBlur(x, x, cv::Size(0, 0), effects.blur_sigma_px, effects.blur_sigma_px,
-                     cv::BORDER_REFLECT_101);
-  }
-
-  // 4: shot + read noise; 5 + 6: clip, gamma, quantization.
+  // 4: shot + read noise; 5 + 6: clip, gamma, quantization, of row j (p: 3 w floats, n:
+  // room for as many deviates), into the image.
   const bool noise = effects.shot_noise > 0.0f || effects.read_noise > 0.0f;
   const float shot2 = effects.shot_noise * effects.shot_noise;
   const float read2 = effects.read_noise * effects.read_noise;
@@ -147,19 +211,39 @@ cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& 
   }
   const GammaQuantizer* quantize = cached.get();
   cv::Mat image(h, w, CV_8UC3);
-  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
-    for (int j = rows.start; j < rows.end; ++j) {
-      float* p = x.ptr<float>(j);
-      if (noise) {
-        GaussianSource gauss(NoiseRowSeed(effects.noise_seed, j));
-        for (int k = 0; k < 3 * w; ++k) {
-          p[k] += std::sqrt(shot2 * std::max(0.0f, p[k]) + read2) * gauss.Next();
-        }
-      }
-      uint8_t* q = image.ptr<uint8_t>(j);
-      for (int k = 0; k < 3 * w; ++k) q[k] = (*quantize)(p[k]);
+  auto finish_row = [&](int j, float* p, float* n) {
+    if (noise) {
+      // The deviates first (scalar), then the arithmetic in a loop the compiler vectorizes.
+      GaussianSource(NoiseRowSeed(effects.noise_seed, j)).Fill(n, 3 * w);
+      for (int k = 0; k < 3 * w; ++k) p[k] += std::sqrt(shot2 * std::max(0.0f, p[k]) + read2) * n[k];
     }
-  });
+    uint8_t* q = image.ptr<uint8_t>(j);
+    for (int k = 0; k < 3 * w; ++k) q[k] = (*quantize)(p[k]);
+  };
+
+  if (effects.blur_sigma_px > 0.0f) {
+    // 3: the blur needs the whole scaled image.
+    cv::Mat x(h, w, CV_32FC3);
+    cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+      for (int j = rows.start; j < rows.end; ++j) scale_row(j, x.ptr<float>(j));
+    });
+    cv::GaussianBlur(x, x, cv::Size(0, 0), effects.blur_sigma_px, effects.blur_sigma_px,
+                     cv::BORDER_REFLECT_101);
+    cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+      std::vector<float> n(3 * static_cast<size_t>(w));
+      for (int j = rows.start; j < rows.end; ++j) finish_row(j, x.ptr<float>(j), n.data());
+    });
+  } else {
+    // Without a blur every step is per pixel: one pass a row through two row buffers
+    // (the arithmetic of the blurred path, without its blur).
+    cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+      std::vector<float> p(3 * static_cast<size_t>(w)), n(p.size());
+      for (int j = rows.start; j < rows.end; ++j) {
+        scale_row(j, p.data());
+        finish_row(j, p.data(), n.data());
+      }
+    });
+  }
 
   // 7: JPEG round trip.
   if (effects.jpeg_quality > 0) {

@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <opencv2/core.hpp>
-#include <random>
 #include <string>
 
 #include "scenegen/world/world.h"
@@ -34,18 +33,34 @@ bool CheckCameraEffects(const CameraEffects& effects, std::string* error);
 // Throws lineseg::Error when the input is not CV_32FC3 or CheckCameraEffects fails.
 cv::Mat ApplyCameraEffects(const cv::Mat& radiance_bgr32f, const CameraEffects& effects);
 
-// Standard normal deviates by the Box-Muller transform (float, one 64-bit draw per pair)
-// over a 64-bit Mersenne Twister (not std::normal_distribution, whose algorithm differs
-// between standard libraries). Deviates are bounded by 5.8 (24-bit uniforms).
+// Standard normal deviates by the ziggurat method (Marsaglia & Tsang, J. Stat. Softw. 5(8),
+// 2000; 128 layers) over SplitMix64 (Steele, Lea & Flood, OOPSLA 2014), not
+// std::normal_distribution, whose algorithm differs between standard libraries.
+//
+// Definition. f(x) = exp(-x^2 / 2) on x >= 0 is covered by 128 layers of equal area v: layer
+// 0 is the rectangle [0, r] x [0, f(r)] plus the tail x > r, layer i >= 1 the rectangle
+// [0, x_i] x [f(x_i), f(x_{i+1})], with x_1 = r, x_{i+1} = f^-1(v / x_i + f(x_i)), x_128 = 0,
+// x_0 = v / f(r) (r = 3.442619855899, v = 9.91256303526217e-3 make the top layer close).
+// A draw takes 32 random bits: 7 pick the layer i, 1 the sign, 24 a uniform u in [0, 1);
+// z = u x_i is returned when z < x_{i+1} (inside the layer's part under the curve: about
+// 98.8% of draws, one table look-up and one comparison). Otherwise, layer 0 samples the
+// tail (Marsaglia 1964: a = -ln(u1) / r, b = -ln(u2) until 2b > a^2, deviate r + a) and a
+// layer i >= 1 accepts z when a uniform height between f(x_i) and f(x_{i+1}) lies below
+// f(z); a rejected draw starts again with fresh bits. The result is N(0, 1) exactly up to
+// the 24-bit resolution of z within a layer (the tail is unbounded). Each 64-bit SplitMix64
+// output serves two draws (its low, then its high 32 bits; a rejected draw takes the low half
+// of a fresh output). About 1.7x faster than the float Box-Muller over a Mersenne Twister it
+// replaced (2026-12-24), which matters at 330 000 deviates a frame.
 class GaussianSource {
  public:
-  explicit GaussianSource(uint64_t seed);
-  float Next();
+  explicit GaussianSource(uint64_t seed) : state_(seed) {}
+  // Writes the next n deviates to out. A call with an odd n leaves the last half of its
+  // last output unused, so the sequence depends on how it is split into calls: one call a
+  // row, as ApplyCameraEffects does.
+  void Fill(float* out, int n);
 
  private:
-  std::mt19937_64 rng_;
-  float spare_ = 0.0f;
-  bool has_spare_ = false;
+  uint64_t state_;
 };
 
 // The seed of row `row`'s noise stream (a SplitMix64 hash of noise_seed and row).

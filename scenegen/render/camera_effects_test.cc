@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <opencv2/core/utility.hpp>
+#include <vector>
 
 #include "core/error.h"
 
@@ -138,18 +139,45 @@ TEST(ApplyCameraEffects, ResultDoesNotDependOnTheThreadCount) {
 }
 
 TEST(GaussianSource, HasUnitVarianceAndIsReproducible) {
-  GaussianSource g(5), h(5);
-  double sum = 0, sum2 = 0;
   constexpr int kN = 200000;
-  for (int k = 0; k < kN; ++k) {
-    const double x = g.Next();
-    ASSERT_EQ(x, h.Next());
+  std::vector<float> a(kN), b(kN);
+  GaussianSource(5).Fill(a.data(), kN);
+  GaussianSource(5).Fill(b.data(), kN);
+  EXPECT_EQ(a, b);
+  double sum = 0, sum2 = 0;
+  for (const float x : a) {
     sum += x;
-    sum2 += x * x;
+    sum2 += static_cast<double>(x) * x;
   }
   // Standard errors: mean 1 / sqrt(n) = 0.0022, variance sqrt(2 / n) = 0.0032; 5 of each.
   EXPECT_NEAR(sum / kN, 0.0, 0.011);
   EXPECT_NEAR(sum2 / kN, 1.0, 0.016);
+}
+
+TEST(GaussianSource, FollowsTheNormalDistributionInTheBodyAndTheTail) {
+  // P(|n| > t) = erfc(t / sqrt 2) at thresholds across the ziggurat's layers, its tail start
+  // r = 3.4426 and beyond; a wrong layer table or tail sampler moves these by far more than
+  // 5 standard errors sqrt(p (1 - p) / N). Also the sign is fair and the tail is unbounded.
+  constexpr int kN = 4000000;
+  std::vector<float> draws(kN);
+  GaussianSource(2026).Fill(draws.data(), kN);
+  const std::vector<double> thresholds = {0.1, 0.25, 0.5, 1.0, 1.5, 2.0,
+                                          2.5, 3.0, 3.442619855899, 4.0};
+  std::vector<int> beyond(thresholds.size(), 0);
+  int positive = 0, past_4_5 = 0;
+  for (const float x : draws) {
+    positive += x > 0;
+    past_4_5 += std::abs(x) > 4.5;
+    for (size_t t = 0; t < thresholds.size(); ++t) beyond[t] += std::abs(x) > thresholds[t];
+  }
+  for (size_t t = 0; t < thresholds.size(); ++t) {
+    const double p = std::erfc(thresholds[t] / std::sqrt(2.0));
+    EXPECT_NEAR(static_cast<double>(beyond[t]) / kN, p, 5 * std::sqrt(p * (1 - p) / kN))
+        << "P(|n| > " << thresholds[t] << ")";
+  }
+  EXPECT_NEAR(static_cast<double>(positive) / kN, 0.5, 5 * 0.5 / std::sqrt(kN));
+  // Expected 4e6 * erfc(4.5 / sqrt 2) = 27 deviates beyond 4.5: a bounded tail gives none.
+  EXPECT_GT(past_4_5, 5);
 }
 
 TEST(ApplyCameraEffects, JpegQualityChangesTheBytes) {
