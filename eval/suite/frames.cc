@@ -10,6 +10,7 @@
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "scenegen/groundtruth/groundtruth.h"
+#include "scenegen/render/render_version.h"
 #include "scenegen/render/renderer.h"
 #include "scenegen/scene/scene.h"
 #include "scenegen/scene/scene_facts.h"
@@ -272,12 +273,15 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& spec) {
   const bool store = !frames_dir_.empty();
   const fs::path dir = store ? frames_dir_ / FrameDirName(frame) : fs::path();
   const fs::path scene_file = dir / "scene.json";
+  const fs::path version_file = dir / "render_version.txt";
   if (store && fs::exists(scene_file)) {
     Json stored;
     bool same = false;
     try {
+      // The same scene drawn by the same renderer (render_version.h).
       stored = ParseJson(ReadFile(scene_file), scene_file.string());
-      same = stored == frame.scene_json;
+      same = stored == frame.scene_json && fs::exists(version_file) &&
+             ReadFile(version_file) == scenegen::kRenderVersion;
     } catch (const std::exception&) {
       same = false;  // unreadable: render again
     }
@@ -310,6 +314,7 @@ PreparedFrame FramePreparer::Prepare(const FrameSpec& spec) {
   WriteImage(dir / "image.png", view.image);
   WriteImage(dir / "ids.png", view.ids);
   scenegen::WriteGroundTruth(dir / "gt.json", gt);
+  WriteFileAtomic(version_file, scenegen::kRenderVersion);
   WriteJsonFile(scene_file, frame.scene_json);
   p.gt = std::move(gt);
   return p;

@@ -13,11 +13,14 @@
 //   ids.png    16-bit instance ids (0 = nothing), for overlays
 //   gt.json    lineseg.gt/1 with the effective lighting (scenegen/groundtruth/gt_io.h)
 //   scene.json the normalized scene JSON the files were rendered from
+//   render_version.txt  the renderer that drew them (scenegen/render/render_version.h)
 // Reuse rule: a frame folder is reused (not rendered again) exactly when its scene.json
-// parses and equals the frame's normalized scene JSON; its image.png and gt.json must then
+// parses and equals the frame's normalized scene JSON and its render_version.txt is this
+// build's kRenderVersion; its image.png and gt.json must then
 // be readable, else Error naming the file (delete the folder to re-render). A folder whose
 // scene.json differs or is absent is rendered again and overwritten (each file atomically).
-// So an edited scene file, a new --set or a new sweep value never reuses stale pixels.
+// So an edited scene file, a new --set, a new sweep value or a new renderer never reuses
+// stale pixels.
 
 #include <filesystem>
 #include <memory>
