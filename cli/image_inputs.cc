@@ -1,7 +1,6 @@
 #include "cli/image_inputs.h"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <set>
 #include <sstream>
@@ -122,9 +121,7 @@ fs::path CommonRoot(const std::vector<fs::path>& roots) {
 bool IsImageFileName(const fs::path& path) {
   static const std::set<std::string> kExtensions = {".jpg", ".jpeg", ".png", ".tif", ".tiff",
                                                     ".ppm", ".pgm",  ".pnm", ".bmp", ".exr"};
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return kExtensions.count(ext) > 0;
+  return kExtensions.count(LowercaseExtension(path)) > 0;
 }
 
 std::vector<ImageInput> ExpandImageInputs(const std::vector<std::string>& arguments,

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <algorithm>
@@ -87,6 +88,12 @@ void WriteFileAtomic(const fs::path& path, const std::string& contents) {
     fs::remove(tmp, ec);
     throw Error("cannot move " + tmp.string() + " to " + path.string() + ": " + ec.message());
   }
+}
+
+std::string LowercaseExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 std::vector<fs::path> ListFilesWithExtension(const fs::path& dir, const std::string& extension) {

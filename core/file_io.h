@@ -26,6 +26,10 @@ void EnsureWritableDirectory(const std::filesystem::path& dir);
 // its folder creatable and writable (created here). Throws Error naming the path otherwise.
 void CheckOutputFile(const std::filesystem::path& path);
 
+// The extension of `path` with its dot, in ASCII lower case ("a/B.JpG" -> ".jpg"; "" when
+// there is none): what the image readers and writers and the input listings compare.
+std::string LowercaseExtension(const std::filesystem::path& path);
+
 // The regular files in `dir` whose extension is `extension` (e.g. ".jpg"), sorted by path
 // for determinism. Empty when `dir` is empty or not a folder.
 std::vector<std::filesystem::path> ListFilesWithExtension(const std::filesystem::path& dir,

@@ -3,7 +3,6 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgproc.hpp>
@@ -132,9 +131,7 @@ void WriteImage(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
     throw Error("WriteImage: only 8 and 16 bit images are written (" + path.string() + ")");
   }
   EnsureWritableDirectory(path.parent_path());
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".png" && image.channels() != 2) {
+  if (LowercaseExtension(path) == ".png" && image.channels() != 2) {
     // PNG through libdeflate (core/png_encode.h): the same samples as OIIO's encoder wrote,
     // a fraction of the time (issue 15, bench/render_parts_bench "files").
     WriteFileAtomic(path, EncodePng(image.isContinuous() ? image : image.clone()));

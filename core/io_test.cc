@@ -56,6 +56,13 @@ TEST(FileIo, ListFilesWithExtensionIsSortedAndFiltered) {
   EXPECT_TRUE(ListFilesWithExtension(d / "missing", ".jpg").empty());
 }
 
+TEST(FileIo, LowercaseExtensionKeepsTheDotAndOnlyTheLastOne) {
+  EXPECT_EQ(LowercaseExtension("photos/P1020177.JPG"), ".jpg");
+  EXPECT_EQ(LowercaseExtension("a.b/C.Tar.Gz"), ".gz");
+  EXPECT_EQ(LowercaseExtension("dir.PNG/noext"), "");
+  EXPECT_EQ(LowercaseExtension(".hidden"), "");
+}
+
 TEST(FileIo, MissingFileNamesThePath) {
   try {
     ReadFile("/nonexistent/lineseg/file.json");

@@ -1,7 +1,5 @@
 #include "eval/datasets/line_dataset.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -14,9 +12,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool IsImageExtension(std::string ext) {
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+bool IsImageFile(const fs::path& path) {
+  const std::string ext = LowercaseExtension(path);
   return ext == ".jpg" || ext == ".jpeg" || ext == ".png";
 }
 
@@ -58,7 +55,7 @@ std::vector<LineDatasetImage> ReadLineDataset(const fs::path& dir) {
     const std::string stem = p.stem().string();
     if (p.extension() == ".lines") {
       lines[stem] = p;
-    } else if (IsImageExtension(p.extension().string())) {
+    } else if (IsImageFile(p)) {
       const auto [it, inserted] = images.emplace(stem, p);
       if (!inserted) {
         throw Error(p.string() + ": a second image named '" + stem + "' (also " +
