@@ -32,5 +32,5 @@ endif()
 lineseg_add_test(core
   SOURCES geometry_test.cc polygon_ops_test.cc io_test.cc binary_image_test.cc
           disjoint_sets_test.cc timer_test.cc process_test.cc option_table_test.cc
-          noise_test.cc progress_test.cc
+          noise_test.cc progress_test.cc parallel_for_each_test.cc
   DEPS lineseg_core)

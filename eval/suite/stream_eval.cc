@@ -2,16 +2,14 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdio>
-#include <exception>
 #include <fstream>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/parallel_for_each.h"
 #include "core/json_io.h"
 #include "core/version.h"
 #include "scenegen/render/renderer.h"
@@ -28,18 +26,12 @@ void EvaluateTasks(const std::vector<FrameSpec>& frames, const std::vector<Frame
                    const EvalOptions& options, const fs::path& frames_dir, const fs::path& out_dir,
                    int jobs, const std::function<void(const Json&)>& sink,
                    const std::function<void(int, int)>& progress) {
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
   std::mutex mutex;
-  std::exception_ptr error;
   int done = 0;
   const int total = static_cast<int>(tasks.size());
-  auto worker = [&] {
-    try {
-      FramePreparer preparer(frames_dir);
-      while (!stop) {
-        const size_t t = next++;
-        if (t >= tasks.size()) break;
+  ParallelForEachIndex(
+      tasks.size(), jobs, [&] { return FramePreparer(frames_dir); },
+      [&](FramePreparer& preparer, size_t t) {
         const FrameTask& task = tasks[t];
         const FrameResult fr =
             EvaluateFrame(preparer, frames.at(task.index), task.methods, options, out_dir);
@@ -49,22 +41,7 @@ void EvaluateTasks(const std::vector<FrameSpec>& frames, const std::vector<Frame
         for (const Json& r : records) sink(r);
         ++done;
         if (progress) progress(done, total);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
-  };
-  const int n = std::max(1, std::min<int>(jobs, std::max<int>(1, total)));
-  if (n == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int i = 0; i < n; ++i) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+      });
 }
 
 bool StreamedRunOptions::Check(std::string* error) const {

@@ -1,15 +1,15 @@
 #include "scenegen/views/views.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/parallel_for_each.h"
 #include "scenegen/groundtruth/groundtruth.h"
 
 namespace lineseg::scenegen {
@@ -70,44 +70,26 @@ RenderRunStats RenderScenesToFolder(const std::vector<LoadedScene>& scenes,
   stats.workers = std::max(1, std::min<int>(jobs, static_cast<int>(scenes.size())));
   PreferOneRasterThreadPerContext(stats.workers);  // before any context is made
   const auto t_start = Clock::now();
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
   std::mutex mutex;
-  std::exception_ptr error;
   size_t done = 0;
-  auto worker = [&] {
-    try {
-      Renderer renderer;  // this thread's context
-      {
+  ParallelForEachIndex(
+      scenes.size(), stats.workers,
+      [&] {
+        auto renderer = std::make_unique<Renderer>();  // this thread's context
         std::lock_guard<std::mutex> lock(mutex);
-        if (stats.gl_renderer.empty()) stats.gl_renderer = renderer.GlRenderer();
-      }
-      while (!stop) {
-        const size_t i = next++;
-        if (i >= scenes.size()) break;
+        if (stats.gl_renderer.empty()) stats.gl_renderer = renderer->GlRenderer();
+        return renderer;
+      },
+      [&](std::unique_ptr<Renderer>& renderer, size_t i) {
         const auto t0 = Clock::now();
-        const SceneView view = RenderSceneView(renderer, scenes[i].scene);
+        const SceneView view = RenderSceneView(*renderer, scenes[i].scene);
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         WriteSceneView(out_dir / scenes[i].scene.name, view, scenes[i].json);
         std::lock_guard<std::mutex> lock(mutex);
         stats.compute_s += s;
         ++done;
         if (progress) progress(done);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
-  };
-  if (stats.workers == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int k = 0; k < stats.workers; ++k) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+      });
   stats.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return stats;
 }
