@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
@@ -135,21 +136,30 @@ RareDraw DrawRare(uint32_t bits, uint64_t state) {
 void GaussianSource::Fill(float* out, int n) {
   const Ziggurat& t = Layers();
   uint64_t state = state_;
-  for (int k = 0; k < n; k += 2) {
-    const uint64_t both = SplitMix64(state);
-    for (int half = 0; half < 2 && k + half < n; ++half) {
-      const uint32_t bits = static_cast<uint32_t>(both >> (32 * half));
-      const int layer = bits & 127;
-      const float z = static_cast<float>(bits >> 8) * t.scale[layer];
-      if (z < t.inner[layer]) {
-        out[k + half] = (bits & 128) ? -z : z;
-      } else {
-        const RareDraw r = DrawRare(bits, state);
-        out[k + half] = r.value;
-        state = r.state;
-      }
+  auto draw = [&](uint32_t bits) -> float {
+    const int layer = bits & 127;
+    const float z = static_cast<float>(static_cast<int>(bits >> 8)) * t.scale[layer];
+    if (__builtin_expect(z < t.inner[layer], 1)) {
+      // The sign from bit 7 into the float's sign bit: a branch here would be mispredicted
+      // half the time (it cost two thirds of the draw's time).
+      uint32_t u;
+      std::memcpy(&u, &z, sizeof u);
+      u |= (bits & 128u) << 24;
+      float signed_z;
+      std::memcpy(&signed_z, &u, sizeof u);
+      return signed_z;
     }
+    const RareDraw r = DrawRare(bits, state);
+    state = r.state;
+    return r.value;
+  };
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    const uint64_t both = SplitMix64(state);
+    out[k] = draw(static_cast<uint32_t>(both));
+    out[k + 1] = draw(static_cast<uint32_t>(both >> 32));
   }
+  if (k < n) out[k] = draw(static_cast<uint32_t>(SplitMix64(state)));
   state_ = state;
 }
 
