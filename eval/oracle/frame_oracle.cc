@@ -76,7 +76,12 @@ FrameOracle ComputeFrameOracle(const scenegen::GroundTruth& gt, const cv::Mat& i
   const PreprocessedImage pre = Preprocess(image, pre_options);
 
   PolygonStagesResult detected;
-  CheckReplay(actual, SegmentWithLines(actual.lines, pre, polygon_options->polygons, &detected));
+  // The merge's depth split used the frame the run reports (estimated on the same lines at
+  // this scale, before stage 9).
+  std::optional<DepthAxes> axes;
+  if (polygon_options->polygons.merge.depth_split > 0) axes = FrameDepthAxes(actual.manhattan);
+  CheckReplay(actual, SegmentWithLines(actual.lines, pre, polygon_options->polygons, &detected,
+                                       axes ? &*axes : nullptr));
   const ArrangementFaces detected_faces = FacesOf(detected);
 
   std::vector<LineSegment> gt_lines;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -187,6 +188,58 @@ TEST(EvidenceMerge, PooledBoundaryKeepsADoorWhoseFrameIsWeakInOnePlace) {
   // With the door's top as weak as its bottom, pooling merges it like the edges do.
   yuv(cv::Rect(74, 0, 6, 60)).setTo(cv::Scalar(137, 120, 136));
   EXPECT_EQ(SegmentFromLines(lines, yuv, o).regions.size(), 1u);
+}
+
+// One paint on three faces cut by two detected lines at x = 39.5 and 119.5 (the same surface
+// on both sides: merged across), the depth vanishing point v at the image centre (79.5,
+// 59.5), the horizon along x, the centre line along y. The margin 0.4 W = 64 px: the left
+// face's horizon span [-80, -40] reaches left, the right face's [40, 80] right, the middle
+// face's [-40, 40] (and [-60, 60] on the centre line) reaches nothing: the two side walls
+// of a corridor and its end.
+TEST(EvidenceMerge, DepthSplitKeepsTheTwoSideWallsApart) {
+  const cv::Mat yuv = AddNoise(cv::Mat(kHeight, kWidth, CV_8UC3, cv::Scalar(140, 120, 136)));
+  const std::vector<LineSegment> lines = {{Vec2(39.5, -0.5), Vec2(39.5, kHeight - 0.5)},
+                                          {Vec2(119.5, -0.5), Vec2(119.5, kHeight - 0.5)}};
+  DepthAxes axes;
+  axes.origin = Vec2(79.5, 59.5);
+  for (const bool pooled : {false, true}) {
+    PolygonStagesOptions o = Evidence();
+    o.merge.pool_boundaries = pooled;
+    const PolygonStagesResult plain = SegmentFromLines(lines, yuv, o, &axes);
+    ASSERT_EQ(plain.faces.size(), 3u);
+    EXPECT_EQ(plain.regions.size(), 1u) << "pooled " << pooled;  // depth_split 0: off
+    o.merge.depth_split = 0.4;
+    EXPECT_EQ(SegmentFromLines(lines, yuv, o).regions.size(), 1u);  // no frame: off
+    const PolygonStagesResult split = SegmentFromLines(lines, yuv, o, &axes);
+    ASSERT_EQ(split.regions.size(), 2u) << "pooled " << pooled;
+    // The end joins one side wall; the other side wall (40 px wide) stays apart.
+    EXPECT_EQ(std::min(split.regions[0].pixel_count, split.regions[1].pixel_count),
+              40 * kHeight);
+    // A margin past the side walls' reach (0.6 W = 96 px) lets them join again.
+    o.merge.depth_split = 0.6;
+    EXPECT_EQ(SegmentFromLines(lines, yuv, o, &axes).regions.size(), 1u);
+  }
+}
+
+TEST(EvidenceMerge, FaceSpansAreTheAxesCrossings) {
+  // A 10 x 10 square with v at its centre, and a square the axes miss. The centre line
+  // points down and right at 45 degrees: it crosses the first square's corners.
+  const Ring square = {Vec2(0, 0), Vec2(10, 0), Vec2(10, 10), Vec2(0, 10)};
+  const Ring away = {Vec2(20, 20), Vec2(30, 20), Vec2(30, 30), Vec2(20, 30)};
+  DepthAxes axes;
+  axes.origin = Vec2(5, 5);
+  axes.centre = Vec2(1, 1).normalized();
+  const std::vector<FaceSpans> spans =
+      MeasureFaceSpans({{FaceId(0), square, 100.0}, {FaceId(1), away, 100.0}}, axes);
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_DOUBLE_EQ(spans[0].horizon.t0, -5.0);
+  EXPECT_DOUBLE_EQ(spans[0].horizon.t1, 5.0);
+  EXPECT_NEAR(spans[0].centre.t0, -5.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(spans[0].centre.t1, 5.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(spans[1].horizon.Empty());
+  EXPECT_FALSE(spans[1].centre.Empty());  // the diagonal runs through it
+  EXPECT_NEAR(spans[1].centre.t0, 15.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(spans[1].centre.t1, 25.0 * std::sqrt(2.0), 1e-12);
 }
 
 TEST(EvidenceMerge, NeedsTheEdgeSteps) {

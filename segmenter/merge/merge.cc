@@ -28,6 +28,7 @@ bool MergeOptions::Check(std::string* error) const {
   LINESEG_OPTION_IN("merge", noise_factor, 0.0, 20.0);
   LINESEG_OPTION_IN("merge", max_region_distance, 0.0, 500.0);
   LINESEG_OPTION_IN("merge", max_supported_step, 0.0, 500.0);
+  LINESEG_OPTION_IN("merge", depth_split, 0.0, 10.0);
   LINESEG_OPTION_NESTED(step);
   return true;
 }
@@ -96,25 +97,42 @@ Candidates CollectCandidates(const Arrangement& arrangement, const std::vector<c
   return c;
 }
 
-// Regions being grown: union-find over the faces, with each root's colour sum, pixel count
-// and internal difference Int(C) (the largest w merged into it).
+// Regions being grown: union-find over the faces, with each root's colour sum, pixel count,
+// internal difference Int(C) (the largest w merged into it) and horizon span (depth split).
 struct GrowingRegions {
-  explicit GrowingRegions(const std::vector<FaceStats>& stats)
-      : sets(static_cast<int>(stats.size())), internal(stats.size(), 0.0) {
+  GrowingRegions(const std::vector<FaceStats>& stats, const std::vector<FaceSpans>* spans,
+                 double split_margin)
+      : sets(static_cast<int>(stats.size())), internal(stats.size(), 0.0),
+        span(spans ? *spans : std::vector<FaceSpans>()), margin(split_margin) {
     for (const FaceStats& s : stats) sum.push_back(s.sum), count.push_back(s.count);
+    if (span.size() != stats.size()) span.clear();
   }
   int Unite(int ra, int rb) {
     const int root = sets.Unite(ra, rb), other = root == ra ? rb : ra;
     sum[root] += sum[other];
     count[root] += count[other];
+    if (!span.empty()) {
+      span[root].horizon.Add(span[other].horizon);
+      span[root].centre.Add(span[other].centre);
+    }
     return root;
   }
   Eigen::Vector3d Mean(int root) const { return sum[root] / static_cast<double>(count[root]); }
+  // The depth split: would the union of roots ra and rb reach beyond the margin along two
+  // or more of the four half-axes from the depth vanishing point?
+  bool SplitForbids(int ra, int rb) const {
+    if (span.empty() || margin <= 0) return false;
+    AxisSpan h = span[ra].horizon, c = span[ra].centre;
+    h.Add(span[rb].horizon), c.Add(span[rb].centre);
+    return (h.t0 < -margin) + (h.t1 > margin) + (c.t0 < -margin) + (c.t1 > margin) >= 2;
+  }
 
   DisjointSets sets;
   std::vector<Eigen::Vector3d> sum;
   std::vector<int64_t> count;
   std::vector<double> internal;
+  std::vector<FaceSpans> span;  // per root; empty when the depth split is off
+  double margin = 0.0;            // depth_split * W [px]
 };
 
 // The main pass, in ascending w: two regions merge when w is within both tolerances
@@ -130,6 +148,7 @@ void MergeMainPass(const std::vector<Candidate>& main, const MergeOptions& optio
     const int ra = g->sets.Find(c.fa), rb = g->sets.Find(c.fb);
     if (ra == rb) continue;
     if (c.w > std::max(options.min_step, std::min(tolerance(ra), tolerance(rb)))) continue;
+    if (g->SplitForbids(ra, rb)) continue;
     if (colour_guard && g->count[ra] > 0 && g->count[rb] > 0 &&
         ColourDistance(g->Mean(ra), g->Mean(rb), options) > options.max_region_distance) {
       continue;
@@ -296,6 +315,7 @@ void MergePooledPass(const Arrangement& arrangement, const std::vector<char>& in
     if (PooledSupportedStep(*b, options) > options.max_supported_step) continue;
     const int ra = regions.RootOfSlot(top.x), rb = regions.RootOfSlot(top.y);
     if (top.w > std::max(options.min_step, std::min(tolerance(ra), tolerance(rb)))) continue;
+    if (g->SplitForbids(ra, rb)) continue;
     if (colour_guard && g->count[ra] > 0 && g->count[rb] > 0 &&
         ColourDistance(g->Mean(ra), g->Mean(rb), options) > options.max_region_distance) {
       continue;
@@ -340,7 +360,8 @@ void AttachUnassignedFaces(const std::vector<Candidate>& other,
 }
 
 MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<FaceStats>& stats,
-                            const MergeOptions& options, const std::vector<EdgeStep>& steps) {
+                            const MergeOptions& options, const std::vector<EdgeStep>& steps,
+                            const std::vector<FaceSpans>* spans, int image_width) {
   const int n = static_cast<int>(stats.size());
   // In the main pass: kept faces, and failed faces when included.
   std::vector<char> in_main(n, 0);
@@ -348,7 +369,8 @@ MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<Fa
     in_main[f] = stats[f].kept || (options.include_failed_faces && !stats[f].too_small);
   }
   const Candidates candidates = CollectCandidates(arrangement, in_main, options, steps);
-  GrowingRegions regions(stats);
+  GrowingRegions regions(stats, options.depth_split > 0 ? spans : nullptr,
+                         options.depth_split * image_width);
   MergeResult result;
   if (options.pool_boundaries) {
     MergePooledPass(arrangement, in_main, steps, options, &regions, &result);
@@ -370,14 +392,15 @@ MergeResult MergeByEvidence(const Arrangement& arrangement, const std::vector<Fa
 }  // namespace
 
 MergeResult MergeFaces(const Arrangement& arrangement, const std::vector<FaceStats>& stats,
-                       const MergeOptions& options, const std::vector<EdgeStep>* steps) {
+                       const MergeOptions& options, const std::vector<EdgeStep>* steps,
+                       const std::vector<FaceSpans>* spans, int image_width) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   if (options.rule == MergeRule::kEvidence) {
     if (!steps || static_cast<int>(steps->size()) != arrangement.NumEdges()) {
       throw Error("MergeFaces: the evidence rule needs one edge step per edge (MeasureEdgeSteps)");
     }
-    return MergeByEvidence(arrangement, stats, options, *steps);
+    return MergeByEvidence(arrangement, stats, options, *steps, spans, image_width);
   }
   const int n = static_cast<int>(stats.size());
   // Candidate edges: both faces bounded, kept and distinct; the edge unsupported.

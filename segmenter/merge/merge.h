@@ -60,7 +60,31 @@
 // changes; a face with no assigned neighbour left becomes a region of its own. So with the
 // evidence rule no face is left in no region unless attach_small_faces is off.
 // O(E log E) for the sort, O(E alpha(F)) for the unions (E edges, F faces).
-
+//
+// The depth split (depth_split > 0, issue 11; off by default; evidence rule only): where
+// two surfaces of one paint meet at an edge no line separates (a wall and the ceiling, the
+// two side walls through the small faces at the corridor's end, where tau(C) is large and
+// every step is small), the merge joins them. The Manhattan frame tells them apart before
+// any colour does. Two lines through the depth vanishing point v (Manhattan direction 1):
+// the horizon (the image of the camera's plane spanned by the depth and the lateral
+// directions) and the centre line from v towards the vertical vanishing point (the image of
+// the camera's plane spanned by the depth and the vertical directions). A side wall is
+// parallel to the second plane and the floor and the ceiling to the first, so in the image a
+// side wall crosses only the horizon, on its own side of v (left wall t < 0, right wall
+// t > 0), and the floor and the ceiling only the centre line, below and above v; only
+// surfaces facing the depth direction (the end wall around v, its door) cross both, near
+// v at the corridor's end. Each face's span along an axis is the interval [t0, t1] of
+//   t = (p - v) . u,  u the axis's unit direction,
+// over the points p where the axis crosses the face (empty when it misses the face), a
+// region's span the hull of its faces' spans; the region "reaches" a half-axis (left, right,
+// up, down) when its span passes beyond m = depth_split * W on that side (W the image
+// width). No merge (main pass, pooled pass) makes a region that reaches two half-axes or
+// more: a side wall reaches one, the floor one, the ceiling one, the faces at the corridor's
+// end none, and a wall joined with the other side wall, the floor or the ceiling two. (A face
+// that reaches two by itself stays a region of its own; the attach pass of small faces
+// ignores the rule.) Needs the frame: without face spans the rule is off. O(1) per merge.
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -123,6 +147,9 @@ struct MergeOptions {
   // Attach faces that took no part in the merge to their closest-coloured neighbour
   // region afterwards (true), or leave them in no region (false).
   bool attach_small_faces = true;
+  // The depth split's margin m / W (above) [fraction of the image width]; 0 (default) is
+  // off. Range [0, 10]. The preset's 0.075 was chosen on the training seeds and scenes/.
+  double depth_split = 0.0;
 
   bool Check(std::string* error) const;
 };
@@ -138,14 +165,30 @@ struct MergeResult {
   int64_t unassigned_pixels = 0;
 };
 
+// An interval t0 <= t1 along an axis [px]; empty (t0 > t1) when the axis misses the face.
+struct AxisSpan {
+  double t0 = std::numeric_limits<double>::infinity();
+  double t1 = -std::numeric_limits<double>::infinity();
+  bool Empty() const { return t0 > t1; }
+  void Add(double t) { t0 = std::min(t0, t), t1 = std::max(t1, t); }
+  void Add(const AxisSpan& o) { t0 = std::min(t0, o.t0), t1 = std::max(t1, o.t1); }
+};
+
+// A face's spans along the two axes through the depth vanishing point (the depth split).
+struct FaceSpans {
+  AxisSpan horizon, centre;
+};
+
 double ColourDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       const MergeOptions& options);
 
 // Merges the faces. `steps` (one per edge, MeasureEdgeSteps) is required by the evidence
-// rule and ignored by the paper's. Throws Error on bad options or missing steps.
+// rule and ignored by the paper's. `spans` (one per face, or null: the depth split off) and
+// `image_width` are for the depth split. Throws Error on bad options or missing steps.
 MergeResult MergeFaces(const Arrangement& arrangement, const std::vector<FaceStats>& stats,
                        const MergeOptions& options,
-                       const std::vector<EdgeStep>* steps = nullptr);
+                       const std::vector<EdgeStep>* steps = nullptr,
+                       const std::vector<FaceSpans>* spans = nullptr, int image_width = 0);
 
 // w(e) of the evidence rule for one edge step (+inf without samples).
 double StepWeight(const EdgeStep& step, const MergeOptions& options);

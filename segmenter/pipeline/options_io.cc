@@ -228,6 +228,9 @@ std::vector<BoundOption> MergeFields(MergeOptions* me) {
            "evidence: faces failing stage 8 take part in the merge (else attached after)"),
       Bool("merge", "attach_small_faces", &me->attach_small_faces,
            "evidence: faces left out are attached to the closest-coloured neighbour"),
+      Number("merge", "depth_split", &me->depth_split, 0, 10, "image widths",
+             "evidence: no region reaches this far on both sides of the depth vanishing "
+             "point along the horizon (the frame before stage 9; 0: off)"),
   };
 }
 

@@ -54,16 +54,47 @@ void ScaleFrameToInput(const Vec2& s, ManhattanFrame* frame) {
   }
 }
 
-}  // namespace
-
-void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
-  if (!options.enabled) return;
-  ManhattanResult m = EstimateManhattanFrame(s->lines, s->width, s->height, options);
+void SetManhattanFrame(ManhattanResult m, Segmentation* s) {
   s->manhattan = std::move(m.frame);
   s->line_directions = std::move(m.segment_direction);
   s->manhattan_warning = std::move(m.warning);
   s->timing_ms.extra.emplace_back("manhattan", m.ms);
   s->timing_ms.total += m.ms;
+}
+
+// The frame on the processed image's lines, for the merge's depth split: the intrinsics
+// (input pixels) mapped to the processed pixels, x_p = (x_in + 0.5) s - 0.5 per axis, the
+// inverse of ScaleFrameToInput.
+ManhattanResult EstimateProcessedFrame(const std::vector<LineSegment>& lines,
+                                       const cv::Size& processed, const cv::Size& input,
+                                       ManhattanOptions options) {
+  const double sx = static_cast<double>(processed.width) / input.width;
+  const double sy = static_cast<double>(processed.height) / input.height;
+  options.fx *= sx, options.fy *= sy;
+  if (options.cx != 0 || options.cy != 0 || options.fx > 0) {
+    options.cx = (options.cx + 0.5) * sx - 0.5, options.cy = (options.cy + 0.5) * sy - 0.5;
+  }
+  return EstimateManhattanFrame(lines, processed.width, processed.height, options);
+}
+
+}  // namespace
+
+std::optional<DepthAxes> FrameDepthAxes(const std::optional<ManhattanFrame>& frame) {
+  if (!frame || !frame->horizon || !frame->image_points[1]) return std::nullopt;
+  const Eigen::Vector3d& h = *frame->horizon;  // a x + b y + c = 0, a^2 + b^2 = 1
+  const Eigen::Vector3d v0 = frame->K * frame->directions[0];
+  DepthAxes axes;
+  axes.origin = *frame->image_points[1];
+  axes.horizon = Vec2(h[1], -h[0]).normalized();
+  const Vec2 towards(v0[0] - v0[2] * axes.origin.x(), v0[1] - v0[2] * axes.origin.y());
+  if (towards.norm() < 1e-12) return std::nullopt;
+  axes.centre = towards.normalized();
+  return axes;
+}
+
+void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s) {
+  if (!options.enabled) return;
+  SetManhattanFrame(EstimateManhattanFrame(s->lines, s->width, s->height, options), s);
 }
 
 void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s) {
@@ -78,8 +109,9 @@ void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s) 
 
 Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
                               const PreprocessedImage& preprocessed,
-                              const PolygonStagesOptions& options, PolygonStagesResult* debug) {
-  PolygonStagesResult r = SegmentFromLines(lines, preprocessed.yuv, options);
+                              const PolygonStagesOptions& options, PolygonStagesResult* debug,
+                              const DepthAxes* axes) {
+  PolygonStagesResult r = SegmentFromLines(lines, preprocessed.yuv, options, axes);
   Segmentation s;
   s.width = preprocessed.yuv.cols;
   s.height = preprocessed.yuv.rows;
@@ -165,14 +197,29 @@ Segmentation SegmentImage(const cv::Mat& input, const PaperSegmenterOptions& opt
   const double ms_preprocess = MsSince(t);
 
   LineDetection detection = DetectPaperLines(pre.grey, options.lines, pre.yuv);
+  // The merge's depth split needs the frame before stage 9: estimated on the processed
+  // lines, and reused as the output's frame when the image was not downscaled (the same
+  // lines, size and options give the same frame).
+  std::optional<ManhattanResult> early;
+  std::optional<DepthAxes> axes;
+  if (options.polygons.merge.depth_split > 0 && options.manhattan.enabled) {
+    early = EstimateProcessedFrame(detection.segments, image.size(), input.size(),
+                                   options.manhattan);
+    axes = FrameDepthAxes(early->frame);
+  }
   PolygonStagesResult* polygons_debug = debug ? &debug->polygons : nullptr;
-  Segmentation s = SegmentWithLines(detection.segments, pre, options.polygons, polygons_debug);
+  Segmentation s = SegmentWithLines(detection.segments, pre, options.polygons, polygons_debug,
+                                    axes ? &*axes : nullptr);
   s.timing_ms.preprocess = ms_preprocess;
   s.timing_ms.edges = detection.ms_edges;
   s.timing_ms.lines = detection.ms_thinning + detection.ms_chains + detection.ms_fit;
 
   ScaleToInput(image.size(), input.cols, input.rows, &s);
-  AddManhattanFrame(options.manhattan, &s);
+  if (early && image.size() == input.size()) {
+    SetManhattanFrame(std::move(*early), &s);
+  } else {
+    AddManhattanFrame(options.manhattan, &s);
+  }
   if (options.manhattan.enabled) ClassifySegmentedRegions(options.semantics, &s);
   s.params = OptionsToJson(options);
   if (debug) {

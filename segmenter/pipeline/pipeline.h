@@ -89,7 +89,8 @@ Segmentation SegmentImage(const cv::Mat& image, const PaperSegmenterOptions& opt
 Segmentation SegmentWithLines(const std::vector<LineSegment>& lines,
                               const PreprocessedImage& preprocessed,
                               const PolygonStagesOptions& options,
-                              PolygonStagesResult* debug = nullptr);
+                              PolygonStagesResult* debug = nullptr,
+                              const DepthAxes* axes = nullptr);
 
 // The image a method processes: `input` itself, or downscaled (cv::INTER_AREA) to at most
 // max_megapixels, with *scale = processed width / input width (1 when not downscaled).
@@ -104,6 +105,11 @@ void ScaleToInput(const cv::Size& processed, int input_width, int input_height, 
 // options.enabled: sets manhattan, line_directions and manhattan_warning, and adds its time
 // as timing_ms.extra "manhattan" (and to total). Throws Error on bad options.
 void AddManhattanFrame(const ManhattanOptions& options, Segmentation* s);
+
+// The axes of the merge's depth split (polygon_stages.h, DepthAxes) from a frame: the
+// depth vanishing point v1 (direction 1), the horizon, and the line from v1 towards the
+// vertical vanishing point K d0 (finite or not); none without a finite v1 or a horizon.
+std::optional<DepthAxes> FrameDepthAxes(const std::optional<ManhattanFrame>& frame);
 // Gives every region of *s a class from s->manhattan (segmenter/semantics; position alone
 // when there is no frame) and adds its time as timing_ms.extra "semantics" (and to total).
 void ClassifySegmentedRegions(const SemanticsOptions& options, Segmentation* s);

@@ -1,5 +1,6 @@
 #include "segmenter/pipeline/polygon_stages.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/error.h"
@@ -15,10 +16,36 @@ bool PolygonStagesOptions::Check(std::string* error) const {
 
 namespace {
 
+// The span of a convex ring along the line through `origin` with unit direction `u`.
+AxisSpan RingSpan(const Ring& ring, const Vec2& origin, const Vec2& u) {
+  const Vec2 n(-u.y(), u.x());
+  AxisSpan span;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const Vec2& p = ring[i];
+    const Vec2& q = ring[(i + 1) % ring.size()];
+    const double sp = (p - origin).dot(n), sq = (q - origin).dot(n);
+    if (sp == 0) span.Add((p - origin).dot(u));
+    if ((sp < 0 && sq > 0) || (sp > 0 && sq < 0))
+      span.Add((p + (q - p) * (sp / (sp - sq)) - origin).dot(u));
+  }
+  return span;
+}
+
 }  // namespace
 
+std::vector<FaceSpans> MeasureFaceSpans(const std::vector<ConvexPolygon>& faces,
+                                        const DepthAxes& axes) {
+  std::vector<FaceSpans> spans(faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    spans[f].horizon = RingSpan(faces[f].ring, axes.origin, axes.horizon);
+    spans[f].centre = RingSpan(faces[f].ring, axes.origin, axes.centre);
+  }
+  return spans;
+}
+
 PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, const cv::Mat& yuv,
-                                     const PolygonStagesOptions& options) {
+                                     const PolygonStagesOptions& options,
+                                     const DepthAxes* axes) {
   std::string error;
   if (!options.Check(&error)) throw Error(error);
   if (yuv.empty() || yuv.type() != CV_8UC3) {
@@ -58,7 +85,10 @@ PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, cons
     const double noise_sigma = options.merge.noise_factor > 0 ? EstimateNoiseSigma(yuv) : 0.0;
     const std::vector<EdgeStep> steps =
         MeasureEdgeSteps(r.arrangement, yuv, options.merge.step, noise_sigma);
-    r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge, &steps);
+    std::vector<FaceSpans> spans;
+    if (axes && options.merge.depth_split > 0) spans = MeasureFaceSpans(r.faces, *axes);
+    r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge, &steps,
+                         spans.empty() ? nullptr : &spans, yuv.cols);
   } else {
     r.merge = MergeFaces(r.arrangement, r.homogeneity.stats, options.merge);
   }

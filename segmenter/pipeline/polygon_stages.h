@@ -48,8 +48,26 @@ struct PolygonStagesResult {
   double ms_merge = 0.0;          // stages 9 and 10
 };
 
-// Throws Error on invalid options or a yuv image that is not CV_8UC3.
+// The two axes through the depth vanishing point, in the image's pixel coordinates, for the
+// merge's depth split (segmenter/merge/merge.h): `origin` the depth vanishing point v,
+// `horizon` the horizon's unit direction, `centre` the unit direction from v towards the
+// vertical vanishing point (the image of the plane through the camera spanned by the
+// vertical and the depth directions).
+struct DepthAxes {
+  Vec2 origin = Vec2::Zero();
+  Vec2 horizon = Vec2::UnitX();
+  Vec2 centre = Vec2::UnitY();
+};
+
+// Each face's spans along the two axes (merge.h, FaceSpans): the extreme t = (p - v) . u over
+// the points p where the axis line crosses the face's ring. O(vertices).
+std::vector<FaceSpans> MeasureFaceSpans(const std::vector<ConvexPolygon>& faces,
+                                        const DepthAxes& axes);
+
+// Throws Error on invalid options or a yuv image that is not CV_8UC3. `axes` (or null) is
+// used only by merge.depth_split.
 PolygonStagesResult SegmentFromLines(const std::vector<LineSegment>& lines, const cv::Mat& yuv,
-                                     const PolygonStagesOptions& options);
+                                     const PolygonStagesOptions& options,
+                                     const DepthAxes* axes = nullptr);
 
 }  // namespace lineseg

@@ -33,6 +33,11 @@ PaperSegmenterOptions ImprovedSegmenterOptions() {
   merge.min_step = 6.0;
   merge.max_step = 30.0;
   merge.max_supported_step = 8.0;
+  // The depth split (merge.depth_split, merge.h): no region reaches beyond 0.075 W along
+  // two of the four half-axes from the depth vanishing point (a wall joined with the other
+  // side wall, the floor or the ceiling). Chosen on the training seeds 17 and the default
+  // suite among 0.03-0.25 (segmenter/MEASUREMENTS.md, "Issue 11, third round").
+  merge.depth_split = 0.075;
   // Stage 6 (issue 13): the bounded kinetic partition, K = 6. K chosen on the training
   // seeds (--random 40 --seed 17) and the default suite: the oracle ceiling on the detected
   // lines stays within 0.014 of the full arrangement's in every class, the actual IoU rises
