@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/process.h"
 
 namespace {
 
@@ -73,6 +74,7 @@ int RunHelp(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lineseg::KeepFreedMemoryForReuse();  // a frame's buffers without page faults (process.h)
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     PrintUsage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -1,5 +1,6 @@
 #include "core/process.h"
 
+#include <malloc.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -41,6 +42,15 @@ int RunProcess(const std::vector<std::string>& argv, const std::vector<std::stri
     throw Error(argv[0] + " " + argv[1] + " was killed by signal " +
                 std::to_string(WTERMSIG(status)));
   return WEXITSTATUS(status);
+}
+
+void KeepFreedMemoryForReuse() {
+#if defined(__GLIBC__)
+  // Setting either disables glibc's dynamic threshold, which starts at 128 kB and only grows
+  // as mmapped blocks are freed; the return values are ignored (0 under ASan).
+  mallopt(M_MMAP_THRESHOLD, kKeptBlockBytes);
+  mallopt(M_TRIM_THRESHOLD, kKeptTopBytes);
+#endif
 }
 
 }  // namespace lineseg
