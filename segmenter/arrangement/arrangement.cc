@@ -452,6 +452,21 @@ Vec2 ProjectOntoBorders(const Vec2& mean, const ImageRect& rect, double snap,
     if (l == 2) on_y1 = true;
     if (l == 3) on_x0 = true;
   }
+  // In an image at most 2 snap wide (or a cluster of crossings with both side borders, at
+  // most about a merge distance wide) the point is near both opposite borders, but a
+  // vertex can lie on one only: it keeps the nearer (the first on a tie) and leaves the
+  // other, whose edges would otherwise bend through it (fuzz finding 2026-12-24, a 1 x 449
+  // image whose outer face came out at -446.0 instead of -449).
+  auto keep_nearer = [&](bool* on_low, bool* on_high, double value, double low, double high,
+                         int low_line, int high_line) {
+    if (!*on_low || !*on_high) return;
+    const bool low_is_nearer = value - low <= high - value;
+    *(low_is_nearer ? on_high : on_low) = false;
+    const int dropped = low_is_nearer ? high_line : low_line;
+    lines->erase(std::remove(lines->begin(), lines->end(), dropped), lines->end());
+  };
+  keep_nearer(&on_x0, &on_x1, mean.x(), rect.x0, rect.x1, 3, 1);
+  keep_nearer(&on_y0, &on_y1, mean.y(), rect.y0, rect.y1, 0, 2);
   Vec2 p(std::clamp(mean.x(), rect.x0, rect.x1), std::clamp(mean.y(), rect.y0, rect.y1));
   if (on_y0) p.y() = rect.y0, lines->push_back(0);
   if (on_x1) p.x() = rect.x1, lines->push_back(1);

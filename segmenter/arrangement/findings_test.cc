@@ -53,7 +53,7 @@ TEST(FuzzFindings, EveryArrangementFindingValidates) {
                                        << " segments), K = " << hits << ": " << error;
     }
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 4);
 }
 
 // Two sets of the 100000-set planarity run (planarity_property_test.cc): lines through the
