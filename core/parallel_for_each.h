@@ -39,7 +39,7 @@ void ParallelForEachIndex(size_t count, int workers, MakeState make_state, Body 
       stop = true;
     }
   };
-  const size_t n = std::max<size_t>(1, std::min<size_t>(workers < 1 ? 1 : workers, count));
+  const size_t n = std::min<size_t>(std::max(workers, 1), count);  // count > 0 here
   if (n == 1) {
     worker();
   } else {

@@ -164,12 +164,10 @@ void GaussianSource::Fill(float* out, int n) {
 }
 
 uint64_t NoiseRowSeed(uint64_t noise_seed, int row) {
-  // SplitMix64's finalizer over seed + (row + 1) * golden ratio: nearby seeds and rows give
-  // unrelated streams.
-  uint64_t z = noise_seed + (static_cast<uint64_t>(row) + 1) * 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
+  // SplitMix64's output at state seed + row * golden ratio (the generator's own step, so
+  // seed + (row + 1) * golden ratio, finalized): nearby seeds and rows give unrelated streams.
+  uint64_t state = noise_seed + static_cast<uint64_t>(row) * 0x9e3779b97f4a7c15ull;
+  return SplitMix64(state);
 }
 
 bool CheckCameraEffects(const CameraEffects& e, std::string* error) {
