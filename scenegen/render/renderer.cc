@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -321,7 +322,9 @@ struct Renderer::Impl {
   std::vector<uint8_t> default_buffer;  // 1x1 RGBA: OSMesa needs a buffer; we draw to FBOs
   std::string gl_renderer, gl_version;
 
-  GLuint scene_program = 0, scene_program_sun = 0, shadow_program = 0;
+  // The scene program of each shaders::SceneVariant, linked when a frame first needs it.
+  std::array<GLuint, shaders::kNumSceneVariants> scene_programs{};
+  GLuint shadow_program = 0;
   GLuint vao = 0, vbo = 0, materials_ssbo = 0;
   // Main pass targets, recreated when the camera size changes.
   GLuint fbo = 0, radiance_texture = 0, id_texture = 0, depth_renderbuffer = 0;
@@ -341,7 +344,18 @@ struct Renderer::Impl {
   void EnsureShadowMap();
   void RenderShadowMap(size_t num_caster_vertices, const glm::dmat4& sun_clip_from_world);
   void UploadWorld(const World& world);
+  GLuint SceneProgram(const shaders::SceneVariant& variant);
 };
+
+GLuint Renderer::Impl::SceneProgram(const shaders::SceneVariant& variant) {
+  GLuint& program = scene_programs[variant.Index()];
+  if (program == 0) {
+    const std::string header = shaders::SceneFragmentHeader(variant);
+    program = LinkProgram(shaders::kSceneVertex, header.c_str(), shaders::kSceneFragment,
+                          "scene program");
+  }
+  return program;
+}
 
 void Renderer::Impl::CreateContext() {
   CheckGalliumDriver(std::getenv("GALLIUM_DRIVER"));
@@ -381,10 +395,6 @@ void Renderer::Impl::CreateContext() {
 }
 
 void Renderer::Impl::CreatePipeline() {
-  scene_program = LinkProgram(shaders::kSceneVertex, shaders::kSceneFragmentHeaderNoSun,
-                              shaders::kSceneFragment, "scene program");
-  scene_program_sun = LinkProgram(shaders::kSceneVertex, shaders::kSceneFragmentHeaderSun,
-                                  shaders::kSceneFragment, "scene program with sun");
   shadow_program =
       LinkProgram(shaders::kShadowVertex, "", shaders::kShadowFragment, "shadow program");
   glGenVertexArrays(1, &vao);
@@ -657,18 +667,36 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   glClearBufferuiv(GL_COLOR, 1, no_object);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
 
-  const GLuint p = sun ? im.scene_program_sun : im.scene_program;
-  glUseProgram(p);
-  SetViewUniforms(p, world, camera);
   glActiveTexture(GL_TEXTURE0 + shaders::kShadowMapUnit);
-  if (sun) {
-    SetSunUniforms(p, world.sun, sun_clip_from_world, sun_texel_m);
-    glBindTexture(GL_TEXTURE_2D, im.shadow_texture);
-  } else {
-    glBindTexture(GL_TEXTURE_2D, 0);
+  glBindTexture(GL_TEXTURE_2D, sun ? im.shadow_texture : 0);
+  // The faces in their order (so that ties of depth resolve as in one draw), in runs of
+  // one program each; each program gets its uniforms before its first run.
+  std::vector<shaders::SceneVariant> variant_of_material(world.materials.size());
+  for (size_t k = 0; k < world.materials.size(); ++k) {
+    const Material& m = world.materials[k];
+    const int kind = m.texture == TextureKind::kTiles       ? 1
+                     : m.texture == TextureKind::kWoodGrain ? 2
+                                                            : 0;
+    variant_of_material[k] = shaders::SceneVariant{sun, kind, m.gloss != 0.0f};
   }
-  glDrawArrays(GL_TRIANGLES, static_cast<GLint>(num_casters),
-               static_cast<GLsizei>(im.vertices.size() - num_casters));
+  std::array<bool, shaders::kNumSceneVariants> uniforms_set{};
+  for (size_t begin = num_casters; begin < im.vertices.size();) {
+    const shaders::SceneVariant& variant = variant_of_material[im.vertices[begin].material];
+    size_t end = begin + 3;
+    while (end < im.vertices.size() &&
+           variant_of_material[im.vertices[end].material].Index() == variant.Index()) {
+      end += 3;
+    }
+    const GLuint p = im.SceneProgram(variant);
+    glUseProgram(p);
+    if (!uniforms_set[variant.Index()]) {
+      SetViewUniforms(p, world, camera);
+      if (sun) SetSunUniforms(p, world.sun, sun_clip_from_world, sun_texel_m);
+      uniforms_set[variant.Index()] = true;
+    }
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(begin), static_cast<GLsizei>(end - begin));
+    begin = end;
+  }
   CheckGlError("rendering the view");
   glFinish();
   timing.draw = ms_since(t);

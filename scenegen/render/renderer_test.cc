@@ -210,6 +210,68 @@ TEST(Renderer, NearerQuadOccludesFartherOneInTheIdMask) {
   EXPECT_EQ(cv::norm(ids_near_first, ids_far_first, cv::NORM_INF), 0.0);
 }
 
+// The scene program is compiled per texture kind and gloss (shaders.h, SceneVariant), and
+// a frame is drawn in runs of one variant. The runs keep the faces' order: of two faces at
+// exactly the same depth, the one listed first is seen, as in a single draw. (Drawing the
+// variants one after another, flat before tiles, would show face 1 in both orders.)
+TEST(Renderer, FacesOfDifferentShaderVariantsKeepTheirOrderAtEqualDepth) {
+  const Camera c = TestCamera({0, 0, 1}, {1, 0, 1});
+  World world = OneMaterialWorld();  // material 0: flat, matte
+  Material tiles;
+  tiles.texture = TextureKind::kTiles;
+  tiles.gloss = 0.4f;
+  world.materials.push_back(tiles);  // material 1
+  world.lights.push_back({glm::dvec3(1.0, 0.0, 2.0), glm::vec3(1.0f), 2.0f, 3.0f});
+  const WorldFace flat =
+      MakeQuad({3, 0.5, 0.5}, {3, -0.5, 0.5}, {3, -0.5, 1.5}, {3, 0.5, 1.5}, 1, 0);
+  WorldFace tiled = flat;
+  tiled.object_id = 2;
+  tiled.material = 1;
+  for (const auto& [first, second] : {std::pair(tiled, flat), std::pair(flat, tiled)}) {
+    world.faces = {first, second};
+    const cv::Mat ids = SharedRenderer().Render(world, c, CameraEffects()).ids;
+    EXPECT_GT(cv::countNonZero(ids == first.object_id), 1000) << "face listed first";
+    EXPECT_EQ(cv::countNonZero(ids == second.object_id), 0) << "face listed second";
+  }
+}
+
+// Every variant compiles and shades: one quad per texture kind and gloss, with and without
+// the sun; each is seen, lit (brighter than the ambient term alone) and finite.
+TEST(Renderer, EveryShaderVariantDrawsItsFaces) {
+  const Camera c = TestCamera({0, 0, 1}, {1, 0, 1});
+  for (const bool sun : {false, true}) {
+    World world = OneMaterialWorld();
+    world.materials.clear();
+    world.ambient = glm::vec3(0.05f);
+    world.lights.push_back({glm::dvec3(1.5, 0.0, 1.0), glm::vec3(1.0f), 3.0f, 3.0f});
+    world.sun.enabled = sun;
+    world.sun.direction = glm::normalize(glm::dvec3(1.0, 0.2, -0.5));
+    world.sun.intensity = 1.0f;
+    for (const TextureKind kind :
+         {TextureKind::kFlat, TextureKind::kTiles, TextureKind::kWoodGrain}) {
+      for (const float gloss : {0.0f, 0.5f}) {
+        Material m;
+        m.texture = kind;
+        m.gloss = gloss;
+        m.noise_amplitude = 0.1f;
+        world.materials.push_back(m);
+        const int k = static_cast<int>(world.materials.size()) - 1;  // 0 .. 5, left to right
+        const double y0 = 1.2 - 0.4 * k;
+        world.faces.push_back(MakeQuad({3, y0, 0.6}, {3, y0 - 0.35, 0.6}, {3, y0 - 0.35, 1.4},
+                                       {3, y0, 1.4}, k + 1, k));
+      }
+    }
+    const RenderedView view = SharedRenderer().Render(world, c, CameraEffects());
+    for (int id = 1; id <= 6; ++id) {
+      const cv::Mat mask = view.ids == id;
+      ASSERT_GT(cv::countNonZero(mask), 500) << "face " << id << (sun ? ", sun" : "");
+      const cv::Scalar mean = cv::mean(view.radiance, mask);
+      EXPECT_GT(mean[1], 0.05 * 0.7 * 1.5) << "face " << id << (sun ? ", sun" : "");
+      EXPECT_TRUE(cv::checkRange(view.radiance)) << "face " << id;
+    }
+  }
+}
+
 TEST(Renderer, BackFacesAreInvisible) {
   // world.h: faces are one-sided, counter-clockwise seen from the front. Seen from x < 3
   // the quad below runs counter-clockwise (+y is to the camera's left), so it is visible;

@@ -29,9 +29,10 @@ void main() {
 }
 )GLSL";
 
-// Compiled twice: with "#define SUN 1" prepended (sun and shadow map) and without, so the
-// common sunless frame does not pay for the sun's code (llvmpipe runs both sides of a
-// branch over a SIMD batch more often than not).
+// Compiled per SceneVariant (shaders.h): SUN 1 adds the sun and its shadow map, so the
+// common sunless frame does not pay for the sun's code; KIND selects the texture and
+// GLOSSY 0 drops the specular lobe (llvmpipe runs both sides of a branch over a SIMD batch
+// more often than not).
 const char* const kSceneFragment = R"GLSL(
 struct Material {
   vec4 albedo_kind;          // rgb albedo, texture kind (0 flat, 1 tiles, 2 wood grain)
@@ -105,26 +106,25 @@ float GroutCoverage(vec2 t, float g) {
 
 vec3 Albedo(Material m, vec2 uv) {
   vec3 albedo = m.albedo_kind.rgb;
-  int kind = int(m.albedo_kind.w + 0.5);
   float noise_amplitude = m.grout_noise.w;
-  if (kind == 1) {  // tiles
-    float tile = m.tile_grout_gloss_shin.x;
-    float grout = m.tile_grout_gloss_shin.y;
-    vec2 t = uv / tile;
-    // Each tile gets its own slight shade; the noise amplitude scales it.
-    float shade = 2.0 * Hash(ivec2(floor(t)), 7u) - 1.0;
-    vec3 tile_albedo = albedo * (1.0 + noise_amplitude * (0.5 * shade + 0.5 * PaintNoise(uv)));
-    albedo = mix(tile_albedo, m.grout_noise.rgb, GroutCoverage(t, 0.5 * grout / tile));
-  } else if (kind == 2) {  // wood grain: wavy streaks running along v
-    float warp = 0.8 * sin(uv.y * 2.1 + uv.x * 3.0) + 2.5 * ValueNoise(vec2(uv.x * 6.0, uv.y * 0.7), 3u);
-    float rings = 0.5 + 0.5 * sin(uv.x * 55.0 + warp * 3.0);
-    float streak = pow(rings, 3.0);
-    float fine = ValueNoise(vec2(uv.x * 160.0, uv.y * 2.0), 4u);
-    albedo *= 0.78 + 0.22 * (1.0 - streak) + 0.08 * (fine - 0.5);
-    albedo *= 1.0 + noise_amplitude * PaintNoise(uv);
-  } else {  // flat paint
-    albedo *= 1.0 + noise_amplitude * PaintNoise(uv);
-  }
+#if KIND == 1  // tiles
+  float tile = m.tile_grout_gloss_shin.x;
+  float grout = m.tile_grout_gloss_shin.y;
+  vec2 t = uv / tile;
+  // Each tile gets its own slight shade; the noise amplitude scales it.
+  float shade = 2.0 * Hash(ivec2(floor(t)), 7u) - 1.0;
+  vec3 tile_albedo = albedo * (1.0 + noise_amplitude * (0.5 * shade + 0.5 * PaintNoise(uv)));
+  albedo = mix(tile_albedo, m.grout_noise.rgb, GroutCoverage(t, 0.5 * grout / tile));
+#elif KIND == 2  // wood grain: wavy streaks running along v
+  float warp = 0.8 * sin(uv.y * 2.1 + uv.x * 3.0) + 2.5 * ValueNoise(vec2(uv.x * 6.0, uv.y * 0.7), 3u);
+  float rings = 0.5 + 0.5 * sin(uv.x * 55.0 + warp * 3.0);
+  float streak = pow(rings, 3.0);
+  float fine = ValueNoise(vec2(uv.x * 160.0, uv.y * 2.0), 4u);
+  albedo *= 0.78 + 0.22 * (1.0 - streak) + 0.08 * (fine - 0.5);
+  albedo *= 1.0 + noise_amplitude * PaintNoise(uv);
+#else  // flat paint
+  albedo *= 1.0 + noise_amplitude * PaintNoise(uv);
+#endif
   return clamp(albedo, 0.0, 1.0);
 }
 
@@ -173,7 +173,11 @@ void main() {
     vec3 l = d * inversesqrt(d2);
     float n_dot_l = max(dot(n, l), 0.0);
     vec3 incoming = u_light_radiance[k].rgb * (n_dot_l / (1.0 + d2 * u_light_position_falloff[k].w));
+#if GLOSSY
     radiance += incoming * (albedo + Specular(lobe_scale, shininess, n, l, to_eye, 1.0));
+#else
+    radiance += incoming * albedo;
+#endif
   }
 #if SUN
   {
@@ -189,8 +193,12 @@ void main() {
         vec4 lit = textureGather(u_shadow_map, coord.xy, coord.z - u_sun_depth_bias);
         visible = min(min(lit.x, lit.y), min(lit.z, lit.w));
       }
+#if GLOSSY
       radiance += visible * u_sun_radiance *
                   (albedo * n_dot_l + Specular(lobe_scale, shininess, n, l, to_eye, n_dot_l));
+#else
+      radiance += visible * u_sun_radiance * (albedo * n_dot_l);
+#endif
     }
   }
 #endif
@@ -199,10 +207,12 @@ void main() {
 }
 )GLSL";
 
-const char* const kSceneFragmentHeaderSun =
-    "#version 450 core\n#define SUN 1\n#define MAX_LIGHTS 64\n";
-const char* const kSceneFragmentHeaderNoSun =
-    "#version 450 core\n#define SUN 0\n#define MAX_LIGHTS 64\n";
+std::string SceneFragmentHeader(const SceneVariant& variant) {
+  return "#version 450 core\n#define SUN " + std::to_string(variant.sun ? 1 : 0) +
+         "\n#define KIND " + std::to_string(variant.kind) + "\n#define GLOSSY " +
+         std::to_string(variant.glossy ? 1 : 0) + "\n#define MAX_LIGHTS " +
+         std::to_string(kMaxLights) + "\n";
+}
 
 const char* const kShadowVertex = R"GLSL(#version 450 core
 layout(location = 1) in vec3 in_point_in_world;
