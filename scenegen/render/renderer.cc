@@ -41,6 +41,11 @@ struct GpuMaterial {
   float tile_grout_gloss_shininess[4];
   float emission[4];
 };
+// The shader's texture kind (KIND of shaders::SceneVariant, Material.albedo_kind.w).
+int ShaderTextureKind(TextureKind texture) {
+  return texture == TextureKind::kTiles ? 1 : texture == TextureKind::kWoodGrain ? 2 : 0;
+}
+
 // Largest id the R16UI attachment holds.
 constexpr int kMaxObjectId = 65535;
 
@@ -515,9 +520,7 @@ void Renderer::Impl::UploadWorld(const World& world) {
   for (size_t k = 0; k < world.materials.size(); ++k) {
     const Material& m = world.materials[k];
     GpuMaterial& g = materials[k];
-    const float kind = m.texture == TextureKind::kTiles       ? 1.0f
-                       : m.texture == TextureKind::kWoodGrain ? 2.0f
-                                                              : 0.0f;
+    const float kind = static_cast<float>(ShaderTextureKind(m.texture));
     g = {{m.albedo.r, m.albedo.g, m.albedo.b, kind},
          {m.grout_albedo.r, m.grout_albedo.g, m.grout_albedo.b, m.noise_amplitude},
          {m.tile_size_m, m.grout_width_m, m.gloss, m.shininess},
@@ -674,10 +677,8 @@ RenderedView Renderer::Render(const World& world, const Camera& camera,
   std::vector<shaders::SceneVariant> variant_of_material(world.materials.size());
   for (size_t k = 0; k < world.materials.size(); ++k) {
     const Material& m = world.materials[k];
-    const int kind = m.texture == TextureKind::kTiles       ? 1
-                     : m.texture == TextureKind::kWoodGrain ? 2
-                                                            : 0;
-    variant_of_material[k] = shaders::SceneVariant{sun, kind, m.gloss != 0.0f};
+    variant_of_material[k] =
+        shaders::SceneVariant{sun, ShaderTextureKind(m.texture), m.gloss != 0.0f};
   }
   std::array<bool, shaders::kNumSceneVariants> uniforms_set{};
   for (size_t begin = num_casters; begin < im.vertices.size();) {
